@@ -1,0 +1,46 @@
+// The `ominus` command-line tool.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "eval.hpp"
+#include "ominus/implementation.hpp"
+
+int main(int argc, char** argv) {
+  std::ios::sync_with_stdio(false);
+  CLI::App app{"ominus: verification and benchmarks of 6-DOF pose inverse compounding and its Jacobian"};
+  app.require_subcommand(1);
+
+  auto* list = app.add_subcommand("list", "Print the registered implementations, one name a line");
+  bool verbose = false;
+  list->add_flag("-v,--verbose", verbose, "Also print each implementation's one-line summary");
+
+  auto* eval = app.add_subcommand(
+      "eval",
+      "Read poses as CSV on stdin, write results as CSV on stdout.\n"
+      "inverse: input columns x,y,z,psi,theta,phi; output adds x_inv..phi_inv, J11..J66 (with --jacobian),\n"
+      "  status, cos_pitch.  compose: input x1..phi1,x2..phi2; output adds x3..phi3, J1_11..J1_66,\n"
+      "  J2_11..J2_66, status.  Other input columns are passed through first.  Numbers have 17\n"
+      "  significant digits; status is ok, singular (the Jacobian does not exist) or invalid_input.\n"
+      "  A bad line is reported on stderr with its number; the other lines are still processed and\n"
+      "  the exit status is 1.");
+  ominus::cli::EvalOptions options;
+  std::string operation = "inverse";
+  eval->add_option("--impl", options.implementation,
+                   "Implementation (see `ominus list`), or `oracle` for the 113-bit reference values")
+      ->required();
+  eval->add_option("--op", operation, "Operation")->check(CLI::IsMember({"inverse", "compose"}))->capture_default_str();
+  eval->add_flag("--jacobian", options.jacobian, "inverse: also write the Jacobian J11..J66, row-major");
+
+  CLI11_PARSE(app, argc, argv);
+
+  if (list->parsed()) {
+    for (const ominus::Implementation* impl : ominus::registry()) {
+      std::cout << impl->name;
+      if (verbose) std::cout << '\t' << impl->summary;
+      std::cout << '\n';
+    }
+    return 0;
+  }
+  options.operation = operation == "compose" ? ominus::cli::Operation::compose : ominus::cli::Operation::inverse;
+  return ominus::cli::eval(std::cin, std::cout, std::cerr, options);
+}

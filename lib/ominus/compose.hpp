@@ -1,0 +1,14 @@
+// Compounding t1 (+) t2 = (R1 p2 + p1, angles of R1 R2) with its Jacobians
+// J1 = d/dt1 and J2 = d/dt2 (derived in compose.cpp; the seed does not give them).
+#pragma once
+
+#include "ominus/pose.hpp"
+
+namespace ominus {
+
+// status is singular when the result is at gimbal lock, where the angle rows
+// of J1 and J2 do not exist (they are then NaN).
+PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1 = nullptr,
+                   Jacobian* J_compose_t2 = nullptr);
+
+}  // namespace ominus

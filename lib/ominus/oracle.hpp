@@ -1,0 +1,90 @@
+// The oracle: (-)t, J(-), t1 (+) t2, J1(+), J2(+) evaluated in 113-bit floating
+// point (boost::multiprecision::float128), with derivatives by forward-mode
+// dual numbers through the value functions of euler.hpp.  It shares no
+// hand-derived Jacobian with any implementation: its only inputs are the
+// definitions of design notes §1 and the chain rule.
+#pragma once
+
+#include <boost/multiprecision/float128.hpp>
+
+#include "ominus/dual.hpp"
+#include "ominus/euler.hpp"
+#include "ominus/pose.hpp"
+
+namespace ominus::oracle {
+
+using Real = boost::multiprecision::float128;
+
+template <class R>
+using JacobianOf = std::array<std::array<R, 6>, 6>;  // [output][input]
+
+template <class R>
+struct InverseJet {
+  PoseOf<R> pose;
+  JacobianOf<R> J_inv_t;
+  R cos_pitch;
+};
+
+template <class R>
+struct ComposeJet {
+  PoseOf<R> pose;
+  JacobianOf<R> J_compose_t1, J_compose_t2;
+  R cos_pitch;
+};
+
+// Generic in the real type R so that the oracle can be validated against
+// itself in higher precision (see props/oracle_test.cpp).
+template <class R>
+InverseJet<R> inverse_jet(const PoseOf<R>& t) {
+  using D = Dual<R, 6>;
+  PoseOf<D> td;
+  for (int i = 0; i < 6; ++i) td[static_cast<std::size_t>(i)] = D::variable(t[static_cast<std::size_t>(i)], i);
+  const PoseOf<D> out = inverse_value(td);
+  InverseJet<R> jet;
+  for (std::size_t i = 0; i < 6; ++i) {
+    jet.pose[i] = out[i].value;
+    jet.J_inv_t[i] = out[i].d;
+  }
+  jet.cos_pitch = cos(jet.pose[4]);
+  return jet;
+}
+
+template <class R>
+ComposeJet<R> compose_jet(const PoseOf<R>& t1, const PoseOf<R>& t2) {
+  using D = Dual<R, 12>;
+  PoseOf<D> d1, d2;
+  for (int i = 0; i < 6; ++i) {
+    d1[static_cast<std::size_t>(i)] = D::variable(t1[static_cast<std::size_t>(i)], i);
+    d2[static_cast<std::size_t>(i)] = D::variable(t2[static_cast<std::size_t>(i)], 6 + i);
+  }
+  const PoseOf<D> out = compose_value(d1, d2);
+  ComposeJet<R> jet;
+  for (std::size_t i = 0; i < 6; ++i) {
+    jet.pose[i] = out[i].value;
+    for (std::size_t j = 0; j < 6; ++j) {
+      jet.J_compose_t1[i][j] = out[i].d[j];
+      jet.J_compose_t2[i][j] = out[i].d[6 + j];
+    }
+  }
+  jet.cos_pitch = cos(jet.pose[4]);
+  return jet;
+}
+
+// Double-precision views, rounded once from the 113-bit results.
+struct Inverse {
+  Pose pose;
+  Jacobian J_inv_t;
+  double cos_pitch;
+};
+struct Compose {
+  Pose pose;
+  Jacobian J_compose_t1, J_compose_t2;
+  double cos_pitch;
+};
+
+Inverse inverse(const Pose& t);
+Compose compose(const Pose& t1, const Pose& t2);
+InverseJet<Real> inverse_jet(const Pose& t);
+ComposeJet<Real> compose_jet(const Pose& t1, const Pose& t2);
+
+}  // namespace ominus::oracle

@@ -1,0 +1,17 @@
+// The reference implementation: the seed's closed form (eqs. 3-7), line by
+// line.  Exposed beyond the registry so that the seed's printed form, which
+// differs from the corrected one (reports/errata.md), can be run as a mutant.
+#pragma once
+
+#include "ominus/pose.hpp"
+
+namespace ominus::reference {
+
+enum class SeedForm {
+  corrected,   // eqs. 3-7 with the errata of reports/errata.md fixed
+  as_printed,  // eqs. 3-7 exactly as the seed prints them
+};
+
+PoseResult inverse(const Pose& t, Jacobian* J_inv_t, SeedForm form);
+
+}  // namespace ominus::reference

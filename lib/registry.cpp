@@ -1,0 +1,49 @@
+#include <algorithm>
+#include <array>
+
+#include "ominus/implementation.hpp"
+
+namespace ominus::impl {
+#define OMINUS_IMPLEMENTATION(name) extern const Implementation name;
+#include "implementations.list"
+#undef OMINUS_IMPLEMENTATION
+}  // namespace ominus::impl
+
+namespace ominus {
+namespace {
+constexpr std::array kRegistry = {
+#define OMINUS_IMPLEMENTATION(name) &impl::name,
+#include "implementations.list"
+#undef OMINUS_IMPLEMENTATION
+};
+}  // namespace
+
+std::span<const Implementation* const> registry() { return kRegistry; }
+
+const Implementation* find_implementation(std::string_view name) {
+  const auto it = std::find_if(kRegistry.begin(), kRegistry.end(),
+                               [&](const Implementation* i) { return i->name == name; });
+  return it == kRegistry.end() ? nullptr : *it;
+}
+
+void Implementation::inverse_many(std::span<const Pose> poses, std::span<PoseResult> out,
+                                  std::span<Jacobian> J_inv_t) const {
+  if (inverse_batch != nullptr) {
+    inverse_batch(poses, out, J_inv_t);
+    return;
+  }
+  const bool with_jacobian = !J_inv_t.empty();
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    out[i] = inverse(poses[i], with_jacobian ? &J_inv_t[i] : nullptr);
+}
+
+std::string_view to_string(Status status) {
+  switch (status) {
+    case Status::ok: return "ok";
+    case Status::singular: return "singular";
+    case Status::invalid_input: return "invalid_input";
+  }
+  return "unknown";
+}
+
+}  // namespace ominus

@@ -1,0 +1,48 @@
+#include "check.hpp"
+
+#include <rapidcheck.h>
+
+#include <sstream>
+
+namespace ominus::props {
+namespace {
+class SilentListener : public rc::detail::TestListener {
+ public:
+  void onTestCaseFinished(const rc::detail::CaseDescription&) override {}
+  void onShrinkTried(const rc::detail::CaseDescription&, bool) override {}
+  void onTestFinished(const rc::detail::TestMetadata&, const rc::detail::TestResult&) override {}
+};
+}  // namespace
+
+CheckOutcome run_property(const Property& property, const Subject& subject, const CheckOptions& options) {
+  using namespace rc::detail;
+  CheckOutcome outcome;
+  outcome.id = std::string(property.name) + "/" + std::string(subject.name);
+  TestMetadata metadata;
+  metadata.id = outcome.id;
+  metadata.description = std::string(property.claim);
+  TestParams params = configuration().testParams;
+  if (options.seed) params.seed = *options.seed;
+  const auto testable = [&] { property.body(subject); };
+  SilentListener silent;
+  const TestResult result = options.failure_is_expected
+                                ? checkTestable(testable, metadata, params, silent)
+                                : checkTestable(testable, metadata, params);
+
+  std::ostringstream message;
+  printResultMessage(result, message);
+  outcome.message = message.str();
+  if (result.is<SuccessResult>()) {
+    outcome.passed = true;
+    outcome.successes = result.get<SuccessResult>().numSuccess;
+  } else if (result.is<FailureResult>()) {
+    const FailureResult& failure = result.get<FailureResult>();
+    outcome.successes = failure.numSuccess;
+    std::ostringstream example;
+    for (const auto& [type, value] : failure.counterExample) example << value << "\n";
+    outcome.counterexample = example.str() + failure.description;
+  }
+  return outcome;
+}
+
+}  // namespace ominus::props

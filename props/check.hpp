@@ -1,0 +1,32 @@
+// Runs one property on one subject and returns what happened, instead of only
+// printing it, so that tests can require a failure (mutants) and reports can
+// quote the shrunk counterexample.  Uses RapidCheck's detail API (the public
+// rc::check returns only a bool).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "properties.hpp"
+
+namespace ominus::props {
+
+struct CheckOutcome {
+  bool passed = false;
+  int successes = 0;        // cases that passed before the failure (or in all)
+  std::string id;           // "property/subject": the key for RC_PARAMS reproduce=...
+  std::string message;      // RapidCheck's own account of the result
+  std::string counterexample;  // the shrunk counterexample and its log, on failure
+};
+
+struct CheckOptions {
+  std::optional<std::uint64_t> seed;  // otherwise RC_PARAMS's, or a fresh one
+  // A failure that is expected (a mutant being rejected) must not end up in
+  // RapidCheck's "to reproduce, run with" summary: that is for real failures.
+  bool failure_is_expected = false;
+};
+
+// Case count and (unless given) seed come from RC_PARAMS.
+CheckOutcome run_property(const Property& property, const Subject& subject, const CheckOptions& options = {});
+
+}  // namespace ominus::props
