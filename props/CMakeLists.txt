@@ -23,3 +23,20 @@ gtest_discover_tests(ominus_props_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS pr
 add_executable(ominus_oracle_test oracle_test.cpp)
 target_link_libraries(ominus_oracle_test PRIVATE ominus_oracle GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_oracle_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
+
+add_executable(ominus_conventions_test conventions_test.cpp)
+target_link_libraries(ominus_conventions_test PRIVATE ominus_core GTest::gtest GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_conventions_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conventions)
+
+add_executable(ominus_cli_test cli_test.cpp)
+target_link_libraries(ominus_cli_test PRIVATE ominus_cli_lib GTest::gtest GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# The installed tool itself, end to end.
+add_test(NAME cli.list COMMAND ominus list)
+set_tests_properties(cli.list PROPERTIES PASS_REGULAR_EXPRESSION "^reference\n" LABELS cli)
+add_test(NAME cli.eval_bad_line_exit_status
+         COMMAND sh -c "printf 'x,y,z,psi,theta,phi\\n1,2,3,0,0,0\\nbad\\n' | $<TARGET_FILE:ominus> eval --impl reference")
+set_tests_properties(cli.eval_bad_line_exit_status PROPERTIES WILL_FAIL TRUE LABELS cli)
+add_test(NAME cli.help COMMAND ominus eval --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--jacobian" LABELS cli)
