@@ -19,16 +19,19 @@ find_package(Boost 1.74 REQUIRED)          # Multiprecision (the oracle), Math c
 find_package(CLI11 2.1 REQUIRED)           # the command line of `ominus`
 # libquadmath (float128 under Boost.Multiprecision) ships with g++ itself.
 
+# Source paths in assertion messages (and so in reports) relative to the tree.
+add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
+
 # Warnings on our own targets only.
 add_library(ominus_warnings INTERFACE)
 target_compile_options(ominus_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wshadow)
 
-add_subdirectory(lib)
-add_subdirectory(cli)
 if(OMINUS_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(props)
 endif()
+add_subdirectory(lib)
+add_subdirectory(props)  # the property harness; its tests when OMINUS_BUILD_TESTS
+add_subdirectory(cli)
 if(OMINUS_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -79,8 +79,8 @@ struct Layout {
   std::size_t field_count = 0;
 };
 
-bool make_layout(const std::vector<std::string_view>& header, const std::vector<std::string>& wanted,
-                 Layout& layout, std::string& reason) {
+bool make_layout(const std::vector<std::string_view>& header, const std::vector<std::string>& wanted, Layout& layout,
+                 std::string& reason) {
   layout.field_count = header.size();
   layout.pose_fields.assign(wanted.size(), header.size());
   for (std::size_t f = 0; f < header.size(); ++f) {
@@ -115,7 +115,8 @@ int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOp
     compose_fn = oracle_compose;
   } else if (const Implementation* impl = find_implementation(options.implementation)) {
     inverse_fn = impl->inverse;
-    if (options.implementation == "reference") compose_fn = [](const Pose& a, const Pose& b, Jacobian* J1, Jacobian* J2) { return compose(a, b, J1, J2); };
+    if (options.implementation == "reference")
+      compose_fn = [](const Pose& a, const Pose& b, Jacobian* J1, Jacobian* J2) { return compose(a, b, J1, J2); };
   } else {
     errors << "ominus eval: unknown implementation '" << options.implementation
            << "' (see `ominus list`; `oracle` is also accepted)\n";

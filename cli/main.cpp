@@ -4,6 +4,7 @@
 
 #include "eval.hpp"
 #include "ominus/implementation.hpp"
+#include "report.hpp"
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
@@ -31,7 +32,25 @@ int main(int argc, char** argv) {
   eval->add_option("--op", operation, "Operation")->check(CLI::IsMember({"inverse", "compose"}))->capture_default_str();
   eval->add_flag("--jacobian", options.jacobian, "inverse: also write the Jacobian J11..J66, row-major");
 
+  auto* report = app.add_subcommand(
+      "report",
+      "Run every property on every implementation (a fixed and a fresh seed) and on the mutants, measure\n"
+      "  accuracy against the oracle, and write report.md and errata.md.  Exits 1 when a property fails or\n"
+      "  a mutant survives.");
+  ominus::cli::ReportOptions report_options;
+  std::uint64_t fresh_seed = 0;
+  report->add_option("--out", report_options.directory, "Directory for the reports")->capture_default_str();
+  report->add_option("--seed", report_options.fixed_seed, "The fixed seed")->capture_default_str();
+  auto* fresh = report->add_option("--fresh-seed", fresh_seed, "The second seed (default: drawn at random, printed)");
+  report->add_option("--samples", report_options.accuracy_samples, "Poses in the accuracy sample")
+      ->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
+
+  if (report->parsed()) {
+    if (fresh->count() > 0) report_options.fresh_seed = fresh_seed;
+    return ominus::cli::report(report_options);
+  }
 
   if (list->parsed()) {
     for (const ominus::Implementation* impl : ominus::registry()) {

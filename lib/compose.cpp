@@ -13,8 +13,8 @@
 
 #include "ominus/angular_rates.hpp"
 #include "ominus/euler.hpp"
-#include "ominus/rotation.hpp"
 #include "ominus/nonfinite.hpp"
+#include "ominus/rotation.hpp"
 
 namespace ominus {
 namespace {
@@ -54,8 +54,8 @@ PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacob
     Jacobian& J = *J_compose_t2;
     J.setZero();
     J.block<3, 3>(0, 0) = R1;
-    J.block<3, 3>(3, 3) = inv_cos3 * body_velocity_to_euler_rates_scaled(roll3, pitch3) *
-                          euler_rates_to_body_velocity(roll2, pitch2);
+    J.block<3, 3>(3, 3) =
+        inv_cos3 * body_velocity_to_euler_rates_scaled(roll3, pitch3) * euler_rates_to_body_velocity(roll2, pitch2);
   }
   return r;
 }

@@ -18,7 +18,8 @@ Pose narrow(const PoseOf<Real>& t) {
 Jacobian narrow(const JacobianOf<Real>& J) {
   Jacobian r;
   for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) r(i, j) = static_cast<double>(J[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]);
+    for (int j = 0; j < 6; ++j)
+      r(i, j) = static_cast<double>(J[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]);
   return r;
 }
 
@@ -35,8 +36,7 @@ Inverse inverse(const Pose& t) {
 
 Compose compose(const Pose& t1, const Pose& t2) {
   const ComposeJet<Real> jet = compose_jet(t1, t2);
-  return {narrow(jet.pose), narrow(jet.J_compose_t1), narrow(jet.J_compose_t2),
-          static_cast<double>(jet.cos_pitch)};
+  return {narrow(jet.pose), narrow(jet.J_compose_t1), narrow(jet.J_compose_t2), static_cast<double>(jet.cos_pitch)};
 }
 
 }  // namespace ominus::oracle

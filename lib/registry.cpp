@@ -21,8 +21,8 @@ constexpr std::array kRegistry = {
 std::span<const Implementation* const> registry() { return kRegistry; }
 
 const Implementation* find_implementation(std::string_view name) {
-  const auto it = std::find_if(kRegistry.begin(), kRegistry.end(),
-                               [&](const Implementation* i) { return i->name == name; });
+  const auto it =
+      std::find_if(kRegistry.begin(), kRegistry.end(), [&](const Implementation* i) { return i->name == name; });
   return it == kRegistry.end() ? nullptr : *it;
 }
 
@@ -33,15 +33,17 @@ void Implementation::inverse_many(std::span<const Pose> poses, std::span<PoseRes
     return;
   }
   const bool with_jacobian = !J_inv_t.empty();
-  for (std::size_t i = 0; i < poses.size(); ++i)
-    out[i] = inverse(poses[i], with_jacobian ? &J_inv_t[i] : nullptr);
+  for (std::size_t i = 0; i < poses.size(); ++i) out[i] = inverse(poses[i], with_jacobian ? &J_inv_t[i] : nullptr);
 }
 
 std::string_view to_string(Status status) {
   switch (status) {
-    case Status::ok: return "ok";
-    case Status::singular: return "singular";
-    case Status::invalid_input: return "invalid_input";
+    case Status::ok:
+      return "ok";
+    case Status::singular:
+      return "singular";
+    case Status::invalid_input:
+      return "invalid_input";
   }
   return "unknown";
 }

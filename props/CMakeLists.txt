@@ -1,6 +1,4 @@
-find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)  # Debian: targets rapidcheck, rapidcheck_gtest (no namespace)
-include(GoogleTest)
 
 # The property harness: generators, error model, subjects, mutants, catalogue.
 add_library(ominus_props
@@ -12,6 +10,12 @@ add_library(ominus_props
 )
 target_include_directories(ominus_props PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ominus_props PUBLIC ominus_core ominus_oracle rapidcheck PRIVATE ominus_warnings)
+
+if(NOT OMINUS_BUILD_TESTS)
+  return()
+endif()
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
 add_executable(ominus_props_test
   properties_test.cpp

@@ -25,9 +25,8 @@ CheckOutcome run_property(const Property& property, const Subject& subject, cons
   if (options.seed) params.seed = *options.seed;
   const auto testable = [&] { property.body(subject); };
   SilentListener silent;
-  const TestResult result = options.failure_is_expected
-                                ? checkTestable(testable, metadata, params, silent)
-                                : checkTestable(testable, metadata, params);
+  const TestResult result = options.failure_is_expected ? checkTestable(testable, metadata, params, silent)
+                                                        : checkTestable(testable, metadata, params);
 
   std::ostringstream message;
   printResultMessage(result, message);

@@ -13,9 +13,9 @@ namespace ominus::props {
 
 struct CheckOutcome {
   bool passed = false;
-  int successes = 0;        // cases that passed before the failure (or in all)
-  std::string id;           // "property/subject": the key for RC_PARAMS reproduce=...
-  std::string message;      // RapidCheck's own account of the result
+  int successes = 0;           // cases that passed before the failure (or in all)
+  std::string id;              // "property/subject": the key for RC_PARAMS reproduce=...
+  std::string message;         // RapidCheck's own account of the result
   std::string counterexample;  // the shrunk counterexample and its log, on failure
 };
 

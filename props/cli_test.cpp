@@ -44,7 +44,7 @@ std::vector<double> numbers_after(const std::string& line, std::size_t skip, std
 
 TEST(Eval, InverseHeaderPassesExtraColumnsThroughFirst) {
   const EvalRun r = run("case_class,x,y,z,psi,theta,phi,note\ngeneric,1,2,3,0.1,0.2,0.3,n1\n",
-                    {.implementation = "reference", .operation = Operation::inverse, .jacobian = true});
+                        {.implementation = "reference", .operation = Operation::inverse, .jacobian = true});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto out = lines(r.out);
   ASSERT_EQ(out.size(), 2u);
@@ -57,7 +57,8 @@ TEST(Eval, InverseHeaderPassesExtraColumnsThroughFirst) {
 }
 
 TEST(Eval, InverseValuesRoundTripWith17Digits) {
-  const EvalRun r = run("x,y,z,psi,theta,phi\n1,2,3,0.1,0.2,0.3\n", {.implementation = "reference", .operation = Operation::inverse, .jacobian = true});
+  const EvalRun r = run("x,y,z,psi,theta,phi\n1,2,3,0.1,0.2,0.3\n",
+                        {.implementation = "reference", .operation = Operation::inverse, .jacobian = true});
   ASSERT_EQ(r.status, 0);
   const auto out = lines(r.out);
   Pose t;
@@ -74,13 +75,14 @@ TEST(Eval, InverseValuesRoundTripWith17Digits) {
 }
 
 TEST(Eval, WithoutJacobianFlagOmitsJ) {
-  const EvalRun r = run("x,y,z,psi,theta,phi\n1,2,3,0.1,0.2,0.3\n", {.implementation = "reference", .operation = Operation::inverse, .jacobian = false});
+  const EvalRun r = run("x,y,z,psi,theta,phi\n1,2,3,0.1,0.2,0.3\n",
+                        {.implementation = "reference", .operation = Operation::inverse, .jacobian = false});
   EXPECT_EQ(lines(r.out)[0], "x,y,z,psi,theta,phi,x_inv,y_inv,z_inv,psi_inv,theta_inv,phi_inv,status,cos_pitch");
 }
 
 TEST(Eval, ComposeColumnsAndValues) {
   const EvalRun r = run("x1,y1,z1,psi1,theta1,phi1,x2,y2,z2,psi2,theta2,phi2\n1,2,3,0.1,0.2,0.3,-1,0.5,2,1,-0.4,2\n",
-                    {.implementation = "reference", .operation = Operation::compose, .jacobian = false});
+                        {.implementation = "reference", .operation = Operation::compose, .jacobian = false});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto out = lines(r.out);
   const auto header = csv::split(out[0]);
@@ -104,7 +106,7 @@ TEST(Eval, ComposeColumnsAndValues) {
 
 TEST(Eval, BadLinesAreReportedWithTheirNumberAndTheRestIsProcessed) {
   const EvalRun r = run("x,y,z,psi,theta,phi\n1,2,3,0,0,0\n1,2,abc,0,0,0\n1,2,3\n\n4,5,6,0,0,0\n1,2,3,0,0,1e999\n",
-                    {.implementation = "reference", .operation = Operation::inverse, .jacobian = false});
+                        {.implementation = "reference", .operation = Operation::inverse, .jacobian = false});
   EXPECT_EQ(r.status, 1);
   const auto out = lines(r.out);
   ASSERT_EQ(out.size(), 3u);
@@ -116,13 +118,15 @@ TEST(Eval, BadLinesAreReportedWithTheirNumberAndTheRestIsProcessed) {
 }
 
 TEST(Eval, CrlfLineEndsAreAccepted) {
-  const EvalRun r = run("x,y,z,psi,theta,phi\r\n1,2,3,0,0,0\r\n", {.implementation = "reference", .operation = Operation::inverse, .jacobian = false});
+  const EvalRun r = run("x,y,z,psi,theta,phi\r\n1,2,3,0,0,0\r\n",
+                        {.implementation = "reference", .operation = Operation::inverse, .jacobian = false});
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(lines(r.out).size(), 2u);
 }
 
 TEST(Eval, NonFiniteInputIsAValidLineWithInvalidInputStatus) {
-  const EvalRun r = run("x,y,z,psi,theta,phi\nnan,2,3,0,0,0\n", {.implementation = "reference", .operation = Operation::inverse, .jacobian = false});
+  const EvalRun r = run("x,y,z,psi,theta,phi\nnan,2,3,0,0,0\n",
+                        {.implementation = "reference", .operation = Operation::inverse, .jacobian = false});
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(lines(r.out)[1].find(",invalid_input,"), std::string::npos);
 }
@@ -132,14 +136,18 @@ TEST(Eval, UnusableInputsAreRefused) {
   EXPECT_EQ(run("", inverse).status, 2);
   EXPECT_EQ(run("x,y,z,psi,theta\n", inverse).status, 2);
   EXPECT_EQ(run("x,x,y,z,psi,theta,phi\n", inverse).status, 2);
-  EXPECT_EQ(run("x,y,z,psi,theta,phi\n", {.implementation = "nope", .operation = Operation::inverse, .jacobian = false}).status, 2);
+  EXPECT_EQ(run("x,y,z,psi,theta,phi\n", {.implementation = "nope", .operation = Operation::inverse, .jacobian = false})
+                .status,
+            2);
 }
 
 TEST(Eval, OracleIsAvailableForBothOperations) {
-  const EvalRun inverse = run("x,y,z,psi,theta,phi\n1,2,3,0.1,0.2,0.3\n", {.implementation = "oracle", .operation = Operation::inverse, .jacobian = true});
+  const EvalRun inverse = run("x,y,z,psi,theta,phi\n1,2,3,0.1,0.2,0.3\n",
+                              {.implementation = "oracle", .operation = Operation::inverse, .jacobian = true});
   EXPECT_EQ(inverse.status, 0) << inverse.err;
-  const EvalRun compose_run = run("x1,y1,z1,psi1,theta1,phi1,x2,y2,z2,psi2,theta2,phi2\n0,0,0,0,0,0,1,2,3,0.1,0.2,0.3\n",
-                              {.implementation = "oracle", .operation = Operation::compose, .jacobian = false});
+  const EvalRun compose_run =
+      run("x1,y1,z1,psi1,theta1,phi1,x2,y2,z2,psi2,theta2,phi2\n0,0,0,0,0,0,1,2,3,0.1,0.2,0.3\n",
+          {.implementation = "oracle", .operation = Operation::compose, .jacobian = false});
   EXPECT_EQ(compose_run.status, 0) << compose_run.err;
 }
 
@@ -151,7 +159,8 @@ TEST(Csv, NumbersParseStrictly) {
   EXPECT_TRUE(csv::parse_number("-0x1p-3", v, reason));
   EXPECT_EQ(v, -0.125);
   EXPECT_TRUE(csv::parse_number("1e-310", v, reason));  // subnormal
-  for (const char* bad : {"", "1.5x", "--1", "+-1", "1,5", "0x", "e5"}) EXPECT_FALSE(csv::parse_number(bad, v, reason)) << bad;
+  for (const char* bad : {"", "1.5x", "--1", "+-1", "1,5", "0x", "e5"})
+    EXPECT_FALSE(csv::parse_number(bad, v, reason)) << bad;
 }
 
 }  // namespace

@@ -28,10 +28,10 @@ TEST(Conventions, RotationIsYawPitchRollAboutFixedAxes) {
   std::uniform_real_distribution<double> angle(-4, 4);
   for (int k = 0; k < 100; ++k) {
     const double roll = angle(random), pitch = angle(random), yaw = angle(random);
-    const Rotation expected = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-                                  .toRotationMatrix();
+    const Rotation expected =
+        (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+            .toRotationMatrix();
     EXPECT_LT((rotation_of(pose(0, 0, 0, roll, pitch, yaw)) - expected).norm(), 4e-15);  // a few ulps on 9 entries
   }
 }

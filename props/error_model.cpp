@@ -13,8 +13,6 @@ double translation_error(const Pose& a, const Pose& b, double scale) {
   return (a.head<3>() - b.head<3>()).norm() / std::max(scale, std::numeric_limits<double>::min());
 }
 
-double relative_frobenius_error(const Jacobian& J, const Jacobian& J_ref) {
-  return (J - J_ref).norm() / J_ref.norm();
-}
+double relative_frobenius_error(const Jacobian& J, const Jacobian& J_ref) { return (J - J_ref).norm() / J_ref.norm(); }
 
 }  // namespace ominus::props

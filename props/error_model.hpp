@@ -32,8 +32,6 @@ double translation_error(const Pose& a, const Pose& b, double scale);
 // |J - J_ref|_F / |J_ref|_F.
 double relative_frobenius_error(const Jacobian& J, const Jacobian& J_ref);
 
-inline double jacobian_tolerance(double cos_pitch) {
-  return kJacobianUlps * kUnitRoundoff / (cos_pitch * cos_pitch);
-}
+inline double jacobian_tolerance(double cos_pitch) { return kJacobianUlps * kUnitRoundoff / (cos_pitch * cos_pitch); }
 
 }  // namespace ominus::props

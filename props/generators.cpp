@@ -20,7 +20,8 @@ rc::Gen<std::int64_t> step() { return rc::gen::resize(100, rc::gen::inRange<std:
 }  // namespace
 
 rc::Gen<double> symmetric_real(double half_width) {
-  return rc::gen::map(step(), [half_width](std::int64_t k) { return half_width * (zigzag(k) / static_cast<double>(kSteps / 2)); });
+  return rc::gen::map(
+      step(), [half_width](std::int64_t k) { return half_width * (zigzag(k) / static_cast<double>(kSteps / 2)); });
 }
 
 rc::Gen<Pose> generic_pose() {

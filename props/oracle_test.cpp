@@ -84,11 +84,13 @@ TEST(Oracle, InverseJacobianAgreesWithWideCentralDifferences) {
   double worst = 100;
   for (const Pose& t : sample_poses(200)) {
     const InverseJet<Real> jet = inverse_jet(t);
-    const JacobianOf<Wide> J = central_differences([](const PoseOf<Wide>& p) { return inverse_value(p); }, widen_pose(t));
+    const JacobianOf<Wide> J =
+        central_differences([](const PoseOf<Wide>& p) { return inverse_value(p); }, widen_pose(t));
     worst = std::min(worst, digits(frobenius_difference(jet.J_inv_t, J), frobenius(J)));
   }
   RecordProperty("worst_significant_digits", std::to_string(worst));
-  std::cout << "J(-): oracle vs 100-digit central differences agree to " << worst << " significant digits (worst of 200)\n";
+  std::cout << "J(-): oracle vs 100-digit central differences agree to " << worst
+            << " significant digits (worst of 200)\n";
   EXPECT_GE(worst, kRequiredDigits);
 }
 

@@ -29,8 +29,7 @@ void inverse_matches_oracle(const Subject& s) {
   const double translation = translation_error(r.pose, o.pose, t.head<3>().norm());
   const double jacobian = relative_frobenius_error(J, o.J_inv_t);
   RC_LOG() << "rotation error " << rotation << " rad, translation error " << translation
-           << " (relative), Jacobian error " << jacobian << " (Frobenius-relative), cos_pitch " << o.cos_pitch
-           << "\n";
+           << " (relative), Jacobian error " << jacobian << " (Frobenius-relative), cos_pitch " << o.cos_pitch << "\n";
   RC_ASSERT(r.status == Status::ok);
   RC_ASSERT(rotation <= kRotationUlps * u);
   RC_ASSERT(translation <= kTranslationUlps * u);
@@ -111,19 +110,26 @@ const std::vector<Property>& catalogue() {
       {"inverse_matches_oracle",
        "(-)t and J(-) agree with the 113-bit oracle: rotation, translation, Jacobian (norm-wise)",
        inverse_matches_oracle,
-       {"seed_as_printed", "jacobian_entry_flipped", "rotation_not_inverted", "translation_not_rotated",
-        "yaw_offset"}},
-      {"compose_with_inverse_is_identity", "t (+) (-)t = 0 and (-)t (+) t = 0", compose_with_inverse_is_identity,
+       {"seed_as_printed", "jacobian_entry_flipped", "rotation_not_inverted", "translation_not_rotated", "yaw_offset"}},
+      {"compose_with_inverse_is_identity",
+       "t (+) (-)t = 0 and (-)t (+) t = 0",
+       compose_with_inverse_is_identity,
        {"rotation_not_inverted", "translation_not_rotated", "yaw_offset"}},
-      {"inverse_is_an_involution", "(-)(-)t = t, compared as rotation and translation", inverse_is_an_involution,
+      {"inverse_is_an_involution",
+       "(-)(-)t = t, compared as rotation and translation",
+       inverse_is_an_involution,
        {"yaw_offset"}},
-      {"jacobian_of_inverse_is_involutive", "J(-)((-)t) J(-)(t) = I away from gimbal lock",
+      {"jacobian_of_inverse_is_involutive",
+       "J(-)((-)t) J(-)(t) = I away from gimbal lock",
        jacobian_of_inverse_is_involutive,
        {"seed_as_printed", "jacobian_entry_flipped"}},
-      {"compose_and_inverse_jacobians_cancel", "J1(+) + J2(+) J(-) = 0 at (t, (-)t)",
+      {"compose_and_inverse_jacobians_cancel",
+       "J1(+) + J2(+) J(-) = 0 at (t, (-)t)",
        compose_and_inverse_jacobians_cancel,
        {"seed_as_printed", "jacobian_entry_flipped", "compose_J1_entry_flipped", "compose_J2_entry_flipped"}},
-      {"compose_matches_oracle", "t1 (+) t2, J1(+) and J2(+) agree with the 113-bit oracle", compose_matches_oracle,
+      {"compose_matches_oracle",
+       "t1 (+) t2, J1(+) and J2(+) agree with the 113-bit oracle",
+       compose_matches_oracle,
        {"compose_J1_entry_flipped", "compose_J2_entry_flipped"}},
   };
   return all;

@@ -14,8 +14,8 @@ namespace ominus::props {
 
 struct Property {
   std::string_view name;
-  std::string_view claim;  // the statement, for people
-  void (*body)(const Subject&);  // draws with *gen, asserts with RC_ASSERT
+  std::string_view claim;                     // the statement, for people
+  void (*body)(const Subject&);               // draws with *gen, asserts with RC_ASSERT
   std::vector<std::string_view> must_reject;  // mutant names
 };
 

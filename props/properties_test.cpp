@@ -24,7 +24,8 @@ TEST_P(PropertyHolds, OnImplementation) {
   const Case& c = GetParam();
   const CheckOutcome outcome = run_property(*c.property, c.subject);
   if (!outcome.passed)
-    FAIL() << c.property->claim << "\n" << outcome.message << "\nTo replay: RC_PARAMS=\"reproduce=...\" as printed "
+    FAIL() << c.property->claim << "\n"
+           << outcome.message << "\nTo replay: RC_PARAMS=\"reproduce=...\" as printed "
            << "above, with --gtest_filter='*" << c.property->name << "*" << c.subject.name << "*'";
   else
     SUCCEED() << outcome.message;
@@ -32,7 +33,8 @@ TEST_P(PropertyHolds, OnImplementation) {
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, PropertyHolds, testing::ValuesIn(all_cases()),
                          [](const testing::TestParamInfo<Case>& param_info) {
-                           return std::string(param_info.param.property->name) + "__" + std::string(param_info.param.subject.name);
+                           return std::string(param_info.param.property->name) + "__" +
+                                  std::string(param_info.param.subject.name);
                          });
 
 }  // namespace

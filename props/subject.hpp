@@ -11,8 +11,7 @@
 
 namespace ominus::props {
 
-using ComposeFunction = PoseResult (*)(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1,
-                                       Jacobian* J_compose_t2);
+using ComposeFunction = PoseResult (*)(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacobian* J_compose_t2);
 
 struct Subject {
   std::string_view name;

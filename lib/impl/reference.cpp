@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "ominus/euler.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/nonfinite.hpp"
 #include "ominus/reference.hpp"
-#include "ominus/euler.hpp"
 
 namespace ominus::reference {
 
@@ -39,8 +39,7 @@ PoseResult inverse(const Pose& t, Jacobian* J_inv_t, SeedForm form) {
   const double zp = -(ax * x + ay * y + az * z);
   const double phip = std::atan2(npy, npx);
   const double cos_pitch = npx * std::cos(phip) + npy * std::sin(phip);
-  r.pose << xp, yp, zp, canonical_angle(std::atan2(opz, apz)), std::atan2(-npz, cos_pitch),
-      canonical_angle(phip);
+  r.pose << xp, yp, zp, canonical_angle(std::atan2(opz, apz)), std::atan2(-npz, cos_pitch), canonical_angle(phip);
   r.cos_pitch = cos_pitch;
 
   const double one_minus_ax2 = 1 - ax * ax;  // (1 - a_x^2) of eq. 7
@@ -50,13 +49,15 @@ PoseResult inverse(const Pose& t, Jacobian* J_inv_t, SeedForm form) {
   // Eq. 5: J = [[-R^T, N], [0, Q]].
   Jacobian& J = *J_inv_t;
   J.setZero();
-  J.block<3, 3>(0, 0) << -nx, -ny, -nz, -ox, -oy, -oz, -ax, -ay, -az;
+  J.block<3, 3>(0, 0) << -nx, -ny, -nz,  //
+      -ox, -oy, -oz,                     //
+      -ax, -ay, -az;
 
   // Eq. 6.  The printed N(3,2) has +a_z x cos(phi); the derivative of
   // z' = -a.p with respect to theta has -a_z x cos(phi) (reports/errata.md).
   const double n32_sign = form == SeedForm::as_printed ? 1.0 : -1.0;
   J.block<3, 3>(0, 3) << 0, -nz * x * cphi - nz * y * sphi + z * ctheta, ny * x - nx * y,  //
-      zp, -oz * x * cphi - oz * y * sphi + z * stheta * spsi, oy * x - ox * y,               //
+      zp, -oz * x * cphi - oz * y * sphi + z * stheta * spsi, oy * x - ox * y,             //
       -yp, n32_sign * az * x * cphi - az * y * sphi + z * stheta * cpsi, ay * x - ax * y;
 
   // Eq. 7.

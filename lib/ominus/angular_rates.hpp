@@ -17,14 +17,14 @@ struct SinCos {
 inline Eigen::Matrix3d euler_rates_to_space_velocity(SinCos pitch, SinCos yaw) {
   Eigen::Matrix3d E;
   E << yaw.c * pitch.c, -yaw.s, 0,  //
-      yaw.s * pitch.c, yaw.c, 0,     //
+      yaw.s * pitch.c, yaw.c, 0,    //
       -pitch.s, 0, 1;
   return E;
 }
 
 inline Eigen::Matrix3d euler_rates_to_body_velocity(SinCos roll, SinCos pitch) {
   Eigen::Matrix3d E;
-  E << 1, 0, -pitch.s,                 //
+  E << 1, 0, -pitch.s,              //
       0, roll.c, roll.s * pitch.c,  //
       0, -roll.s, roll.c * pitch.c;
   return E;
@@ -34,8 +34,8 @@ inline Eigen::Matrix3d euler_rates_to_body_velocity(SinCos roll, SinCos pitch) {
 // (returned: cos(theta) * E^-1), so that the caller decides what lock means.
 inline Eigen::Matrix3d space_velocity_to_euler_rates_scaled(SinCos pitch, SinCos yaw) {
   Eigen::Matrix3d M;
-  M << yaw.c, yaw.s, 0,                           //
-      -yaw.s * pitch.c, yaw.c * pitch.c, 0,       //
+  M << yaw.c, yaw.s, 0,                      //
+      -yaw.s * pitch.c, yaw.c * pitch.c, 0,  //
       yaw.c * pitch.s, yaw.s * pitch.s, pitch.c;
   return M;
 }

@@ -8,7 +8,6 @@ namespace ominus {
 
 // status is singular when the result is at gimbal lock, where the angle rows
 // of J1 and J2 do not exist (they are then NaN).
-PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1 = nullptr,
-                   Jacobian* J_compose_t2 = nullptr);
+PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1 = nullptr, Jacobian* J_compose_t2 = nullptr);
 
 }  // namespace ominus

@@ -85,8 +85,7 @@ Matrix3<S> multiply(const Matrix3<S>& A, const Matrix3<S>& B) {
 
 template <class S>
 Vector3<S> multiply(const Matrix3<S>& A, const Vector3<S>& v) {
-  return {A[0][0] * v[0] + A[0][1] * v[1] + A[0][2] * v[2],
-          A[1][0] * v[0] + A[1][1] * v[1] + A[1][2] * v[2],
+  return {A[0][0] * v[0] + A[0][1] * v[1] + A[0][2] * v[2], A[1][0] * v[0] + A[1][1] * v[1] + A[1][2] * v[2],
           A[2][0] * v[0] + A[2][1] * v[1] + A[2][2] * v[2]};
 }
 

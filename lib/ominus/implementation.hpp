@@ -22,8 +22,7 @@ struct Implementation {
   InverseFunction inverse;
   InverseBatchFunction inverse_batch = nullptr;  // null: the scalar entry in a loop
 
-  void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out,
-                    std::span<Jacobian> J_inv_t) const;
+  void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) const;
 };
 
 // Every registered implementation, in the order of lib/implementations.list.

@@ -23,9 +23,7 @@ inline Matrix3<double> to_array(const Rotation& M) {
 }
 
 // R of the angles of a pose.
-inline Rotation rotation_of(const Pose& t) {
-  return to_eigen(rotation_from_euler(t[kRoll], t[kPitch], t[kYaw]));
-}
+inline Rotation rotation_of(const Pose& t) { return to_eigen(rotation_from_euler(t[kRoll], t[kPitch], t[kYaw])); }
 
 // Geodesic angle between two rotations, accurate also for tiny angles
 // (atan2 of the skew and symmetric parts, not acos of the trace).
