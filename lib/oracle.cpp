@@ -3,19 +3,22 @@
 namespace ominus::oracle {
 namespace {
 
-PoseOf<Real> widen(const Pose& t) {
-  PoseOf<Real> r;
-  for (int i = 0; i < 6; ++i) r[static_cast<std::size_t>(i)] = Real(t[i]);
+template <class R>
+PoseOf<R> widen(const Pose& t) {
+  PoseOf<R> r;
+  for (int i = 0; i < 6; ++i) r[static_cast<std::size_t>(i)] = R(t[i]);
   return r;
 }
 
-Pose narrow(const PoseOf<Real>& t) {
+template <class R>
+Pose narrow(const PoseOf<R>& t) {
   Pose r;
   for (int i = 0; i < 6; ++i) r[i] = static_cast<double>(t[static_cast<std::size_t>(i)]);
   return r;
 }
 
-Jacobian narrow(const JacobianOf<Real>& J) {
+template <class R>
+Jacobian narrow(const JacobianOf<R>& J) {
   Jacobian r;
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j)
@@ -23,20 +26,32 @@ Jacobian narrow(const JacobianOf<Real>& J) {
   return r;
 }
 
+template <class R>
+Inverse narrow(const InverseJet<R>& jet) {
+  return {narrow(jet.pose), narrow(jet.J_inv_t), static_cast<double>(jet.cos_pitch)};
+}
+
+template <class R>
+Compose narrow(const ComposeJet<R>& jet) {
+  return {narrow(jet.pose), narrow(jet.J_compose_t1), narrow(jet.J_compose_t2), static_cast<double>(jet.cos_pitch)};
+}
+
 }  // namespace
 
-InverseJet<Real> inverse_jet(const Pose& t) { return inverse_jet(widen(t)); }
+InverseJet<Real> inverse_jet(const Pose& t) { return inverse_jet(widen<Real>(t)); }
 
-ComposeJet<Real> compose_jet(const Pose& t1, const Pose& t2) { return compose_jet(widen(t1), widen(t2)); }
+ComposeJet<Real> compose_jet(const Pose& t1, const Pose& t2) { return compose_jet(widen<Real>(t1), widen<Real>(t2)); }
 
 Inverse inverse(const Pose& t) {
   const InverseJet<Real> jet = inverse_jet(t);
-  return {narrow(jet.pose), narrow(jet.J_inv_t), static_cast<double>(jet.cos_pitch)};
+  if (jet.cos_pitch >= kWideBelowCosPitch) return narrow(jet);
+  return narrow(inverse_jet(widen<Wide>(t)));
 }
 
 Compose compose(const Pose& t1, const Pose& t2) {
   const ComposeJet<Real> jet = compose_jet(t1, t2);
-  return {narrow(jet.pose), narrow(jet.J_compose_t1), narrow(jet.J_compose_t2), static_cast<double>(jet.cos_pitch)};
+  if (jet.cos_pitch >= kWideBelowCosPitch) return narrow(jet);
+  return narrow(compose_jet(widen<Wide>(t1), widen<Wide>(t2)));
 }
 
 }  // namespace ominus::oracle

@@ -3,8 +3,15 @@
 // dual numbers through the value functions of euler.hpp.  It shares no
 // hand-derived Jacobian with any implementation: its only inputs are the
 // definitions of design notes §1 and the chain rule.
+//
+// Next to gimbal lock the entries of R that vanish there are differences of
+// O(1) products, so 113 bits leave them a relative accuracy of ~1e-34 / c'.
+// Where c' < kWideBelowCosPitch the double-precision entry points therefore
+// evaluate again in 332 bits (cpp_bin_float_100), which keeps 1e-20 relative
+// accuracy down to c' ~ 1e-80, far below anything doubles reach.
 #pragma once
 
+#include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/multiprecision/float128.hpp>
 
 #include "ominus/dual.hpp"
@@ -14,6 +21,8 @@
 namespace ominus::oracle {
 
 using Real = boost::multiprecision::float128;
+using Wide = boost::multiprecision::cpp_bin_float_100;
+inline constexpr double kWideBelowCosPitch = 1e-14;
 
 template <class R>
 using JacobianOf = std::array<std::array<R, 6>, 6>;  // [output][input]
@@ -45,7 +54,8 @@ InverseJet<R> inverse_jet(const PoseOf<R>& t) {
     jet.pose[i] = out[i].value;
     jet.J_inv_t[i] = out[i].d;
   }
-  jet.cos_pitch = cos(jet.pose[4]);
+  // Not cos(theta'): next to lock that would inherit theta''s absolute error.
+  jet.cos_pitch = cos_pitch_of(transpose(rotation_from_euler(t[3], t[4], t[5])));
   return jet;
 }
 
@@ -66,11 +76,12 @@ ComposeJet<R> compose_jet(const PoseOf<R>& t1, const PoseOf<R>& t2) {
       jet.J_compose_t2[i][j] = out[i].d[6 + j];
     }
   }
-  jet.cos_pitch = cos(jet.pose[4]);
+  jet.cos_pitch =
+      cos_pitch_of(multiply(rotation_from_euler(t1[3], t1[4], t1[5]), rotation_from_euler(t2[3], t2[4], t2[5])));
   return jet;
 }
 
-// Double-precision views, rounded once from the 113-bit results.
+// Double-precision views, rounded once from the 113-bit (or 332-bit) results.
 struct Inverse {
   Pose pose;
   Jacobian J_inv_t;
@@ -84,7 +95,7 @@ struct Compose {
 
 Inverse inverse(const Pose& t);
 Compose compose(const Pose& t1, const Pose& t2);
-InverseJet<Real> inverse_jet(const Pose& t);
+InverseJet<Real> inverse_jet(const Pose& t);  // always 113 bits
 ComposeJet<Real> compose_jet(const Pose& t1, const Pose& t2);
 
 }  // namespace ominus::oracle

@@ -1,0 +1,63 @@
+// The recommended implementation: the closed form of eqs. 3-7 (corrected),
+// with R's vanishing entries computed without cancellation next to the
+// output's gimbal lock (inverse_rotation.hpp), c'^2 = n_x^2 + o_x^2 instead of
+// 1 - a_x^2, one sine-cosine pair per angle and one division.
+#include <cmath>
+#include <limits>
+
+#include "ominus/implementation.hpp"
+#include "ominus/inverse_rotation.hpp"
+#include "ominus/lock_angles.hpp"
+#include "ominus/nonfinite.hpp"
+
+namespace ominus::impl {
+namespace {
+
+PoseResult analytic_inverse(const Pose& t, Jacobian* J_inv_t) {
+  if (!all_finite(t)) return invalid_input_result(J_inv_t);
+  const SinCos r{std::sin(t[kRoll]), std::cos(t[kRoll])};
+  const SinCos p{std::sin(t[kPitch]), std::cos(t[kPitch])};
+  const SinCos y{std::sin(t[kYaw]), std::cos(t[kYaw])};
+  const RotationEntries e = rotation_entries(t[kRoll], t[kYaw], r, p, y);
+  const double x = t[kX], yy = t[kY], z = t[kZ];
+
+  // Eq. 3: p' = -R^T p; the angles of R^T.
+  const double xp = -(e.nx * x + e.ny * yy + e.nz * z);
+  const double yp = -(e.ox * x + e.oy * yy + e.oz * z);
+  const double zp = -(e.ax * x + e.ay * yy + e.az * z);
+  const InverseAngles a = inverse_angles(e);
+  PoseResult result;
+  result.pose << xp, yp, zp, a.roll, a.pitch, a.yaw;
+  result.cos_pitch = a.cos_pitch;
+  result.status = a.cos_pitch > 0 ? Status::ok : Status::singular;
+  if (J_inv_t == nullptr) return result;
+
+  Jacobian& J = *J_inv_t;
+  J.setZero();
+  J.block<3, 3>(0, 0) << -e.nx, -e.ny, -e.nz,  //
+      -e.ox, -e.oy, -e.oz,                     //
+      -e.ax, -e.ay, -e.az;
+  // Eq. 6 (N(3,2) corrected): x cos(phi) + y sin(phi) is shared by column 2.
+  const double xy_yaw = x * y.c + yy * y.s;
+  J.block<3, 3>(0, 3) << 0, -e.nz * xy_yaw + z * p.c, e.ny * x - e.nx * yy,  //
+      zp, -e.oz * xy_yaw + z * p.s * r.s, e.oy * x - e.ox * yy,              //
+      -yp, -e.az * xy_yaw + z * p.s * r.c, e.ay * x - e.ax * yy;
+  if (result.status == Status::singular) {
+    J.block<3, 3>(3, 3).setConstant(std::numeric_limits<double>::quiet_NaN());
+    return result;
+  }
+  // Eq. 7 with 1 - a_x^2 = c'^2.
+  const double inv_c = 1 / a.cos_pitch, inv_c2 = inv_c * inv_c;
+  J.block<3, 3>(3, 3) << -e.nx * inv_c2, -e.ox * r.c * inv_c2, e.az * e.ax * inv_c2,  //
+      e.ox * inv_c, -e.az * y.c * inv_c, e.ay * inv_c,                                //
+      e.nx * e.ax * inv_c2, -e.ay * y.c * inv_c2, -e.az * inv_c2;
+  return result;
+}
+
+}  // namespace
+
+extern const Implementation analytic;
+const Implementation analytic{"analytic", "closed form, cancellation-free next to gimbal lock (recommended)",
+                              analytic_inverse};
+
+}  // namespace ominus::impl
