@@ -112,7 +112,7 @@ struct OracleSample {
   std::vector<oracle::Inverse> truth;
 };
 
-Accuracy measure(InverseFunction inverse, const OracleSample& sample) {
+Accuracy measure(const props::InverseFn& inverse, const OracleSample& sample) {
   Accuracy a;
   std::vector<double> jacobian_errors;
   for (std::size_t i = 0; i < sample.poses.size(); ++i) {

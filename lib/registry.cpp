@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "ominus/implementation.hpp"
 
@@ -34,6 +35,19 @@ void Implementation::inverse_many(std::span<const Pose> poses, std::span<PoseRes
   }
   const bool with_jacobian = !J_inv_t.empty();
   for (std::size_t i = 0; i < poses.size(); ++i) out[i] = inverse(poses[i], with_jacobian ? &J_inv_t[i] : nullptr);
+}
+
+namespace {
+constexpr double kUnitRoundoff = 0x1p-53;
+double lock_growth(double cos_pitch, int power) { return std::pow(cos_pitch, -power); }
+}  // namespace
+
+double AccuracyClaim::rotation_tolerance(double cos_pitch) const {
+  return rotation_ulps * kUnitRoundoff * lock_growth(cos_pitch, rotation_lock_power);
+}
+
+double AccuracyClaim::jacobian_tolerance(double cos_pitch) const {
+  return jacobian_ulps * kUnitRoundoff * lock_growth(cos_pitch, jacobian_lock_power);
 }
 
 std::string_view to_string(Status status) {

@@ -1,6 +1,7 @@
 #include "error_model.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "ominus/rotation.hpp"
@@ -14,5 +15,19 @@ double translation_error(const Pose& a, const Pose& b, double scale) {
 }
 
 double relative_frobenius_error(const Jacobian& J, const Jacobian& J_ref) { return (J - J_ref).norm() / J_ref.norm(); }
+
+double relative_row_error(const Jacobian& J, const Jacobian& J_ref) {
+  double worst = 0;
+  for (int i = 0; i < 6; ++i) {
+    const double e = (J.row(i) - J_ref.row(i)).norm() / J_ref.row(i).norm();
+    if (std::isnan(e)) return e;
+    worst = std::max(worst, e);
+  }
+  return worst;
+}
+
+double jacobian_condition(const Pose& t, double cos_pitch) {
+  return (1 + std::abs(t[kRoll]) + std::abs(t[kPitch]) + std::abs(t[kYaw])) / cos_pitch;
+}
 
 }  // namespace ominus::props

@@ -1,17 +1,17 @@
-// How far an implementation may be from the oracle, and how that is measured.
+// How far a result may be from the oracle, and how that is measured.
 //
-// Error model.  Let u = 2^-53 be the unit roundoff and c' = cos(theta') the
-// output's distance to gimbal lock.
-//  - Rotation: the returned angles must reproduce the oracle's rotation to a
-//    few ulps: geodesic angle <= kRotationUlps * u.  The rotation of the inverse
-//    is perfectly conditioned, whatever c' is.
-//  - Translation: p' = -R^T p is a rotation of p: |dp'| <= kTranslationUlps * u * |p|.
-//  - Jacobian: the angle block Q of J(-) has entries of size 1/c'^2 whose
-//    common factor 1/(1 - a_x^2) is computed from a_x with absolute error ~u,
-//    so it carries a relative error ~u / c'^2.  Hence
-//    |dJ|_F / |J|_F <= kJacobianUlps * u / c'^2.
-// Each constant is a small multiple of what an error analysis of the seed's
-// closed form gives (a handful of roundings per entry).
+// Each implementation states its own bounds (AccuracyClaim, in
+// lib/ominus/implementation.hpp): rotation and Jacobian errors in units of
+// u = 2^-53, growing toward gimbal lock as (1/c')^power, inside a domain
+// c' >= min_cos_pitch.  What the problem itself allows:
+//  - Rotation: the rotation of (-)t is perfectly conditioned at any c': a few
+//    ulps are always possible (power 0).
+//  - Translation: p' = -R^T p is a rotation of p: |dp'| <= kTranslationUlps u |p|.
+//  - Jacobian: each row is compared with its own norm (translation rows are
+//    O(|p|), angle rows O(1/c'): a Frobenius norm would hide errors in the
+//    first behind the second).  Exact inputs make a few ulps possible at any c'
+//    (analytic shows it); the condition number with respect to relative input
+//    perturbations is ~ (1 + |angles|) / c', which the reports use as the unit.
 #pragma once
 
 #include "ominus/pose.hpp"
@@ -19,9 +19,10 @@
 namespace ominus::props {
 
 inline constexpr double kUnitRoundoff = 0x1p-53;
-inline constexpr double kRotationUlps = 16;
 inline constexpr double kTranslationUlps = 16;
-inline constexpr double kJacobianUlps = 32;
+// For compose, whose closed form is one shared function: a few ulps, and
+// (u / c3^2) where its Jacobians divide by cos(theta3).
+inline constexpr double kComposeUlps = 32;
 
 // Geodesic angle between the rotations of two poses' angles.
 double rotation_error(const Pose& a, const Pose& b);
@@ -32,6 +33,11 @@ double translation_error(const Pose& a, const Pose& b, double scale);
 // |J - J_ref|_F / |J_ref|_F.
 double relative_frobenius_error(const Jacobian& J, const Jacobian& J_ref);
 
-inline double jacobian_tolerance(double cos_pitch) { return kJacobianUlps * kUnitRoundoff / (cos_pitch * cos_pitch); }
+// max over rows i of |J_i - J_ref,i| / |J_ref,i| (NaN if J has a NaN).
+double relative_row_error(const Jacobian& J, const Jacobian& J_ref);
+
+// The condition number of J(-) with respect to relative perturbations of the
+// input, to first order: (1 + |psi| + |theta| + |phi|) / c'.
+double jacobian_condition(const Pose& t, double cos_pitch);
 
 }  // namespace ominus::props

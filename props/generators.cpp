@@ -4,12 +4,16 @@
 #include <cstdint>
 #include <iomanip>
 #include <numbers>
+#include <sstream>
 
 #include "ominus/euler.hpp"
+#include "ominus/rotation.hpp"
 
 namespace ominus::props {
 namespace {
 constexpr std::int64_t kSteps = std::int64_t{1} << 53;
+constexpr double pi = std::numbers::pi;
+constexpr double half_pi = std::numbers::pi / 2;  // fl(pi/2): 6.1e-17 below pi/2
 
 // 0, 1, 2, 3, 4 ... -> 0, -1, 1, -2, 2 ...: shrinking toward 0 in k is
 // shrinking toward 0 in |result|.
@@ -17,6 +21,46 @@ double zigzag(std::int64_t k) { return (k % 2 == 0) ? static_cast<double>(k / 2)
 
 // Full range whatever RapidCheck's size (inRange narrows with size otherwise).
 rc::Gen<std::int64_t> step() { return rc::gen::resize(100, rc::gen::inRange<std::int64_t>(0, kSteps)); }
+
+// +1 or -1, shrinking toward +1.
+rc::Gen<double> sign() {
+  return rc::gen::map(rc::gen::resize(100, rc::gen::inRange(0, 2)), [](int k) { return k == 0 ? 1.0 : -1.0; });
+}
+
+Pose make_pose(const Eigen::Vector3d& p, double roll, double pitch, double yaw) {
+  Pose t;
+  t << p, roll, pitch, yaw;
+  return t;
+}
+
+rc::Gen<Eigen::Vector3d> translation(double half_width) {
+  return rc::gen::apply([](double x, double y, double z) { return Eigen::Vector3d(x, y, z); },
+                        symmetric_real(half_width), symmetric_real(half_width), symmetric_real(half_width));
+}
+
+// A small offset: 0 (weight 1) or +-10^-e, e in [1, 17] (weight 3).
+rc::Gen<double> offset() {
+  return rc::gen::weightedOneOf<double>(
+      {{1, rc::gen::just(0.0)},
+       {3, rc::gen::apply([](double s, double m) { return s * m; }, sign(), log_uniform_small(1, 17))}});
+}
+
+// Translations of every scale; shrinks toward the ordinary one.
+rc::Gen<Eigen::Vector3d> any_translation() {
+  return rc::gen::weightedOneOf<Eigen::Vector3d>({{6, translation(10)},
+                                                  {1, rc::gen::just(Eigen::Vector3d(Eigen::Vector3d::Zero()))},
+                                                  {1, translation(1e12)},
+                                                  {1, translation(1e-300)}});
+}
+
+// Adds 2 pi k to an angle (k up to 1e3, or up to 1e6): same rotation, but an
+// argument the trigonometric functions must reduce (and rounding moves it).
+rc::Gen<double> wrap_amount() {
+  return rc::gen::weightedOneOf<double>(
+      {{6, rc::gen::just(0.0)},
+       {1, rc::gen::map(rc::gen::inRange(-1000, 1001), [](int k) { return 2 * pi * k; })},
+       {1, rc::gen::map(rc::gen::inRange(-1000000, 1000001), [](int k) { return 2 * pi * k; })}});
+}
 }  // namespace
 
 rc::Gen<double> symmetric_real(double half_width) {
@@ -24,20 +68,90 @@ rc::Gen<double> symmetric_real(double half_width) {
       step(), [half_width](std::int64_t k) { return half_width * (zigzag(k) / static_cast<double>(kSteps / 2)); });
 }
 
+rc::Gen<double> log_uniform_small(double lo, double hi) {
+  return rc::gen::map(step(), [lo, hi](std::int64_t k) {
+    return std::pow(10.0, -(hi - (hi - lo) * static_cast<double>(k) / static_cast<double>(kSteps)));
+  });
+}
+
 rc::Gen<Pose> generic_pose() {
-  const auto pose = rc::gen::apply(
-      [](double x, double y, double z, double roll, double pitch, double yaw) {
-        Pose t;
-        t << x, y, z, roll, pitch, yaw;
-        return t;
-      },
-      symmetric_real(10), symmetric_real(10), symmetric_real(10), symmetric_real(std::numbers::pi),
-      symmetric_real(kGenericMaxPitch), symmetric_real(std::numbers::pi));
+  const auto pose = rc::gen::apply(make_pose, translation(10), symmetric_real(pi), symmetric_real(kGenericMaxPitch),
+                                   symmetric_real(pi));
   // The output pitch is asin(-a_x); about 4 % of these draws exceed the bound.
   return rc::gen::suchThat(pose, [](const Pose& t) {
     const double ax = rotation_from_euler(t[kRoll], t[kPitch], t[kYaw])[0][2];
     return std::abs(ax) <= std::sin(kGenericMaxPitch);
   });
+}
+
+rc::Gen<Pose> output_near_lock_pose() {
+  return rc::gen::apply(
+      [](const Eigen::Vector3d& p, double pole, double delta, double out_roll, double out_yaw) {
+        const Matrix3<double> R = transpose(rotation_from_euler(out_roll, pole * (half_pi - delta), out_yaw));
+        const EulerAngles<double> in = euler_from_rotation(R);
+        return make_pose(p, in.roll, in.pitch, in.yaw);
+      },
+      translation(10), sign(), log_uniform_small(0.5, 17), symmetric_real(pi), symmetric_real(pi));
+}
+
+rc::Gen<Pose> output_lock_family_pose() {
+  // theta = s pi/2: R e_z = (cos(phi - s psi), ...) for s = 1, (-cos(phi + psi), ...) for s = -1.
+  const auto pitch_family = rc::gen::apply(
+      [](const Eigen::Vector3d& p, double s, double roll, double half_turns, double d_pitch, double d_yaw) {
+        return make_pose(p, roll, s * half_pi + d_pitch, s * roll + half_turns * pi + d_yaw);
+      },
+      translation(10), sign(), symmetric_real(pi), rc::gen::map(rc::gen::inRange(0, 2), [](int k) { return 1.0 * k; }),
+      offset(), offset());
+  const auto roll_yaw_family =
+      rc::gen::apply([](const Eigen::Vector3d& p, double s1, double s2, double pitch, double d_roll,
+                        double d_yaw) { return make_pose(p, s1 * half_pi + d_roll, pitch, s2 * half_pi + d_yaw); },
+                     translation(10), sign(), sign(), symmetric_real(pi / 2), offset(), offset());
+  return rc::gen::oneOf(roll_yaw_family, pitch_family);
+}
+
+rc::Gen<Pose> input_lock_pose() {
+  return rc::gen::apply([](const Eigen::Vector3d& p, double s, double d, double roll,
+                           double yaw) { return make_pose(p, roll, s * half_pi + d, yaw); },
+                        translation(10), sign(),
+                        rc::gen::weightedOneOf<double>({{1, rc::gen::just(0.0)}, {2, symmetric_real(1e-12)}}),
+                        symmetric_real(pi), symmetric_real(pi));
+}
+
+rc::Gen<Pose> tiny_angle_pose() {
+  return rc::gen::apply(make_pose, translation(10), symmetric_real(1e-10), symmetric_real(1e-10),
+                        symmetric_real(1e-10));
+}
+
+rc::Gen<Pose> any_pose() {
+  const auto shape = rc::gen::weightedOneOf<Pose>({{2, output_lock_family_pose()},
+                                                   {4, output_near_lock_pose()},
+                                                   {3, generic_pose()},
+                                                   {1, input_lock_pose()},
+                                                   {1, tiny_angle_pose()}});
+  return rc::gen::apply(
+      [](Pose t, const Eigen::Vector3d& p, double wrap_roll, double wrap_pitch, double wrap_yaw) {
+        t.head<3>() = p;  // the shape's rotation, a translation of any scale
+        t[kRoll] += wrap_roll;
+        t[kPitch] += wrap_pitch;
+        t[kYaw] += wrap_yaw;
+        return t;
+      },
+      shape, any_translation(), wrap_amount(), wrap_amount(), wrap_amount());
+}
+
+double lock_distance(double cos_pitch) {
+  const double s = std::sqrt(std::max(0.0, 1 - cos_pitch * cos_pitch));
+  return cos_pitch * cos_pitch / (1 + s);
+}
+
+std::string lock_decade_tag(double cos_pitch) {
+  const double d = lock_distance(cos_pitch);
+  if (d == 0) return "1-|a_x| = 0";
+  const int decade = static_cast<int>(std::floor(std::log10(d)));
+  if (decade >= -1) return "1-|a_x| >= 1e-1";
+  std::ostringstream s;
+  s << "1-|a_x| in [1e" << decade << ", 1e" << decade + 1 << ")";
+  return s.str();
 }
 
 }  // namespace ominus::props

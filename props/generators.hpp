@@ -1,8 +1,11 @@
 // Generators of poses for the properties.  Reals are made from integers so that
-// RapidCheck shrinks them toward the simplest value (0, the identity pose).
+// RapidCheck shrinks them toward the simplest value: translations and free
+// angles toward 0, distances to gimbal lock toward the lock itself.
 #pragma once
 
 #include <rapidcheck.h>
+
+#include <string>
 
 #include "ominus/pose.hpp"
 #include "show.hpp"
@@ -12,12 +15,43 @@ namespace ominus::props {
 // Uniform in [-half_width, half_width], shrinking toward 0.
 rc::Gen<double> symmetric_real(double half_width);
 
+// 10^-e with e uniform in [lo, hi], shrinking toward 10^-hi (the smallest).
+rc::Gen<double> log_uniform_small(double lo, double hi);
+
+// The largest |pitch| of a generic pose, input and output.
+inline constexpr double kGenericMaxPitch = 1.3;
+
 // A pose whose input pitch and output pitch are both at most 1.3 rad in
 // magnitude (cos >= 0.27): generic, far from gimbal lock on either side.
 // Translation components in [-10, 10], roll and yaw in [-pi, pi].
 rc::Gen<Pose> generic_pose();
 
-// The largest |pitch| of a generic pose, input and output.
-inline constexpr double kGenericMaxPitch = 1.3;
+// A pose whose output (-)t is next to gimbal lock: output pitch
+// +-(pi/2 - delta), delta log-uniform in [1e-17, 0.3] (1 - |a_x| from 5e-2 down
+// to what doubles can express), both poles, output roll and yaw at random
+// (every direction of approach); the input angles are those of R'^T.
+rc::Gen<Pose> output_near_lock_pose();
+
+// Inputs on the two families whose output is at lock (inverse_rotation.hpp),
+// as closely as doubles allow, pushed off by a log-uniform amount (or none):
+// theta = +-pi/2 with phi -+ psi in {0, pi}, and psi = +-pi/2 with phi = +-pi/2.
+rc::Gen<Pose> output_lock_family_pose();
+
+// The input at its own lock: theta = +-pi/2 as a double, or within 1e-12 of it.
+rc::Gen<Pose> input_lock_pose();
+
+// Angles of 1e-10 rad and below: next to the identity rotation.
+rc::Gen<Pose> tiny_angle_pose();
+
+// The weighted mix every property draws from, with translations of every
+// scale (1e-300 to 1e12, and 0) and angles wrapped by multiples of 2 pi.
+rc::Gen<Pose> any_pose();
+
+// 1 - |a_x| of the output, its distance to gimbal lock, from c' = cos(theta'):
+// 1 - |sin| = c'^2 / (1 + |sin|), without cancellation.
+double lock_distance(double cos_pitch);
+
+// "1-|a_x| in [1e-5, 1e-4)", for RC_CLASSIFY / RC_TAG: one tag per decade.
+std::string lock_decade_tag(double cos_pitch);
 
 }  // namespace ominus::props

@@ -1,8 +1,10 @@
-// Deliberately wrong implementations.  Each is the reference (or the library's
-// compose) with one defect; the properties that must reject each are listed
-// in properties.cpp, and mutants_rejected_test.cpp checks that they do.
+// Deliberately wrong implementations.  Each is a correct subject with one
+// defect.  The reference mutants show that each property can fail (properties
+// list the ones they must reject); the analytic mutants are the mutation set
+// whose score reports/mutation.md gives.
 #include <algorithm>
-#include <array>
+#include <cmath>
+#include <numbers>
 
 #include "ominus/compose.hpp"
 #include "ominus/euler.hpp"
@@ -13,85 +15,135 @@
 namespace ominus::props {
 namespace {
 
-PoseResult correct_inverse(const Pose& t, Jacobian* J) {
-  return reference::inverse(t, J, reference::SeedForm::corrected);
-}
-
-// Eqs. 3-7 exactly as the seed prints them.
-PoseResult seed_as_printed(const Pose& t, Jacobian* J) {
-  return reference::inverse(t, J, reference::SeedForm::as_printed);
-}
-
-// Q(1,1) = d psi' / d psi with its sign flipped.
-PoseResult jacobian_entry_flipped(const Pose& t, Jacobian* J) {
-  const PoseResult r = correct_inverse(t, J);
-  if (J != nullptr) (*J)(kRoll, kRoll) = -(*J)(kRoll, kRoll);
-  return r;
-}
-
-// Returns the angles of R instead of R^T (translation still -R^T p).
-PoseResult rotation_not_inverted(const Pose& t, Jacobian* J) {
-  PoseResult r = correct_inverse(t, J);
-  const EulerAngles<double> e = euler_from_rotation(to_array(rotation_of(t)));
-  r.pose.tail<3>() << e.roll, e.pitch, e.yaw;
-  return r;
-}
-
-// p' = -p: forgets to rotate the translation.
-PoseResult translation_not_rotated(const Pose& t, Jacobian* J) {
-  PoseResult r = correct_inverse(t, J);
-  r.pose.head<3>() = -t.head<3>();
-  return r;
-}
-
-// phi' off by 1e-9 rad: a small, systematic error in one output angle.
-PoseResult yaw_offset(const Pose& t, Jacobian* J) {
-  PoseResult r = correct_inverse(t, J);
-  r.pose[kYaw] += 1e-9;
-  return r;
-}
-
 PoseResult library_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
   return compose(t1, t2, J1, J2);
 }
 
-// d x3 / d theta1 with its sign flipped.
-PoseResult compose_J1_entry_flipped(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
-  const PoseResult r = compose(t1, t2, J1, J2);
-  if (J1 != nullptr) (*J1)(kX, kPitch) = -(*J1)(kX, kPitch);
-  return r;
+Subject subject_of(const Implementation& impl) {
+  return {std::string(impl.name), impl.inverse, impl.accuracy, library_compose};
 }
 
-// d phi3 / d phi2 with its sign flipped.
-PoseResult compose_J2_entry_flipped(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
-  const PoseResult r = compose(t1, t2, J1, J2);
-  if (J2 != nullptr) (*J2)(kYaw, kYaw) = -(*J2)(kYaw, kYaw);
-  return r;
+// A defect applied to a correct result.
+using Defect = std::function<void(const Pose& t, PoseResult& result, Jacobian* J)>;
+
+Subject mutate(const Subject& base, std::string name, Defect defect) {
+  Subject m = base;
+  m.name = std::move(name);
+  m.inverse = [inverse = base.inverse, defect = std::move(defect)](const Pose& t, Jacobian* J) {
+    PoseResult r = inverse(t, J);
+    defect(t, r, J);
+    return r;
+  };
+  return m;
 }
 
-const std::array kMutants = {
-    Subject{"seed_as_printed", seed_as_printed, library_compose},
-    Subject{"jacobian_entry_flipped", jacobian_entry_flipped, library_compose},
-    Subject{"rotation_not_inverted", rotation_not_inverted, library_compose},
-    Subject{"translation_not_rotated", translation_not_rotated, library_compose},
-    Subject{"yaw_offset", yaw_offset, library_compose},
-    Subject{"compose_J1_entry_flipped", correct_inverse, compose_J1_entry_flipped},
-    Subject{"compose_J2_entry_flipped", correct_inverse, compose_J2_entry_flipped},
-};
+Subject mutate_compose(const Subject& base, std::string name, int which, int row, int column) {
+  Subject m = base;
+  m.name = std::move(name);
+  m.compose = [which, row, column](const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
+    const PoseResult r = compose(t1, t2, J1, J2);
+    Jacobian* J = which == 1 ? J1 : J2;
+    if (J != nullptr) (*J)(row, column) = -(*J)(row, column);
+    return r;
+  };
+  return m;
+}
+
+// The difference the seed's printed N(3,2) makes: + 2 a_z x cos(phi).
+double printed_n32_difference(const Pose& t) {
+  return 2 * std::cos(t[kPitch]) * std::cos(t[kRoll]) * t[kX] * std::cos(t[kYaw]);
+}
+
+std::vector<Subject> make_reference_mutants() {
+  const Subject reference = subject_of(*find_implementation("reference"));
+  Subject printed = reference;
+  printed.name = "seed_as_printed";
+  printed.inverse = [](const Pose& t, Jacobian* J) {
+    return reference::inverse(t, J, reference::SeedForm::as_printed);
+  };
+  return {
+      printed,
+      mutate(reference, "jacobian_entry_flipped",
+             [](const Pose&, PoseResult&, Jacobian* J) {
+               if (J != nullptr) (*J)(kRoll, kRoll) = -(*J)(kRoll, kRoll);  // d psi' / d psi
+             }),
+      mutate(reference, "rotation_not_inverted",
+             [](const Pose& t, PoseResult& r, Jacobian*) {  // angles of R, not of R^T
+               const EulerAngles<double> e = euler_from_rotation(to_array(rotation_of(t)));
+               r.pose.tail<3>() << e.roll, e.pitch, e.yaw;
+             }),
+      mutate(reference, "translation_not_rotated",
+             [](const Pose& t, PoseResult& r, Jacobian*) { r.pose.head<3>() = -t.head<3>(); }),
+      mutate(reference, "yaw_offset", [](const Pose&, PoseResult& r, Jacobian*) { r.pose[kYaw] += 1e-9; }),
+      mutate(reference, "yaw_not_canonical",  // the same rotation, yaw' outside (-pi, pi]
+             [](const Pose&, PoseResult& r, Jacobian*) { r.pose[kYaw] += 2 * std::numbers::pi; }),
+      mutate_compose(reference, "compose_J1_entry_flipped", 1, kX, kPitch),  // d x3 / d theta1
+      mutate_compose(reference, "compose_J2_entry_flipped", 2, kYaw, kYaw),  // d phi3 / d phi2
+  };
+}
+
+std::vector<Subject> make_analytic_mutants() {
+  const Subject analytic = subject_of(*find_implementation("analytic"));
+  std::vector<Subject> m;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      m.push_back(mutate(analytic, "analytic_sign_J" + std::to_string(i + 1) + std::to_string(j + 1),
+                         [i, j](const Pose&, PoseResult&, Jacobian* J) {
+                           if (J != nullptr) (*J)(i, j) = -(*J)(i, j);
+                         }));
+  m.push_back(mutate(analytic, "analytic_seed_printed_N32", [](const Pose& t, PoseResult&, Jacobian* J) {
+    if (J != nullptr) (*J)(kZ, kPitch) += printed_n32_difference(t);
+  }));
+  m.push_back(mutate(analytic, "analytic_dropped_z_term_N32", [](const Pose& t, PoseResult&, Jacobian* J) {
+    if (J != nullptr) (*J)(kZ, kPitch) -= t[kZ] * std::sin(t[kPitch]) * std::cos(t[kRoll]);
+  }));
+  m.push_back(mutate(analytic, "analytic_dropped_ax_factor_Q13", [](const Pose&, PoseResult& r, Jacobian* J) {
+    if (J != nullptr) (*J)(kRoll, kYaw) /= -std::sin(r.pose[kPitch]);  // a_x = -sin(theta')
+  }));
+  for (const auto& [name, i, j] : {std::tuple{"analytic_perturbed_1e-6_J12", 0, 1},
+                                   {"analytic_perturbed_1e-6_J25", 1, 4},
+                                   {"analytic_perturbed_1e-6_J55", 4, 4}})
+    m.push_back(mutate(analytic, name, [i = i, j = j](const Pose&, PoseResult&, Jacobian* J) {
+      if (J != nullptr) (*J)(i, j) *= 1 + 1e-6;
+    }));
+  m.push_back(mutate(analytic, "analytic_singular_next_to_lock", [](const Pose&, PoseResult& r, Jacobian* J) {
+    if (r.cos_pitch < 1e-9) {  // claims the Jacobian does not exist where it does
+      r.status = Status::singular;
+      if (J != nullptr) J->bottomRightCorner<3, 3>().setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
+  }));
+  m.push_back(mutate(analytic, "analytic_ok_status_with_nan_jacobian", [](const Pose&, PoseResult& r, Jacobian* J) {
+    if (r.cos_pitch < 1e-9 && J != nullptr) (*J)(kRoll, kRoll) = std::numeric_limits<double>::quiet_NaN();
+  }));
+  return m;
+}
 
 }  // namespace
 
-std::vector<Subject> registered_subjects() {
-  std::vector<Subject> subjects;
-  for (const Implementation* impl : registry()) subjects.push_back({impl->name, impl->inverse, library_compose});
+const std::vector<Subject>& registered_subjects() {
+  static const std::vector<Subject> subjects = [] {
+    std::vector<Subject> s;
+    for (const Implementation* impl : registry()) s.push_back(subject_of(*impl));
+    return s;
+  }();
   return subjects;
 }
 
-std::span<const Subject> mutants() { return kMutants; }
+const std::vector<Subject>& reference_mutants() {
+  static const std::vector<Subject> mutants = make_reference_mutants();
+  return mutants;
+}
+
+const std::vector<Subject>& analytic_mutants() {
+  static const std::vector<Subject> mutants = make_analytic_mutants();
+  return mutants;
+}
 
 const Subject* find_mutant(std::string_view name) {
-  const auto it = std::find_if(kMutants.begin(), kMutants.end(), [&](const Subject& s) { return s.name == name; });
-  return it == kMutants.end() ? nullptr : &*it;
+  for (const auto* set : {&reference_mutants(), &analytic_mutants()})
+    for (const Subject& s : *set)
+      if (s.name == name) return &s;
+  return nullptr;
 }
 
 }  // namespace ominus::props

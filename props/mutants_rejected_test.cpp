@@ -39,7 +39,7 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, PropertyRejects, testing::ValuesIn(all_cases
                          });
 
 TEST(Mutants, EachIsListedByAtLeastOneProperty) {
-  for (const Subject& m : mutants()) {
+  for (const Subject& m : reference_mutants()) {
     bool listed = false;
     for (const Property& p : properties())
       for (std::string_view name : p.must_reject) listed = listed || name == m.name;

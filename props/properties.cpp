@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "error_model.hpp"
 #include "generators.hpp"
@@ -13,78 +14,180 @@ namespace {
 
 constexpr double u = kUnitRoundoff;
 
-// cos(theta') of (-)t from the definition, independent of the subject: the
-// norm of the first row of R.
-double output_cos_pitch(const Pose& t) {
-  const Rotation R = rotation_of(t);
-  return std::hypot(R(0, 0), R(0, 1));
+bool in_domain(const Subject& s, double cos_pitch) { return cos_pitch >= s.accuracy.min_cos_pitch; }
+
+// The pose, its oracle, and the coverage tag every oracle property records.
+struct Case {
+  Pose t;
+  oracle::Inverse truth;
+};
+
+Case draw_case() {
+  Case c{*any_pose(), {}};
+  c.truth = oracle::inverse(c.t);
+  RC_TAG(lock_decade_tag(c.truth.cos_pitch));
+  return c;
 }
 
 void inverse_matches_oracle(const Subject& s) {
-  const Pose t = *generic_pose();
+  const Case c = draw_case();
+  const double cp = c.truth.cos_pitch;
+  RC_PRE(in_domain(s, cp));
   Jacobian J;
-  const PoseResult r = s.inverse(t, &J);
-  const oracle::Inverse o = oracle::inverse(t);
-  const double rotation = rotation_error(r.pose, o.pose);
-  const double translation = translation_error(r.pose, o.pose, t.head<3>().norm());
-  const double jacobian = relative_frobenius_error(J, o.J_inv_t);
-  RC_LOG() << "rotation error " << rotation << " rad, translation error " << translation
-           << " (relative), Jacobian error " << jacobian << " (Frobenius-relative), cos_pitch " << o.cos_pitch << "\n";
+  const PoseResult r = s.inverse(c.t, &J);
+  const double rotation = rotation_error(r.pose, c.truth.pose);
+  const double translation = translation_error(r.pose, c.truth.pose, c.t.head<3>().norm());
+  const double jacobian = relative_row_error(J, c.truth.J_inv_t);
+  RC_LOG() << "c' = " << cp << ": rotation error " << rotation << " rad (tolerance "
+           << s.accuracy.rotation_tolerance(cp) << "), translation " << translation << " relative, Jacobian "
+           << jacobian << " row-relative (tolerance " << s.accuracy.jacobian_tolerance(cp) << ")\n";
   RC_ASSERT(r.status == Status::ok);
-  RC_ASSERT(rotation <= kRotationUlps * u);
+  RC_ASSERT(rotation <= s.accuracy.rotation_tolerance(cp));
   RC_ASSERT(translation <= kTranslationUlps * u);
-  RC_ASSERT(std::abs(r.cos_pitch - o.cos_pitch) <= kRotationUlps * u);
-  RC_ASSERT(jacobian <= jacobian_tolerance(o.cos_pitch));
+  RC_ASSERT(std::abs(r.cos_pitch - cp) <= s.accuracy.rotation_tolerance(cp));
+  RC_ASSERT(jacobian <= s.accuracy.jacobian_tolerance(cp));
 }
 
-// Two compositions of results each within the error model: twice its bounds.
+// Design notes §2, everywhere (inside the claimed domain or not).
+void singularity_contract(const Subject& s) {
+  const Case c = draw_case();
+  Jacobian J;
+  const PoseResult r = s.inverse(c.t, &J);
+  RC_LOG() << "status " << to_string(r.status) << ", cos_pitch " << r.cos_pitch << " (oracle " << c.truth.cos_pitch
+           << ")\n";
+  RC_ASSERT(r.pose.allFinite());
+  RC_ASSERT(r.status != Status::invalid_input);
+  constexpr double pi = std::numbers::pi;
+  RC_ASSERT(r.pose[kRoll] > -pi && r.pose[kRoll] <= pi);
+  RC_ASSERT(r.pose[kYaw] > -pi && r.pose[kYaw] <= pi);
+  RC_ASSERT(r.pose[kPitch] >= -pi / 2 && r.pose[kPitch] <= pi / 2);
+  RC_ASSERT(std::isfinite(r.cos_pitch) && r.cos_pitch >= 0 && r.cos_pitch <= 1);
+  if (r.status == Status::ok) RC_ASSERT(J.allFinite());
+  // Singular only where the implementation said its claims end.
+  if (in_domain(s, c.truth.cos_pitch)) RC_ASSERT(r.status == Status::ok);
+}
+
+// Two compositions of results each within their claims.
 void compose_with_inverse_is_identity(const Subject& s) {
-  const Pose t = *generic_pose();
-  const Pose inverse = s.inverse(t, nullptr).pose;
-  const double scale = t.head<3>().norm();
-  for (const PoseResult& r : {s.compose(t, inverse, nullptr, nullptr), s.compose(inverse, t, nullptr, nullptr)}) {
+  const Case c = draw_case();
+  RC_PRE(in_domain(s, c.truth.cos_pitch));
+  const Pose inverse = s.inverse(c.t, nullptr).pose;
+  const double scale = c.t.head<3>().norm();
+  // A rotation error of (-)t moves (-)t (+) t's translation by as much, relative to |p|.
+  const double rotation_tolerance = 2 * (s.accuracy.rotation_tolerance(c.truth.cos_pitch) + kComposeUlps * u);
+  const double translation_tolerance = 2 * kTranslationUlps * u + rotation_tolerance;
+  for (const PoseResult& r : {s.compose(c.t, inverse, nullptr, nullptr), s.compose(inverse, c.t, nullptr, nullptr)}) {
     const double rotation = rotation_error(r.pose, Pose::Zero());
     const double translation = translation_error(r.pose, Pose::Zero(), scale);
-    RC_LOG() << "distance to identity: rotation " << rotation << " rad, translation " << translation << "\n";
-    RC_ASSERT(rotation <= 2 * kRotationUlps * u);
-    RC_ASSERT(translation <= 2 * kTranslationUlps * u);
+    RC_LOG() << "distance to identity: rotation " << rotation << " rad (tolerance " << rotation_tolerance
+             << "), translation " << translation << " (tolerance " << translation_tolerance << ")\n";
+    RC_ASSERT(rotation <= rotation_tolerance);
+    RC_ASSERT(translation <= translation_tolerance);
   }
 }
 
 void inverse_is_an_involution(const Subject& s) {
-  const Pose t = *generic_pose();
-  const Pose twice = s.inverse(s.inverse(t, nullptr).pose, nullptr).pose;
-  const double rotation = rotation_error(twice, t);
-  const double translation = translation_error(twice, t, t.head<3>().norm());
-  RC_LOG() << "(-)(-)t vs t: rotation " << rotation << " rad, translation " << translation << "\n";
-  RC_ASSERT(rotation <= 2 * kRotationUlps * u);
-  RC_ASSERT(translation <= 2 * kTranslationUlps * u);
+  const Case c = draw_case();
+  const double cp = c.truth.cos_pitch, c_input = std::abs(std::cos(c.t[kPitch]));  // (-)(-)t's output lock is t's
+  RC_PRE(in_domain(s, cp) && in_domain(s, c_input));
+  const Pose twice = s.inverse(s.inverse(c.t, nullptr).pose, nullptr).pose;
+  const double rotation = rotation_error(twice, c.t);
+  const double translation = translation_error(twice, c.t, c.t.head<3>().norm());
+  const double tolerance = s.accuracy.rotation_tolerance(cp) + s.accuracy.rotation_tolerance(c_input);
+  RC_LOG() << "(-)(-)t vs t: rotation " << rotation << " rad (tolerance " << tolerance << "), translation "
+           << translation << "\n";
+  RC_ASSERT(rotation <= tolerance);
+  // The second inverse rotates p' by the first one's rotation, error included.
+  RC_ASSERT(translation <= 2 * kTranslationUlps * u + tolerance);
 }
 
-// Chain rule on (-)(-)t = t: J(-)((-)t) J(-)(t) = I.  Each factor carries its
-// own relative error (error_model.hpp), amplified by the other's norm.
+// Chain rule on (-)(-)t = canonical(t): J(-)((-)t) J(-)(t) = I for a
+// canonical input (|theta| <= pi/2 up to turns), diag(1, 1, 1, 1, -1, 1) for
+// one whose cos(theta) < 0 (its canonical pitch is pi - theta).  Each factor
+// carries its claimed error, amplified by the other's norm; J(-)((-)t) also
+// inherits the error of (-)t's angles, amplified by its sensitivity
+// ~ (1 + |angles|) / c_input.  "Away from lock": both c' and c_input >= 1e-3.
 void jacobian_of_inverse_is_involutive(const Subject& s) {
-  const Pose t = *generic_pose();
+  const Case c = draw_case();
+  const double cp = c.truth.cos_pitch, c_input = std::abs(std::cos(c.t[kPitch]));
+  RC_PRE(in_domain(s, cp) && in_domain(s, c_input) && cp >= 1e-3 && c_input >= 1e-3);
   Jacobian J_t, J_inverse;
-  const Pose inverse = s.inverse(t, &J_t).pose;
+  const Pose inverse = s.inverse(c.t, &J_t).pose;
   s.inverse(inverse, &J_inverse);
-  const double residual = (J_inverse * J_t - Jacobian::Identity()).norm();
-  const double tolerance = J_inverse.norm() * J_t.norm() *
-                           (jacobian_tolerance(output_cos_pitch(t)) + jacobian_tolerance(std::cos(t[kPitch])));
-  RC_LOG() << "|J(-)((-)t) J(-)(t) - I|_F = " << residual << ", tolerance " << tolerance << "\n";
+  Jacobian expected = Jacobian::Identity();
+  if (std::cos(c.t[kPitch]) < 0) expected(kPitch, kPitch) = -1;
+  const double residual = (J_inverse * J_t - expected).norm();
+  const double propagated = s.accuracy.rotation_tolerance(cp) * jacobian_condition(inverse, c_input);
+  const double tolerance = 2 * J_inverse.norm() * J_t.norm() *
+                           (s.accuracy.jacobian_tolerance(cp) + s.accuracy.jacobian_tolerance(c_input) + propagated);
+  RC_LOG() << "|J(-)((-)t) J(-)(t) - expected|_F = " << residual << ", tolerance " << tolerance << "\n";
   RC_ASSERT(residual <= tolerance);
 }
 
 // t (+) (-)t = 0 for all t, differentiated: J1(+) + J2(+) J(-) = 0 at (t, (-)t).
 void compose_and_inverse_jacobians_cancel(const Subject& s) {
-  const Pose t = *generic_pose();
+  const Case c = draw_case();
+  RC_PRE(in_domain(s, c.truth.cos_pitch));
   Jacobian J_inverse, J1, J2;
-  const Pose inverse = s.inverse(t, &J_inverse).pose;
-  s.compose(t, inverse, &J1, &J2);
+  const Pose inverse = s.inverse(c.t, &J_inverse).pose;
+  s.compose(c.t, inverse, &J1, &J2);
   const double residual = (J1 + J2 * J_inverse).norm();
-  const double tolerance = 2 * jacobian_tolerance(output_cos_pitch(t)) * (J1.norm() + J2.norm() * J_inverse.norm());
+  const double tolerance = 2 * (s.accuracy.jacobian_tolerance(c.truth.cos_pitch) + kComposeUlps * u) *
+                           (J1.norm() + J2.norm() * J_inverse.norm());
   RC_LOG() << "|J1 + J2 J(-)|_F = " << residual << ", tolerance " << tolerance << "\n";
   RC_ASSERT(residual <= tolerance);
+}
+
+// J delta = (-)(t + delta) - (-)t + O(|delta|^2), row by row (manif's check).
+// The angle outputs curve as 1/c'^2, so the angle step is 1e-5 c': the
+// remainder is then ~1e-5 of the first-order term; a wrong entry larger than
+// 1 % of its row shows.  Angle differences are taken modulo 2 pi.
+void first_order_taylor(const Subject& s) {
+  const Case c = draw_case();
+  const double cp = c.truth.cos_pitch;
+  RC_PRE(in_domain(s, cp) && cp >= 1e-8);
+  const Pose direction = *rc::gen::apply(
+      [](double a, double b, double c3, double d, double e, double f) {
+        Pose v;
+        v << a, b, c3, d, e, f;
+        return v;
+      },
+      symmetric_real(1), symmetric_real(1), symmetric_real(1), symmetric_real(1), symmetric_real(1), symmetric_real(1));
+  RC_PRE(direction.norm() > 0.1);
+  Pose delta = direction.normalized();
+  delta.head<3>() *= 1e-5 * (1 + c.t.head<3>().norm());
+  delta.tail<3>() *= 1e-5 * cp;
+  Jacobian J;
+  const Pose base = s.inverse(c.t, &J).pose;
+  const Pose moved = s.inverse(c.t + delta, nullptr).pose;
+  Pose difference = moved - base;
+  for (int i = kRoll; i <= kYaw; ++i) difference[i] = std::remainder(difference[i], 2 * std::numbers::pi);
+  const Pose predicted = J * delta;
+  for (int i = 0; i < 6; ++i) {
+    const double scale = J.row(i).norm() * delta.norm();
+    RC_LOG() << "row " << i + 1 << ": change " << difference[i] << ", J delta " << predicted[i] << "\n";
+    RC_ASSERT(std::abs(difference[i] - predicted[i]) <= 1e-2 * scale);
+  }
+}
+
+// Every registered implementation that claims accuracy here agrees with the
+// subject within the sum of the two claims.
+void implementations_agree(const Subject& s) {
+  const Case c = draw_case();
+  const double cp = c.truth.cos_pitch;
+  RC_PRE(in_domain(s, cp));
+  Jacobian J;
+  const PoseResult r = s.inverse(c.t, &J);
+  for (const Subject& other : registered_subjects()) {
+    if (other.name == s.name || !in_domain(other, cp)) continue;
+    Jacobian J_other;
+    const PoseResult o = other.inverse(c.t, &J_other);
+    const double rotation = rotation_error(r.pose, o.pose);
+    const double jacobian = relative_row_error(J, J_other);
+    RC_LOG() << "vs " << other.name << ": rotation " << rotation << ", Jacobian " << jacobian << "\n";
+    RC_ASSERT(rotation <= s.accuracy.rotation_tolerance(cp) + other.accuracy.rotation_tolerance(cp));
+    RC_ASSERT(jacobian <= s.accuracy.jacobian_tolerance(cp) + other.accuracy.jacobian_tolerance(cp));
+  }
 }
 
 void compose_matches_oracle(const Subject& s) {
@@ -95,22 +198,27 @@ void compose_matches_oracle(const Subject& s) {
   const oracle::Compose o = oracle::compose(t1, t2);
   const double rotation = rotation_error(r.pose, o.pose);
   const double translation = translation_error(r.pose, o.pose, t1.head<3>().norm() + t2.head<3>().norm());
-  const double jacobian1 = relative_frobenius_error(J1, o.J_compose_t1);
-  const double jacobian2 = relative_frobenius_error(J2, o.J_compose_t2);
+  const double jacobian1 = relative_row_error(J1, o.J_compose_t1);
+  const double jacobian2 = relative_row_error(J2, o.J_compose_t2);
+  const double tolerance = kComposeUlps * u / (o.cos_pitch * o.cos_pitch);
   RC_LOG() << "rotation " << rotation << " rad, translation " << translation << ", J1 " << jacobian1 << ", J2 "
            << jacobian2 << ", cos_pitch " << o.cos_pitch << "\n";
-  RC_ASSERT(rotation <= 2 * kRotationUlps * u);
+  RC_ASSERT(rotation <= kComposeUlps * u / o.cos_pitch);
   RC_ASSERT(translation <= 2 * kTranslationUlps * u);
-  RC_ASSERT(jacobian1 <= jacobian_tolerance(o.cos_pitch));
-  RC_ASSERT(jacobian2 <= jacobian_tolerance(o.cos_pitch));
+  RC_ASSERT(jacobian1 <= tolerance);
+  RC_ASSERT(jacobian2 <= tolerance);
 }
 
 const std::vector<Property>& catalogue() {
   static const std::vector<Property> all = {
       {"inverse_matches_oracle",
-       "(-)t and J(-) agree with the 113-bit oracle: rotation, translation, Jacobian (norm-wise)",
+       "(-)t and J(-) agree with the oracle within the implementation's claim: rotation, translation, J row by row",
        inverse_matches_oracle,
        {"seed_as_printed", "jacobian_entry_flipped", "rotation_not_inverted", "translation_not_rotated", "yaw_offset"}},
+      {"singularity_contract",
+       "finite canonical pose, status ok inside the claimed domain, finite J whenever the status is ok",
+       singularity_contract,
+       {"yaw_not_canonical"}},
       {"compose_with_inverse_is_identity",
        "t (+) (-)t = 0 and (-)t (+) t = 0",
        compose_with_inverse_is_identity,
@@ -127,6 +235,14 @@ const std::vector<Property>& catalogue() {
        "J1(+) + J2(+) J(-) = 0 at (t, (-)t)",
        compose_and_inverse_jacobians_cancel,
        {"seed_as_printed", "jacobian_entry_flipped", "compose_J1_entry_flipped", "compose_J2_entry_flipped"}},
+      {"first_order_taylor",
+       "J(-) delta = (-)(t + delta) - (-)t to first order, row by row",
+       first_order_taylor,
+       {"seed_as_printed", "jacobian_entry_flipped"}},
+      {"implementations_agree",
+       "agrees with every other registered implementation within both claims",
+       implementations_agree,
+       {"seed_as_printed", "jacobian_entry_flipped", "yaw_offset"}},
       {"compose_matches_oracle",
        "t1 (+) t2, J1(+) and J2(+) agree with the 113-bit oracle",
        compose_matches_oracle,

@@ -28,7 +28,7 @@ TEST_P(PropertyHolds, OnImplementation) {
            << outcome.message << "\nTo replay: RC_PARAMS=\"reproduce=...\" as printed "
            << "above, with --gtest_filter='*" << c.property->name << "*" << c.subject.name << "*'";
   else
-    SUCCEED() << outcome.message;
+    std::cout << outcome.message << "\n";  // with the coverage by decade of distance to lock
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, PropertyHolds, testing::ValuesIn(all_cases()),

@@ -1,29 +1,35 @@
-// What a property is run on: an inverse and the compose it is checked with.
-// Registered implementations pair with the library's compose; mutants
-// (mutants.hpp) break one or the other on purpose.
+// What a property is run on: an inverse, the accuracy it claims, and the
+// compose it is checked with.  Registered implementations pair with the
+// library's compose; mutants (mutants.hpp) break one or the other on purpose.
 #pragma once
 
+#include <functional>
 #include <span>
-#include <string_view>
+#include <string>
 #include <vector>
 
 #include "ominus/implementation.hpp"
 
 namespace ominus::props {
 
-using ComposeFunction = PoseResult (*)(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacobian* J_compose_t2);
+using InverseFn = std::function<PoseResult(const Pose& t, Jacobian* J_inv_t)>;
+using ComposeFn =
+    std::function<PoseResult(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacobian* J_compose_t2)>;
 
 struct Subject {
-  std::string_view name;
-  InverseFunction inverse;
-  ComposeFunction compose;
+  std::string name;
+  InverseFn inverse;
+  AccuracyClaim accuracy;
+  ComposeFn compose;
 };
 
 // One subject per registered implementation, in registry order.
-std::vector<Subject> registered_subjects();
+const std::vector<Subject>& registered_subjects();
 
-// Deliberately wrong subjects: every property must reject the ones it lists.
-std::span<const Subject> mutants();
+// Deliberately wrong subjects: mutants of the reference (each property lists
+// those it must reject) and the mutation set of the analytic implementation.
+const std::vector<Subject>& reference_mutants();
+const std::vector<Subject>& analytic_mutants();
 const Subject* find_mutant(std::string_view name);
 
 }  // namespace ominus::props

@@ -57,7 +57,11 @@ PoseResult analytic_inverse(const Pose& t, Jacobian* J_inv_t) {
 }  // namespace
 
 extern const Implementation analytic;
-const Implementation analytic{"analytic", "closed form, cancellation-free next to gimbal lock (recommended)",
-                              analytic_inverse};
+const Implementation analytic{
+    "analytic",
+    "closed form, cancellation-free next to gimbal lock (recommended)",
+    analytic_inverse,
+    // Every entry is a short sum of accurate products: a few ulps, at any c'.
+    {.rotation_ulps = 16, .rotation_lock_power = 0, .jacobian_ulps = 32, .jacobian_lock_power = 0, .min_cos_pitch = 0}};
 
 }  // namespace ominus::impl

@@ -77,6 +77,16 @@ PoseResult inverse(const Pose& t, Jacobian* J_inv_t, SeedForm form) {
 namespace ominus::impl {
 extern const Implementation reference;
 const Implementation reference{
-    "reference", "the seed's closed form (eqs. 3-7), errata corrected",
-    [](const Pose& t, Jacobian* J) { return reference::inverse(t, J, reference::SeedForm::corrected); }};
+    "reference",
+    "the seed's closed form (eqs. 3-7), errata corrected",
+    [](const Pose& t, Jacobian* J) { return reference::inverse(t, J, reference::SeedForm::corrected); },
+    // R's entries that vanish at lock carry an absolute error ~u, so psi' and
+    // phi' (atan2 of them) are off by ~u/c'; Q divides by 1 - a_x^2, which has
+    // an absolute error ~u: a relative error ~u/c'^2.  Below c' ~ 1e-8,
+    // 1 - a_x^2 rounds to 0 and the reference reports singular.
+    {.rotation_ulps = 16,
+     .rotation_lock_power = 1,
+     .jacobian_ulps = 32,
+     .jacobian_lock_power = 2,
+     .min_cos_pitch = 1e-7}};
 }  // namespace ominus::impl

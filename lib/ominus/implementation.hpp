@@ -16,10 +16,27 @@ using InverseFunction = PoseResult (*)(const Pose& t, Jacobian* J_inv_t);
 using InverseBatchFunction = void (*)(std::span<const Pose> poses, std::span<PoseResult> out,
                                       std::span<Jacobian> J_inv_t);
 
+// What an implementation claims about its accuracy against the exact result
+// (design notes §2), as bounds in units of u = 2^-53 that may grow toward
+// gimbal lock as (1/c')^power, c' = cos(theta') of the output.  The properties
+// hold each implementation to its own claim, inside its own domain; the
+// reports show where each claim is loose or where the domain ends.
+struct AccuracyClaim {
+  double rotation_ulps;  // geodesic angle between returned and exact rotation
+  int rotation_lock_power;
+  double jacobian_ulps;  // worst row of J: |dJ_row| / |J_row|
+  int jacobian_lock_power;
+  double min_cos_pitch;  // the claims hold where c' >= this (0: everywhere)
+
+  double rotation_tolerance(double cos_pitch) const;
+  double jacobian_tolerance(double cos_pitch) const;
+};
+
 struct Implementation {
   std::string_view name;
   std::string_view summary;  // one line: what the implementation is
   InverseFunction inverse;
+  AccuracyClaim accuracy;
   InverseBatchFunction inverse_batch = nullptr;  // null: the scalar entry in a loop
 
   void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) const;
