@@ -7,6 +7,7 @@ add_library(ominus_props
   mutants.cpp
   properties.cpp
   check.cpp
+  mutation.cpp
 )
 target_include_directories(ominus_props PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ominus_props PUBLIC ominus_core ominus_oracle rapidcheck PRIVATE ominus_warnings)
@@ -44,3 +45,7 @@ add_test(NAME cli.eval_bad_line_exit_status
 set_tests_properties(cli.eval_bad_line_exit_status PROPERTIES WILL_FAIL TRUE LABELS cli)
 add_test(NAME cli.help COMMAND ominus eval --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--jacobian" LABELS cli)
+
+add_executable(ominus_mutation_test mutation_test.cpp)
+target_link_libraries(ominus_mutation_test PRIVATE ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_mutation_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mutation)

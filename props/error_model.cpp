@@ -16,10 +16,11 @@ double translation_error(const Pose& a, const Pose& b, double scale) {
 
 double relative_frobenius_error(const Jacobian& J, const Jacobian& J_ref) { return (J - J_ref).norm() / J_ref.norm(); }
 
-double relative_row_error(const Jacobian& J, const Jacobian& J_ref) {
+double relative_row_error(const Jacobian& J, const Jacobian& J_ref, double translation_norm) {
   double worst = 0;
   for (int i = 0; i < 6; ++i) {
-    const double e = (J.row(i) - J_ref.row(i)).norm() / J_ref.row(i).norm();
+    const double scale = i < 3 ? std::max(J_ref.row(i).norm(), 1 + translation_norm) : J_ref.row(i).norm();
+    const double e = (J.row(i) - J_ref.row(i)).norm() / scale;
     if (std::isnan(e)) return e;
     worst = std::max(worst, e);
   }

@@ -33,8 +33,11 @@ double translation_error(const Pose& a, const Pose& b, double scale);
 // |J - J_ref|_F / |J_ref|_F.
 double relative_frobenius_error(const Jacobian& J, const Jacobian& J_ref);
 
-// max over rows i of |J_i - J_ref,i| / |J_ref,i| (NaN if J has a NaN).
-double relative_row_error(const Jacobian& J, const Jacobian& J_ref);
+// max over rows i of |J_i - J_ref,i| / scale_i (NaN if J has a NaN), where
+// scale_i = |J_ref,i| for the angle rows, and max(|J_ref,i|, 1 + |p|) for the
+// translation rows: their N entries are sums of O(|p|) products, so their
+// absolute accuracy is u |p| however much the sum cancels.
+double relative_row_error(const Jacobian& J, const Jacobian& J_ref, double translation_norm);
 
 // The condition number of J(-) with respect to relative perturbations of the
 // input, to first order: (1 + |psi| + |theta| + |phi|) / c'.

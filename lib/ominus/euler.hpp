@@ -46,7 +46,7 @@ Matrix3<S> rotation_from_euler(const S& roll, const S& pitch, const S& yaw) {
 template <class S>
 S canonical_angle(const S& atan2_result) {
   using T = ScalarTraits<S>;
-  if (T::value(atan2_result) <= -T::value(T::pi())) return atan2_result + 2 * T::pi();
+  if (T::value(atan2_result) <= -T::value(T::pi())) return atan2_result + (T::pi() + T::pi());
   return atan2_result;
 }
 

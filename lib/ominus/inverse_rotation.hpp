@@ -14,7 +14,8 @@
 // (S+- = sin(psi +- phi), C+- = cos(psi +- phi)), each small entry is a sum of
 // two products that are both small on either family, and each product is
 // accurate to a few ulps: the smaller of P, M is c_theta^2 / (4 * larger), and
-// psi +- phi is formed exactly (two-sum) before its sine is taken.
+// psi +- phi is formed exactly (two-sum) and reduced modulo pi in
+// double-double before its sine is taken.
 #pragma once
 
 #include <cmath>
@@ -34,14 +35,43 @@ struct RotationEntries {
 inline constexpr double kNearLockAx = 0.9;
 
 namespace rotation_detail {
-// sin and cos of (s + e) where s + e is exactly x + y (Knuth's two-sum).
+// pi = kPi1 + kPi2 + kPi3 to 160 bits (Cody-Waite split).
+inline constexpr double kPi1 = 0x1.921fb54442d18p+1, kPi2 = 0x1.1a62633145c07p-53, kPi3 = -0x1.f1976b7ed8fbcp-109;
+
+struct Sum {
+  double value, error;  // value + error = a + b exactly (Knuth's two-sum)
+};
+inline Sum two_sum(double a, double b) {
+  const double s = a + b, b_virtual = s - a;
+  return {s, (a - (s - b_virtual)) + (b - b_virtual)};
+}
+
+// sin and cos of x + y, accurate relative to the result even where it
+// vanishes (x + y next to a multiple of pi, which is where gimbal lock is).
+// x + y = s + e exactly; s = k pi + r with k pi = (hi1 + lo1) + (hi2 + lo2) +
+// k kPi3 (fma splits the products exactly), s - hi1 exact (Sterbenz), and
+// the small rest summed with compensation, so r carries an error ~u |r| +
+// u^2 |k| 1e-15 at most.  For |k| >= 2^30 (|x + y| > 3e9) the sum's rounding
+// e enters as sin(s) cos(e) + cos(s) sin(e), whose cancellation costs
+// u^2 |x + y| absolute.
 inline SinCos sincos_of_exact_sum(double x, double y) {
-  const double s = x + y;
-  const double y_virtual = s - x;
-  const double e = (x - (s - y_virtual)) + (y - y_virtual);
-  const double ss = std::sin(s), cs = std::cos(s);
-  if (e == 0) return {ss, cs};
-  const double se = std::sin(e), ce = std::cos(e);
+  const Sum sum = two_sum(x, y);
+  const double k = std::nearbyint(sum.value / kPi1);
+  if (std::abs(k) < 0x1p30) {
+    const double hi1 = k * kPi1, lo1 = std::fma(k, kPi1, -hi1);
+    const double hi2 = k * kPi2, lo2 = std::fma(k, kPi2, -hi2);
+    double r = sum.value - hi1, compensation = 0;
+    for (const double term : {-lo1, -hi2, -lo2, -k * kPi3, sum.error}) {
+      const Sum step = two_sum(r, term);
+      r = step.value;
+      compensation += step.error;
+    }
+    r += compensation;
+    const double sign = std::fmod(k, 2.0) == 0 ? 1.0 : -1.0;
+    return {sign * std::sin(r), sign * std::cos(r)};
+  }
+  const double ss = std::sin(sum.value), cs = std::cos(sum.value);
+  const double se = std::sin(sum.error), ce = std::cos(sum.error);
   return {ss * ce + cs * se, cs * ce - ss * se};
 }
 }  // namespace rotation_detail
