@@ -27,7 +27,7 @@ bool same_results(const Subject& a, const Subject& b, std::uint64_t seed) {
 }  // namespace
 
 std::vector<MutantVerdict> mutation_analysis(const std::vector<Subject>& mutants, const Subject& original,
-                                             std::uint64_t seed) {
+                                             std::uint64_t seed, bool every_property) {
   std::vector<MutantVerdict> verdicts;
   for (const Subject& m : mutants) {
     MutantVerdict v;
@@ -38,6 +38,7 @@ std::vector<MutantVerdict> mutation_analysis(const std::vector<Subject>& mutants
       if (!v.killed) v.outcome = std::move(outcome);
       v.killed = true;
       v.killed_by.emplace_back(p.name);
+      if (!every_property) break;
     }
     if (!v.killed) v.equivalent = same_results(m, original, seed);
     verdicts.push_back(std::move(v));

@@ -19,8 +19,9 @@ struct MutantVerdict {
   bool equivalent = false;
 };
 
-// `original` is the subject the mutants were made from.
+// `original` is the subject the mutants were made from.  With
+// `every_property` false, each mutant stops at the first property that kills it.
 std::vector<MutantVerdict> mutation_analysis(const std::vector<Subject>& mutants, const Subject& original,
-                                             std::uint64_t seed);
+                                             std::uint64_t seed, bool every_property = true);
 
 }  // namespace ominus::props

@@ -86,7 +86,7 @@ const Implementation reference{
     // 1 - a_x^2 rounds to 0 and the reference reports singular.
     {.rotation_ulps = 16,
      .rotation_lock_power = 1,
-     .jacobian_ulps = 32,
+     .jacobian_ulps = 8,
      .jacobian_lock_power = 2,
      .min_cos_pitch = 1e-7}};
 }  // namespace ominus::impl
