@@ -37,17 +37,18 @@ void add(Accuracy& a, const AccuracyClaim& claim, const Pose& t, const oracle::I
   a.max_rotation_ulps = std::max(a.max_rotation_ulps, rotation / u);
   a.max_translation_ulps =
       std::max(a.max_translation_ulps, props::translation_error(r.pose, truth.pose, t.head<3>().norm()) / u);
-  const double row = props::relative_row_error(J, truth.J_inv_t, t.head<3>().norm());
+  const double block = props::relative_jacobian_error(J, truth.J_inv_t, t.head<3>().norm());
   const double frobenius = props::relative_frobenius_error(J, truth.J_inv_t);
-  a.max_jacobian_row = std::max(a.max_jacobian_row, row);
+  a.max_jacobian_block = std::max(a.max_jacobian_block, block);
   a.max_jacobian_frobenius = std::max(a.max_jacobian_frobenius, frobenius);
   a.jacobian_frobenius.push_back(frobenius);
   a.max_jacobian_condition_units =
-      std::max(a.max_jacobian_condition_units, row / (props::jacobian_condition(t, truth.cos_pitch) * u));
+      std::max(a.max_jacobian_condition_units, block / (props::jacobian_condition(t, truth.cos_pitch) * u));
   if (truth.cos_pitch >= claim.min_cos_pitch) {
     a.max_rotation_claim_ratio =
         std::max(a.max_rotation_claim_ratio, rotation / claim.rotation_tolerance(truth.cos_pitch));
-    a.max_jacobian_claim_ratio = std::max(a.max_jacobian_claim_ratio, row / claim.jacobian_tolerance(truth.cos_pitch));
+    a.max_jacobian_claim_ratio =
+        std::max(a.max_jacobian_claim_ratio, block / claim.jacobian_tolerance(truth.cos_pitch));
   }
 }
 
@@ -72,13 +73,15 @@ OracleSample oracle_sample(const std::string& generator, std::size_t count, std:
 
 Accuracy measure(const props::Subject& subject, const OracleSample& sample) {
   std::map<int, Accuracy, std::greater<>> one;
-  measure_into(subject, sample, [](const oracle::Inverse&) { return 0; }, one);
+  measure_into(
+      subject, sample, [](const oracle::Inverse&) { return 0; }, one);
   return one[0];
 }
 
 AccuracyByDecade measure_by_decade(const props::Subject& subject, const OracleSample& sample) {
   AccuracyByDecade by_decade;
-  measure_into(subject, sample, [](const oracle::Inverse& o) { return decade_of(o.cos_pitch); }, by_decade);
+  measure_into(
+      subject, sample, [](const oracle::Inverse& o) { return decade_of(o.cos_pitch); }, by_decade);
   return by_decade;
 }
 
@@ -116,19 +119,23 @@ std::string accuracy_markdown(const std::vector<props::Subject>& subjects, const
     md << "\n";
   };
   auto finite_cases = [](const Accuracy& a) { return a.cases > a.non_finite; };
-  table("Jacobian, worst row, in units of kappa u",
-        "max over the decade of |dJ_i| / |J_i| / (kappa u) for the worst row i. Below 1: more accurate than the "
+  table("Jacobian error in units of kappa u",
+        "max over the decade of the Jacobian error (translation rows and angle rows each against their own norm, "
+        "props/error_model.hpp) / (kappa u). Below 1: more accurate than the "
         "problem's conditioning requires (possible because inputs are exact doubles); far above 1: the formula "
         "loses accuracy the problem does not.",
         [&](const Accuracy& a) { return finite_cases(a) ? sci(a.max_jacobian_condition_units, 1) : "-"; });
   table("Jacobian, Frobenius-relative error", "max over the decade of |dJ|_F / |J|_F.",
         [&](const Accuracy& a) { return finite_cases(a) ? sci(a.max_jacobian_frobenius, 1) : "-"; });
-  table("Jacobian, worst row, relative error", "max over the decade of |dJ_i| / |J_i|.",
-        [&](const Accuracy& a) { return finite_cases(a) ? sci(a.max_jacobian_row, 1) : "-"; });
+  table("Jacobian error by output block",
+        "max over the decade of the larger of |dJ_t|_F / max(|J_t|_F, 1 + |p|) (translation rows) and "
+        "|dJ_a|_F / |J_a|_F (angle rows).",
+        [&](const Accuracy& a) { return finite_cases(a) ? sci(a.max_jacobian_block, 1) : "-"; });
   table("Rotation of the returned pose, in u", "max geodesic angle between the returned and the exact rotation, / u.",
         [&](const Accuracy& a) { return finite_cases(a) ? fixed(a.max_rotation_ulps, 1) : "-"; });
   table("Jacobian error / claimed tolerance",
-        "max over the decade of the worst-row error divided by the implementation's own claim (<= 1 wherever the "
+        "max over the decade of the Jacobian error (by output block) divided by the implementation's own claim (<= 1 "
+        "wherever the "
         "claim holds; - outside the claimed domain).",
         [&](const Accuracy& a) { return a.max_jacobian_claim_ratio > 0 ? fixed(a.max_jacobian_claim_ratio, 3) : "-"; });
   table("Rotation error / claimed tolerance", "the same for the rotation of the returned pose.",

@@ -22,16 +22,16 @@ OracleSample oracle_sample(const std::string& generator, std::size_t count, std:
 
 struct Accuracy {
   int cases = 0;
-  double max_rotation_ulps = 0;      // geodesic angle / u
-  double max_translation_ulps = 0;   // |dp'| / (u |p|)
-  double max_jacobian_row = 0;       // worst row, relative to the row
-  double max_jacobian_frobenius = 0; // |dJ|_F / |J|_F
-  double max_jacobian_condition_units = 0;  // row error / (condition * u)
+  double max_rotation_ulps = 0;             // geodesic angle / u
+  double max_translation_ulps = 0;          // |dp'| / (u |p|)
+  double max_jacobian_block = 0;            // worst output block (translation rows, angle rows), relative
+  double max_jacobian_frobenius = 0;        // |dJ|_F / |J|_F
+  double max_jacobian_condition_units = 0;  // block error / (condition * u)
   double max_rotation_claim_ratio = 0;      // rotation error / claimed tolerance, inside the claimed domain
-  double max_jacobian_claim_ratio = 0;      // row error / claimed tolerance, inside the claimed domain
+  double max_jacobian_claim_ratio = 0;      // block error / claimed tolerance, inside the claimed domain
   std::vector<double> jacobian_frobenius;   // all of them, for medians
-  int non_finite = 0;  // results with a non-finite pose or Jacobian entry
-  int singular = 0;    // of which flagged singular
+  int non_finite = 0;                       // results with a non-finite pose or Jacobian entry
+  int singular = 0;                         // of which flagged singular
 };
 
 // Keyed by decade: floor(log10(1 - |a_x|)), with everything >= 1e-1 under -1.

@@ -69,10 +69,10 @@ std::string errata_markdown(const OracleSample& generic, std::uint64_t seed, con
       const double predicted = e.predicted_difference(generic.poses[i]);
       max_mismatch = std::max(max_mismatch, std::abs(entry_error - predicted) / std::max(1.0, std::abs(predicted)));
     }
-    s << "Size of the error over " << generic.poses.size() << " generic poses (the properties' generator, seed "
-      << seed << "): the printed entry is off by up to " << sci(max_entry)
-      << " in absolute terms; the whole J(-) is off by a Frobenius-relative " << sci(median(relative))
-      << " (median), " << sci(*std::max_element(relative.begin(), relative.end()))
+    s << "Size of the error over " << generic.poses.size() << " generic poses (the properties' generator, seed " << seed
+      << "): the printed entry is off by up to " << sci(max_entry)
+      << " in absolute terms; the whole J(-) is off by a Frobenius-relative " << sci(median(relative)) << " (median), "
+      << sci(*std::max_element(relative.begin(), relative.end()))
       << " (max). The difference printed - correct is exactly 2 a_z x cos(phi) = 2 cos(theta) cos(psi) x cos(phi): "
       << "measured minus predicted stays below " << sci(max_mismatch) << " (relative).\n\n";
   }

@@ -17,7 +17,7 @@ struct Erratum {
   const char* printed;
   const char* correct;
   const char* derivation;
-  const char* mutant;  // the printed form, kept as a mutant
+  const char* mutant;                             // the printed form, kept as a mutant
   double (*predicted_difference)(const Pose& t);  // printed - correct, exactly
 };
 

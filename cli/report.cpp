@@ -64,7 +64,10 @@ std::string mutation_markdown(const std::vector<props::MutantVerdict>& verdicts,
      << "| mutant | verdict | killed by | shrunk counterexample (first killing property) |\n|---|---|---|---|\n";
   for (const auto& v : verdicts) {
     md << "| `" << v.mutant->name << "` | "
-       << (v.killed ? "killed" : v.equivalent ? "equivalent" : "**SURVIVED**") << " | ";
+       << (v.killed       ? "killed"
+           : v.equivalent ? "equivalent"
+                          : "**SURVIVED**")
+       << " | ";
     for (std::size_t i = 0; i < v.killed_by.size(); ++i) md << (i ? ", " : "") << v.killed_by[i];
     md << " | " << (v.killed ? first_line_code(v.outcome.counterexample) : "") << " |\n";
   }
@@ -110,8 +113,8 @@ int report(const ReportOptions& options) {
   for (const auto& v : verdicts) mutation_complete = mutation_complete && (v.killed || v.equivalent);
 
   // 4. Accuracy against the oracle: generic poses, and the mix that concentrates on lock.
-  std::cerr << "ominus report: oracle on " << options.accuracy_samples << " generic and "
-            << options.accuracy_samples << " mixed poses\n";
+  std::cerr << "ominus report: oracle on " << options.accuracy_samples << " generic and " << options.accuracy_samples
+            << " mixed poses\n";
   const OracleSample generic = oracle_sample("generic", options.accuracy_samples, options.fixed_seed);
   const OracleSample mixed = oracle_sample("any", options.accuracy_samples, options.fixed_seed);
 
@@ -141,8 +144,8 @@ int report(const ReportOptions& options) {
     auto cell = [](const CheckOutcome& o) {
       return (o.passed ? "pass, " : "**FAIL** after ") + std::to_string(o.successes);
     };
-    md << "| `" << r.property->name << "` | " << r.property->claim << " | " << r.subject << " | "
-       << cell(r.fixed_seed) << " | " << cell(r.fresh_seed) << " |\n";
+    md << "| `" << r.property->name << "` | " << r.property->claim << " | " << r.subject << " | " << cell(r.fixed_seed)
+       << " | " << cell(r.fresh_seed) << " |\n";
   }
   for (const PropertyRun& r : property_runs)
     for (const CheckOutcome* o : {&r.fixed_seed, &r.fresh_seed})
@@ -173,13 +176,13 @@ int report(const ReportOptions& options) {
      << generic.poses.size() << " poses from the properties' generic generator (|pitch| <= " << props::kGenericMaxPitch
      << " rad at input and output; seed " << options.fixed_seed << "), against the oracle. Next to gimbal lock: "
      << "[accuracy.md](accuracy.md).\n\n"
-     << "| implementation | rotation, max [u] | translation, max [u] | J Frobenius-relative, median | max | J worst "
-        "row, max | non-finite |\n|---|---|---|---|---|---|---|\n";
+     << "| implementation | rotation, max [u] | translation, max [u] | J Frobenius-relative, median | max | J by "
+        "output block, max | non-finite |\n|---|---|---|---|---|---|---|\n";
   auto accuracy_row = [&](const std::string& name, const Subject& subject) {
     const Accuracy a = measure(subject, generic);
     md << "| " << name << " | " << fixed(a.max_rotation_ulps) << " | " << fixed(a.max_translation_ulps) << " | "
        << sci(median(a.jacobian_frobenius)) << " | " << sci(a.max_jacobian_frobenius) << " | "
-       << sci(a.max_jacobian_row) << " | " << a.non_finite << " |\n";
+       << sci(a.max_jacobian_block) << " | " << a.non_finite << " |\n";
   };
   for (const Subject& s : props::registered_subjects()) accuracy_row(s.name, s);
   accuracy_row("*seed as printed*", *props::find_mutant("seed_as_printed"));

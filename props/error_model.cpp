@@ -16,15 +16,12 @@ double translation_error(const Pose& a, const Pose& b, double scale) {
 
 double relative_frobenius_error(const Jacobian& J, const Jacobian& J_ref) { return (J - J_ref).norm() / J_ref.norm(); }
 
-double relative_row_error(const Jacobian& J, const Jacobian& J_ref, double translation_norm) {
-  double worst = 0;
-  for (int i = 0; i < 6; ++i) {
-    const double scale = i < 3 ? std::max(J_ref.row(i).norm(), 1 + translation_norm) : J_ref.row(i).norm();
-    const double e = (J.row(i) - J_ref.row(i)).norm() / scale;
-    if (std::isnan(e)) return e;
-    worst = std::max(worst, e);
-  }
-  return worst;
+double relative_jacobian_error(const Jacobian& J, const Jacobian& J_ref, double translation_norm) {
+  const double translation =
+      (J.topRows<3>() - J_ref.topRows<3>()).norm() / std::max(J_ref.topRows<3>().norm(), 1 + translation_norm);
+  const double angles = (J.bottomRows<3>() - J_ref.bottomRows<3>()).norm() / J_ref.bottomRows<3>().norm();
+  if (std::isnan(translation) || std::isnan(angles)) return std::numeric_limits<double>::quiet_NaN();
+  return std::max(translation, angles);
 }
 
 double jacobian_condition(const Pose& t, double cos_pitch) {

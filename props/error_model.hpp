@@ -7,9 +7,9 @@
 //  - Rotation: the rotation of (-)t is perfectly conditioned at any c': a few
 //    ulps are always possible (power 0).
 //  - Translation: p' = -R^T p is a rotation of p: |dp'| <= kTranslationUlps u |p|.
-//  - Jacobian: each row is compared with its own norm (translation rows are
-//    O(|p|), angle rows O(1/c'): a Frobenius norm would hide errors in the
-//    first behind the second).  Exact inputs make a few ulps possible at any c'
+//  - Jacobian: the translation rows and the angle rows are compared each with
+//    their own norm (the first are O(|p|), the second O(1/c'): one Frobenius
+//    norm would hide errors in the first behind the second).  Exact inputs make a few ulps possible at any c'
 //    (analytic shows it); the condition number with respect to relative input
 //    perturbations is ~ (1 + |angles|) / c', which the reports use as the unit.
 #pragma once
@@ -33,11 +33,13 @@ double translation_error(const Pose& a, const Pose& b, double scale);
 // |J - J_ref|_F / |J_ref|_F.
 double relative_frobenius_error(const Jacobian& J, const Jacobian& J_ref);
 
-// max over rows i of |J_i - J_ref,i| / scale_i (NaN if J has a NaN), where
-// scale_i = |J_ref,i| for the angle rows, and max(|J_ref,i|, 1 + |p|) for the
-// translation rows: their N entries are sums of O(|p|) products, so their
-// absolute accuracy is u |p| however much the sum cancels.
-double relative_row_error(const Jacobian& J, const Jacobian& J_ref, double translation_norm);
+// The Jacobian error, output block by output block (NaN if J has a NaN): the
+// larger of |dJ_t|_F / max(|J_t|_F, 1 + |p|) over the translation rows
+// [-R^T N] and |dJ_a|_F / |J_a|_F over the angle rows [0 Q].  Separate blocks,
+// because next to lock Q grows as 1/c' and would hide errors in N; the
+// translation rows against u |p|, because N's entries are sums of O(|p|)
+// products whose absolute accuracy is u |p| however much they cancel.
+double relative_jacobian_error(const Jacobian& J, const Jacobian& J_ref, double translation_norm);
 
 // The condition number of J(-) with respect to relative perturbations of the
 // input, to first order: (1 + |psi| + |theta| + |phi|) / c'.

@@ -37,10 +37,10 @@ void inverse_matches_oracle(const Subject& s) {
   const PoseResult r = s.inverse(c.t, &J);
   const double rotation = rotation_error(r.pose, c.truth.pose);
   const double translation = translation_error(r.pose, c.truth.pose, c.t.head<3>().norm());
-  const double jacobian = relative_row_error(J, c.truth.J_inv_t, c.t.head<3>().norm());
+  const double jacobian = relative_jacobian_error(J, c.truth.J_inv_t, c.t.head<3>().norm());
   RC_LOG() << "c' = " << cp << ": rotation error " << rotation << " rad (tolerance "
            << s.accuracy.rotation_tolerance(cp) << "), translation " << translation << " relative, Jacobian "
-           << jacobian << " row-relative (tolerance " << s.accuracy.jacobian_tolerance(cp) << ")\n";
+           << jacobian << " by output block (tolerance " << s.accuracy.jacobian_tolerance(cp) << ")\n";
   RC_ASSERT(r.status == Status::ok);
   RC_ASSERT(rotation <= s.accuracy.rotation_tolerance(cp));
   RC_ASSERT(translation <= kTranslationUlps * u);
@@ -183,7 +183,7 @@ void implementations_agree(const Subject& s) {
     Jacobian J_other;
     const PoseResult o = other.inverse(c.t, &J_other);
     const double rotation = rotation_error(r.pose, o.pose);
-    const double jacobian = relative_row_error(J, J_other, c.t.head<3>().norm());
+    const double jacobian = relative_jacobian_error(J, J_other, c.t.head<3>().norm());
     RC_LOG() << "vs " << other.name << ": rotation " << rotation << ", Jacobian " << jacobian << "\n";
     RC_ASSERT(rotation <= s.accuracy.rotation_tolerance(cp) + other.accuracy.rotation_tolerance(cp));
     RC_ASSERT(jacobian <= s.accuracy.jacobian_tolerance(cp) + other.accuracy.jacobian_tolerance(cp));
@@ -198,8 +198,8 @@ void compose_matches_oracle(const Subject& s) {
   const oracle::Compose o = oracle::compose(t1, t2);
   const double rotation = rotation_error(r.pose, o.pose);
   const double translation = translation_error(r.pose, o.pose, t1.head<3>().norm() + t2.head<3>().norm());
-  const double jacobian1 = relative_row_error(J1, o.J_compose_t1, t1.head<3>().norm() + t2.head<3>().norm());
-  const double jacobian2 = relative_row_error(J2, o.J_compose_t2, t1.head<3>().norm() + t2.head<3>().norm());
+  const double jacobian1 = relative_jacobian_error(J1, o.J_compose_t1, t1.head<3>().norm() + t2.head<3>().norm());
+  const double jacobian2 = relative_jacobian_error(J2, o.J_compose_t2, t1.head<3>().norm() + t2.head<3>().norm());
   const double tolerance = kComposeUlps * u / (o.cos_pitch * o.cos_pitch);
   RC_LOG() << "rotation " << rotation << " rad, translation " << translation << ", J1 " << jacobian1 << ", J2 "
            << jacobian2 << ", cos_pitch " << o.cos_pitch << "\n";
@@ -212,7 +212,8 @@ void compose_matches_oracle(const Subject& s) {
 const std::vector<Property>& catalogue() {
   static const std::vector<Property> all = {
       {"inverse_matches_oracle",
-       "(-)t and J(-) agree with the oracle within the implementation's claim: rotation, translation, J row by row",
+       "(-)t and J(-) agree with the oracle within the implementation's claim: rotation, translation, J by output "
+       "block",
        inverse_matches_oracle,
        {"seed_as_printed", "jacobian_entry_flipped", "rotation_not_inverted", "translation_not_rotated", "yaw_offset"}},
       {"singularity_contract",

@@ -24,7 +24,7 @@ using InverseBatchFunction = void (*)(std::span<const Pose> poses, std::span<Pos
 struct AccuracyClaim {
   double rotation_ulps;  // geodesic angle between returned and exact rotation
   int rotation_lock_power;
-  double jacobian_ulps;  // worst row of J: |dJ_row| / |J_row|
+  double jacobian_ulps;  // J, translation rows and angle rows each against their own norm
   int jacobian_lock_power;
   double min_cos_pitch;  // the claims hold where c' >= this (0: everywhere)
 
