@@ -1,11 +1,16 @@
 // Google Benchmark over the registry: every implementation, pose only and
-// pose + Jacobian, over a batch of 4096 generic poses, on 1 and 2 threads.
+// pose + Jacobian, over a batch of 4096 generic poses, on 1 and 2 threads;
+// and the transcendental floor, 3 sincos + 3 atan2 per pose, in the same run.
+//   ominus_bench [--markdown=reports/bench.md] [Google Benchmark flags]
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "markdown_reporter.hpp"
 #include "ominus/implementation.hpp"
 
 namespace {
@@ -21,6 +26,10 @@ std::vector<ominus::Pose> generic_poses() {
   return poses;
 }
 
+void count_poses(benchmark::State& state) {
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kBatch));
+}
+
 void inverse_batch(benchmark::State& state, const ominus::Implementation* impl, bool with_jacobian) {
   const std::vector<ominus::Pose> poses = generic_poses();
   std::vector<ominus::PoseResult> out(kBatch);
@@ -31,26 +40,55 @@ void inverse_batch(benchmark::State& state, const ominus::Implementation* impl, 
     benchmark::DoNotOptimize(J.data());
     benchmark::ClobberMemory();
   }
-  const auto poses_done = static_cast<std::int64_t>(state.iterations() * kBatch);
-  state.SetItemsProcessed(poses_done);
-  // Inverted rate: elapsed seconds / (poses * 1e-9) = nanoseconds per pose.
-  state.counters["ns_per_pose"] = benchmark::Counter(static_cast<double>(poses_done) * 1e-9,
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  count_poses(state);
+}
+
+// What every implementation must at least do: sine and cosine of the three
+// input angles, and three atan2 for the output angles.
+void floor_3_sincos_3_atan2(benchmark::State& state) {
+  const std::vector<ominus::Pose> poses = generic_poses();
+  std::vector<double> out(kBatch);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kBatch; ++i) {
+      const ominus::Pose& t = poses[i];
+      const double s0 = std::sin(t[3]), c0 = std::cos(t[3]);
+      const double s1 = std::sin(t[4]), c1 = std::cos(t[4]);
+      const double s2 = std::sin(t[5]), c2 = std::cos(t[5]);
+      out[i] = std::atan2(s0, c1) + std::atan2(s1, c2) + std::atan2(s2, c0);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  count_poses(state);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (const ominus::Implementation* impl : ominus::registry()) {
+  std::string markdown;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--markdown=", 11) == 0)
+      markdown = argv[i] + 11;
+    else
+      args.push_back(argv[i]);
+  }
+  int count = static_cast<int>(args.size());
+
+  benchmark::RegisterBenchmark("floor/3_sincos_3_atan2", floor_3_sincos_3_atan2)->ThreadRange(1, 2)->UseRealTime();
+  for (const ominus::Implementation* impl : ominus::registry())
     for (bool with_jacobian : {false, true}) {
-      const std::string name =
-          std::string("inverse/") + std::string(impl->name) + (with_jacobian ? "/pose+J" : "/pose");
+      const std::string name = "inverse/" + std::string(impl->name) + (with_jacobian ? "/pose+J" : "/pose");
       benchmark::RegisterBenchmark(name.c_str(), inverse_batch, impl, with_jacobian)->ThreadRange(1, 2)->UseRealTime();
     }
+  benchmark::Initialize(&count, args.data());
+  if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;
+  if (markdown.empty()) {
+    benchmark::RunSpecifiedBenchmarks();
+  } else {
+    ominus::bench::MarkdownReporter reporter(markdown);
+    benchmark::RunSpecifiedBenchmarks(&reporter);
   }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
 }
