@@ -6,8 +6,7 @@
 #include <limits>
 
 #include "ominus/implementation.hpp"
-#include "ominus/inverse_rotation.hpp"
-#include "ominus/lock_angles.hpp"
+#include "ominus/inverse_value.hpp"
 #include "ominus/nonfinite.hpp"
 
 namespace ominus::impl {
@@ -15,19 +14,15 @@ namespace {
 
 PoseResult analytic_inverse(const Pose& t, Jacobian* J_inv_t) {
   if (!all_finite(t)) return invalid_input_result(J_inv_t);
-  const SinCos r{std::sin(t[kRoll]), std::cos(t[kRoll])};
-  const SinCos p{std::sin(t[kPitch]), std::cos(t[kPitch])};
-  const SinCos y{std::sin(t[kYaw]), std::cos(t[kYaw])};
-  const RotationEntries e = rotation_entries(t[kRoll], t[kYaw], r, p, y);
-  const double x = t[kX], yy = t[kY], z = t[kZ];
-
   // Eq. 3: p' = -R^T p; the angles of R^T.
-  const double xp = -(e.nx * x + e.ny * yy + e.nz * z);
-  const double yp = -(e.ox * x + e.oy * yy + e.oz * z);
-  const double zp = -(e.ax * x + e.ay * yy + e.az * z);
-  const InverseAngles a = inverse_angles(e);
+  const InverseValue v = evaluate_inverse(t);
+  const SinCos r = v.roll, p = v.pitch, y = v.yaw;
+  const RotationEntries& e = v.R;
+  const InverseAngles& a = v.angles;
+  const double x = t[kX], yy = t[kY], z = t[kZ];
+  const double yp = v.pose[kY], zp = v.pose[kZ];
   PoseResult result;
-  result.pose << xp, yp, zp, a.roll, a.pitch, a.yaw;
+  result.pose = v.pose;
   result.cos_pitch = a.cos_pitch;
   result.status = a.cos_pitch > 0 ? Status::ok : Status::singular;
   if (J_inv_t == nullptr) return result;

@@ -1,0 +1,43 @@
+// The value of (-)t in double precision, as accurate as R's entries allow:
+// R's entries without cancellation next to the output's gimbal lock
+// (inverse_rotation.hpp), the angles of R^T from them (lock_angles.hpp), and
+// p' = -R^T p (eq. 3).  Written once for the implementations that share it.
+#pragma once
+
+#include <cmath>
+
+#include "ominus/inverse_rotation.hpp"
+#include "ominus/lock_angles.hpp"
+#include "ominus/pose.hpp"
+
+namespace ominus {
+
+// Eq. 3: p' = -R^T p, whose components are -n.p, -o.p, -a.p.
+inline Translation inverse_translation(const RotationEntries& e, double x, double y, double z) {
+  return {-(e.nx * x + e.ny * y + e.nz * z), -(e.ox * x + e.oy * y + e.oz * z), -(e.ax * x + e.ay * y + e.az * z)};
+}
+
+// (-)t with what it was computed from, for callers that go on to J(-).
+struct InverseValue {
+  SinCos roll, pitch, yaw;  // of t's angles
+  RotationEntries R;        // R = [n o a] of t
+  InverseAngles angles;     // psi', theta', phi' and c' = cos(theta')
+  Pose pose;                // (-)t
+};
+
+// (-)t from t and the sines and cosines of its angles (a caller that varies one
+// angle computes only that pair again).
+inline InverseValue evaluate_inverse(const Pose& t, SinCos roll, SinCos pitch, SinCos yaw) {
+  InverseValue v{roll, pitch, yaw, rotation_entries(t[kRoll], t[kYaw], roll, pitch, yaw), {}, {}};
+  v.angles = inverse_angles(v.R);
+  v.pose << inverse_translation(v.R, t[kX], t[kY], t[kZ]), v.angles.roll, v.angles.pitch, v.angles.yaw;
+  return v;
+}
+
+inline SinCos sin_cos(double angle) { return {std::sin(angle), std::cos(angle)}; }
+
+inline InverseValue evaluate_inverse(const Pose& t) {
+  return evaluate_inverse(t, sin_cos(t[kRoll]), sin_cos(t[kPitch]), sin_cos(t[kYaw]));
+}
+
+}  // namespace ominus
