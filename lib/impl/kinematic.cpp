@@ -13,8 +13,7 @@
 
 #include "ominus/angular_rates.hpp"
 #include "ominus/implementation.hpp"
-#include "ominus/inverse_rotation.hpp"
-#include "ominus/lock_angles.hpp"
+#include "ominus/inverse_value.hpp"
 #include "ominus/nonfinite.hpp"
 
 namespace ominus::impl {
@@ -22,22 +21,20 @@ namespace {
 
 PoseResult kinematic_inverse(const Pose& t, Jacobian* J_inv_t) {
   if (!all_finite(t)) return invalid_input_result(J_inv_t);
-  const SinCos r{std::sin(t[kRoll]), std::cos(t[kRoll])};
-  const SinCos p{std::sin(t[kPitch]), std::cos(t[kPitch])};
-  const SinCos y{std::sin(t[kYaw]), std::cos(t[kYaw])};
-  const RotationEntries e = rotation_entries(t[kRoll], t[kYaw], r, p, y);
-  Rotation Rt;  // R^T: rows n, o, a
-  Rt << e.nx, e.ny, e.nz, e.ox, e.oy, e.oz, e.ax, e.ay, e.az;
-  const InverseAngles a = inverse_angles(e);
+  const InverseValue v = evaluate_inverse(t);
+  const RotationEntries& e = v.R;
+  const InverseAngles& a = v.angles;
   PoseResult result;
-  result.pose << -(Rt * t.head<3>()), a.roll, a.pitch, a.yaw;
+  result.pose = v.pose;
   result.cos_pitch = a.cos_pitch;
   result.status = a.cos_pitch > 0 ? Status::ok : Status::singular;
   if (J_inv_t == nullptr) return result;
 
+  Rotation Rt;  // R^T: rows n, o, a
+  Rt << e.nx, e.ny, e.nz, e.ox, e.oy, e.oz, e.ax, e.ay, e.az;
   Jacobian& J = *J_inv_t;
   J.setZero();
-  const Eigen::Matrix3d E_space = euler_rates_to_space_velocity(p, y);
+  const Eigen::Matrix3d E_space = euler_rates_to_space_velocity(v.pitch, v.yaw);
   J.block<3, 3>(0, 0) = -Rt;
   J.block<3, 3>(0, 3) = -Rt * skew(t.head<3>()) * E_space;
   if (result.status == Status::singular) {
