@@ -21,10 +21,7 @@ PoseResult analytic_inverse(const Pose& t, Jacobian* J_inv_t) {
   const InverseAngles& a = v.angles;
   const double x = t[kX], yy = t[kY], z = t[kZ];
   const double yp = v.pose[kY], zp = v.pose[kZ];
-  PoseResult result;
-  result.pose = v.pose;
-  result.cos_pitch = a.cos_pitch;
-  result.status = a.cos_pitch > 0 ? Status::ok : Status::singular;
+  const PoseResult result = pose_result(v);
   if (J_inv_t == nullptr) return result;
 
   Jacobian& J = *J_inv_t;

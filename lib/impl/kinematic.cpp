@@ -24,10 +24,7 @@ PoseResult kinematic_inverse(const Pose& t, Jacobian* J_inv_t) {
   const InverseValue v = evaluate_inverse(t);
   const RotationEntries& e = v.R;
   const InverseAngles& a = v.angles;
-  PoseResult result;
-  result.pose = v.pose;
-  result.cos_pitch = a.cos_pitch;
-  result.status = a.cos_pitch > 0 ? Status::ok : Status::singular;
+  const PoseResult result = pose_result(v);
   if (J_inv_t == nullptr) return result;
 
   Rotation Rt;  // R^T: rows n, o, a

@@ -204,7 +204,7 @@ void angle_rows(const Pose& t, const InverseValue& v, int j, double first_step, 
 PoseResult numeric_inverse(const Pose& t, Jacobian* J_inv_t) {
   if (!all_finite(t)) return invalid_input_result(J_inv_t);
   const InverseValue v = evaluate_inverse(t);
-  PoseResult result{v.pose, v.angles.cos_pitch, v.angles.cos_pitch > 0 ? Status::ok : Status::singular};
+  const PoseResult result = pose_result(v);
   if (J_inv_t == nullptr) return result;
   Jacobian& J = *J_inv_t;
 

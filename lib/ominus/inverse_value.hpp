@@ -34,6 +34,12 @@ inline InverseValue evaluate_inverse(const Pose& t, SinCos roll, SinCos pitch, S
   return v;
 }
 
+// The result an implementation returns for this value: singular exactly where
+// c' is 0 (there the angle rows of J(-) do not exist).
+inline PoseResult pose_result(const InverseValue& v) {
+  return {v.pose, v.angles.cos_pitch, v.angles.cos_pitch > 0 ? Status::ok : Status::singular};
+}
+
 inline SinCos sin_cos(double angle) { return {std::sin(angle), std::cos(angle)}; }
 
 inline InverseValue evaluate_inverse(const Pose& t) {
