@@ -1,6 +1,7 @@
 #include "report.hpp"
 
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -40,8 +41,12 @@ std::string claim_text(const AccuracyClaim& c) {
     return power == 0 ? std::string() : power == 1 ? std::string(" / c'") : " / c'^" + std::to_string(power);
   };
   std::ostringstream s;
-  s << "rotation " << c.rotation_ulps << " u" << growth(c.rotation_lock_power) << "; J " << c.jacobian_ulps << " u"
-    << growth(c.jacobian_lock_power) << "; for c' >= " << c.min_cos_pitch;
+  s << std::setprecision(3) << "rotation " << c.rotation_ulps << " u" << growth(c.rotation_lock_power) << "; J "
+    << c.jacobian_ulps << " u" << growth(c.jacobian_lock_power);
+  if (c.min_cos_pitch > 0)
+    s << "; for c' >= " << c.min_cos_pitch;
+  else
+    s << "; everywhere";
   return s.str();
 }
 
