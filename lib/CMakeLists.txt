@@ -4,6 +4,7 @@ add_library(ominus_core
   compose.cpp
   impl/reference.cpp
   impl/analytic.cpp
+  impl/quaternion.cpp
 )
 target_include_directories(ominus_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ominus_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE ominus_warnings)
