@@ -7,6 +7,7 @@ add_library(ominus_core
   impl/autodiff.cpp
   impl/kinematic.cpp
   impl/numeric.cpp
+  impl/quaternion.cpp
 )
 target_include_directories(ominus_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ominus_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE ominus_warnings)
