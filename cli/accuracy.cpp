@@ -137,9 +137,9 @@ std::string accuracy_markdown(const std::vector<props::Subject>& subjects, const
         "max over the decade of the Jacobian error (by output block) divided by the implementation's own claim (<= 1 "
         "wherever the "
         "claim holds; - outside the claimed domain).",
-        [&](const Accuracy& a) { return a.max_jacobian_claim_ratio > 0 ? fixed(a.max_jacobian_claim_ratio, 3) : "-"; });
+        [&](const Accuracy& a) { return a.max_jacobian_claim_ratio > 0 ? sci(a.max_jacobian_claim_ratio, 1) : "-"; });
   table("Rotation error / claimed tolerance", "the same for the rotation of the returned pose.",
-        [&](const Accuracy& a) { return a.max_rotation_claim_ratio > 0 ? fixed(a.max_rotation_claim_ratio, 3) : "-"; });
+        [&](const Accuracy& a) { return a.max_rotation_claim_ratio > 0 ? sci(a.max_rotation_claim_ratio, 1) : "-"; });
   table("Non-finite results (of them flagged singular)",
         "results with a NaN or infinite entry in the pose or the Jacobian; in parentheses those whose status said "
         "singular.",

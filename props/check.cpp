@@ -23,6 +23,7 @@ CheckOutcome run_property(const Property& property, const Subject& subject, cons
   metadata.description = std::string(property.claim);
   TestParams params = configuration().testParams;
   if (options.seed) params.seed = *options.seed;
+  if (!options.shrink) params.disableShrinking = true;
   const auto testable = [&] { property.body(subject); };
   SilentListener silent;
   const TestResult result = options.failure_is_expected ? checkTestable(testable, metadata, params, silent)

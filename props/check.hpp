@@ -24,6 +24,9 @@ struct CheckOptions {
   // A failure that is expected (a mutant being rejected) must not end up in
   // RapidCheck's "to reproduce, run with" summary: that is for real failures.
   bool failure_is_expected = false;
+  // Shrinking makes a counterexample readable but can take many evaluations;
+  // tests that only need to see a failure switch it off.
+  bool shrink = true;
 };
 
 // Case count and (unless given) seed come from RC_PARAMS.

@@ -25,11 +25,10 @@ TEST_P(PropertyRejects, Mutant) {
   const Case& c = GetParam();
   ASSERT_NE(c.mutant, nullptr) << "a property lists a mutant that does not exist";
   const CheckOutcome outcome =
-      run_property(*c.property, *c.mutant, {.seed = std::nullopt, .failure_is_expected = true});
+      run_property(*c.property, *c.mutant, {.seed = std::nullopt, .failure_is_expected = true, .shrink = false});
   EXPECT_FALSE(outcome.passed) << c.property->name << " did not reject " << c.mutant->name << ":\n" << outcome.message;
   if (!outcome.passed)
-    std::cout << "rejected after " << outcome.successes << " passing cases; shrunk to\n"
-              << outcome.counterexample << "\n";
+    std::cout << "rejected after " << outcome.successes << " passing cases, at\n" << outcome.counterexample << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, PropertyRejects, testing::ValuesIn(all_cases()),

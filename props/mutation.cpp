@@ -27,13 +27,13 @@ bool same_results(const Subject& a, const Subject& b, std::uint64_t seed) {
 }  // namespace
 
 std::vector<MutantVerdict> mutation_analysis(const std::vector<Subject>& mutants, const Subject& original,
-                                             std::uint64_t seed, bool every_property) {
+                                             std::uint64_t seed, bool every_property, bool shrink) {
   std::vector<MutantVerdict> verdicts;
   for (const Subject& m : mutants) {
     MutantVerdict v;
     v.mutant = &m;
     for (const Property& p : properties()) {
-      CheckOutcome outcome = run_property(p, m, {.seed = seed, .failure_is_expected = true});
+      CheckOutcome outcome = run_property(p, m, {.seed = seed, .failure_is_expected = true, .shrink = shrink});
       if (outcome.passed) continue;
       if (!v.killed) v.outcome = std::move(outcome);
       v.killed = true;

@@ -21,7 +21,8 @@ struct MutantVerdict {
 
 // `original` is the subject the mutants were made from.  With
 // `every_property` false, each mutant stops at the first property that kills it.
+// `shrink` false: a failure is enough, its counterexample is left unshrunk.
 std::vector<MutantVerdict> mutation_analysis(const std::vector<Subject>& mutants, const Subject& original,
-                                             std::uint64_t seed, bool every_property = true);
+                                             std::uint64_t seed, bool every_property = true, bool shrink = true);
 
 }  // namespace ominus::props

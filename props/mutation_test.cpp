@@ -23,7 +23,8 @@ TEST(MutationScore, EveryAnalyticMutantIsKilledOrEquivalent) {
     if (s.name == "analytic") analytic = &s;
   ASSERT_NE(analytic, nullptr);
   int killed = 0;
-  for (const MutantVerdict& v : mutation_analysis(analytic_mutants(), *analytic, 1, /*every_property=*/false)) {
+  for (const MutantVerdict& v :
+       mutation_analysis(analytic_mutants(), *analytic, 1, /*every_property=*/false, /*shrink=*/false)) {
     if (structurally_zero(v.mutant->name)) {
       EXPECT_FALSE(v.killed) << v.mutant->name << " flips a zero: nothing can kill it";
       EXPECT_TRUE(v.equivalent) << v.mutant->name;

@@ -45,15 +45,19 @@ PoseResult autodiff_inverse(const Pose& t, Jacobian* J_inv_t) {
 }  // namespace
 
 extern const Implementation autodiff;
-const Implementation autodiff{
-    "autodiff", "forward-mode AD (Eigen AutoDiffScalar) through the plain value function", autodiff_inverse,
-    // The plain value function's small entries (n_x, o_x, a_y, a_z) carry an
-    // absolute error ~u, i.e. ~u/c' relative: the angles, and through the
-    // exact chain rule of atan2 and sqrt the Jacobian, inherit it (reports/
-    // accuracy.md: errors track u/c', as the conditioning allows).  Below
-    // c' ~ 1e-12 that bound says nothing useful.
-    {.rotation_ulps = 16, .rotation_lock_power = 1, .jacobian_ulps = 32, .jacobian_lock_power = 1,
-     .min_cos_pitch = 1e-12}};
+const Implementation autodiff{"autodiff",
+                              "forward-mode AD (Eigen AutoDiffScalar) through the plain value function",
+                              autodiff_inverse,
+                              // The plain value function's small entries (n_x, o_x, a_y, a_z) carry an
+                              // absolute error ~u, i.e. ~u/c' relative: the angles, and through the
+                              // exact chain rule of atan2 and sqrt the Jacobian, inherit it (reports/
+                              // accuracy.md: errors track u/c', as the conditioning allows).  Below
+                              // c' ~ 1e-12 that bound says nothing useful.
+                              {.rotation_ulps = 16,
+                               .rotation_lock_power = 1,
+                               .jacobian_ulps = 32,
+                               .jacobian_lock_power = 1,
+                               .min_cos_pitch = 1e-12}};
 
 }  // namespace impl
 }  // namespace ominus

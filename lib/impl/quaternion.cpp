@@ -185,6 +185,8 @@ PoseResult quaternion_inverse(const Pose& t, Jacobian* J_inv_t) {
 // above 2.7e3 u/c', the worst of 4e6 at 2.3e6 u/c'.  The constant is set by
 // that tail; exact coincidences (psi = theta = fl(pi/2)) exceed any
 // constant.  The status turns singular (c' rounds to 0) only below c' ~ 1e-15.
+// By output block (props/error_model.hpp), on 2e5 draws: median 1.4 u/c',
+// 99 % below 13 u/c', 99.9 % below 110 u/c', worst 1.3e5 u/c': the same tail.
 constexpr AccuracyClaim kAccuracy{.rotation_ulps = 32,
                                   .rotation_lock_power = 0,
                                   .jacobian_ulps = 8e6,
