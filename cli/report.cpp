@@ -192,6 +192,10 @@ int report(const ReportOptions& options) {
   for (const Subject& s : props::registered_subjects()) accuracy_row(s.name, s);
   accuracy_row("*seed as printed*", *props::find_mutant("seed_as_printed"));
 
+  md << "\n## Speed\n\n"
+     << "The main job's benchmark step writes [bench.md](bench.md) right after this report: ns per pose on 1 and 2 "
+        "threads, and ratios to the transcendental floor and to the reference measured in the same run.\n";
+
   md << "\n## Errata in the seed\n\n" << errata_summary();
 
   std::filesystem::create_directories(options.directory);
