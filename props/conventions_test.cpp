@@ -116,3 +116,42 @@ TEST(Registry, BatchEntryMatchesScalarEntry) {
 
 }  // namespace
 }  // namespace ominus
+
+namespace ominus {
+namespace {
+
+// Design notes §2 for every registered implementation, at the inputs no
+// generator draws: non-finite values, and angles of 1e300 rad.
+TEST(EveryImplementation, NonFiniteInputIsInvalidAndAllNaN) {
+  for (const Implementation* impl : registry())
+    for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+      for (int i = 0; i < 6; ++i) {
+        Pose t;
+        t << 1, 2, 3, 0.1, 0.2, 0.3;
+        t[i] = bad;
+        Jacobian J;
+        const PoseResult r = impl->inverse(t, &J);
+        EXPECT_EQ(r.status, Status::invalid_input) << impl->name;
+        EXPECT_TRUE(r.pose.array().isNaN().all()) << impl->name;
+        EXPECT_TRUE(J.array().isNaN().all()) << impl->name;
+      }
+}
+
+TEST(EveryImplementation, HugeAnglesGiveAFiniteCanonicalPose) {
+  for (const Implementation* impl : registry()) {
+    Pose t;
+    t << 1e12, -1e-300, 3, 1e300, -3e299, 7e300;
+    Jacobian J;
+    const PoseResult r = impl->inverse(t, &J);
+    EXPECT_TRUE(r.pose.allFinite()) << impl->name;
+    EXPECT_NE(r.status, Status::invalid_input) << impl->name;
+    if (r.status == Status::ok) {
+      EXPECT_TRUE(J.allFinite()) << impl->name;
+    }
+    EXPECT_LE(std::abs(r.pose[kRoll]), std::numbers::pi) << impl->name;
+    EXPECT_LE(std::abs(r.pose[kPitch]), std::numbers::pi / 2) << impl->name;
+  }
+}
+
+}  // namespace
+}  // namespace ominus
