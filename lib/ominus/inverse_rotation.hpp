@@ -35,8 +35,9 @@ struct RotationEntries {
 inline constexpr double kNearLockAx = 0.9;
 
 namespace rotation_detail {
-// pi = kPi1 + kPi2 + kPi3 to 160 bits (Cody-Waite split).
-inline constexpr double kPi1 = 0x1.921fb54442d18p+1, kPi2 = 0x1.1a62633145c07p-53, kPi3 = -0x1.f1976b7ed8fbcp-109;
+// pi = kPi[0] + ... + kPi[4] to 149 bits (Cody-Waite).  The first four have 23
+// significant bits, so k * kPi[i] is exact for |k| < 2^30 without an fma.
+inline constexpr double kPi[5] = {0x1.921fb4p+1, 0x1.4442dp-23, 0x1.846988p-47, 0x1.8cc518p-71, -0x1.fc8f8cbb5bf6cp-96};
 
 struct Sum {
   double value, error;  // value + error = a + b exactly (Knuth's two-sum)
@@ -48,26 +49,24 @@ inline Sum two_sum(double a, double b) {
 
 // sin and cos of x + y, accurate relative to the result even where it
 // vanishes (x + y next to a multiple of pi, which is where gimbal lock is).
-// x + y = s + e exactly; s = k pi + r with k pi = (hi1 + lo1) + (hi2 + lo2) +
-// k kPi3 (fma splits the products exactly), s - hi1 exact (Sterbenz), and
-// the small rest summed with compensation, so r carries an error ~u |r| +
-// u^2 |k| 1e-15 at most.  For |k| >= 2^30 (|x + y| > 3e9) the sum's rounding
-// e enters as sin(s) cos(e) + cos(s) sin(e), whose cancellation costs
-// u^2 |x + y| absolute.
+// x + y = s + e exactly; s = k pi + r with s - k kPi[0] exact (Sterbenz), the
+// other products exact but the last, and the small rest summed with
+// compensation, so r carries an error ~u |r| + u^2 |k| 1e-28 at most.  For
+// |x + y| >= 2^30 the sum's rounding e enters as sin(s) cos(e) + cos(s) sin(e),
+// whose cancellation costs u^2 |x + y| absolute.
 inline SinCos sincos_of_exact_sum(double x, double y) {
   const Sum sum = two_sum(x, y);
-  const double k = std::nearbyint(sum.value / kPi1);
-  if (std::abs(k) < 0x1p30) {
-    const double hi1 = k * kPi1, lo1 = std::fma(k, kPi1, -hi1);
-    const double hi2 = k * kPi2, lo2 = std::fma(k, kPi2, -hi2);
-    double r = sum.value - hi1, compensation = 0;
-    for (const double term : {-lo1, -hi2, -lo2, -k * kPi3, sum.error}) {
+  if (std::abs(sum.value) < 0x1p30) {
+    constexpr double kRound = 0x1.8p52;  // adding and subtracting it rounds to an integer
+    const double k = (sum.value * (1 / kPi[0]) + kRound) - kRound;
+    double r = sum.value - k * kPi[0], compensation = 0;
+    for (const double term : {-k * kPi[1], -k * kPi[2], -k * kPi[3], -k * kPi[4], sum.error}) {
       const Sum step = two_sum(r, term);
       r = step.value;
       compensation += step.error;
     }
     r += compensation;
-    const double sign = std::fmod(k, 2.0) == 0 ? 1.0 : -1.0;
+    const double sign = (static_cast<long long>(k) & 1) == 0 ? 1.0 : -1.0;
     return {sign * std::sin(r), sign * std::cos(r)};
   }
   const double ss = std::sin(sum.value), cs = std::cos(sum.value);
