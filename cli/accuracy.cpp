@@ -103,7 +103,7 @@ std::string accuracy_markdown(const std::vector<props::Subject>& subjects, const
      << "kappa = (1 + |psi| + |theta| + |phi|) / cos(theta'); u = 2^-53.\n\n";
 
   auto table = [&](const std::string& title, const std::string& note, auto cell) {
-    md << "## " << title << "\n\n" << note << "\n\n| 1 - |a_x| | cases |";
+    md << "## " << title << "\n\n" << note << "\n\n| 1 - \\|a_x\\| | cases |";
     for (const props::Subject& s : subjects) md << " " << s.name << " |";
     md << "\n|---|---|";
     for (std::size_t i = 0; i < subjects.size(); ++i) md << "---|";
