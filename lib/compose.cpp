@@ -17,19 +17,13 @@
 #include "ominus/rotation.hpp"
 
 namespace ominus {
-namespace {
-
-SinCos sincos_of(double angle) { return {std::sin(angle), std::cos(angle)}; }
-
-}  // namespace
-
 PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacobian* J_compose_t2) {
   if (!all_finite(t1) || !all_finite(t2)) {
     if (J_compose_t2 != nullptr) invalid_input_result(J_compose_t2);
     return invalid_input_result(J_compose_t1);
   }
-  const SinCos pitch1 = sincos_of(t1[kPitch]), yaw1 = sincos_of(t1[kYaw]);
-  const SinCos roll2 = sincos_of(t2[kRoll]), pitch2 = sincos_of(t2[kPitch]);
+  const SinCos pitch1 = sin_cos(t1[kPitch]), yaw1 = sin_cos(t1[kYaw]);
+  const SinCos roll2 = sin_cos(t2[kRoll]), pitch2 = sin_cos(t2[kPitch]);
   const Rotation R1 = rotation_of(t1);
   const Rotation R3 = R1 * rotation_of(t2);
   const Translation R1p2 = R1 * t2.head<3>();
@@ -40,7 +34,7 @@ PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacob
   r.cos_pitch = cos_pitch_of(to_array(R3));
   r.status = r.cos_pitch > 0 ? Status::ok : Status::singular;
 
-  const SinCos roll3 = sincos_of(a3.roll), pitch3 = sincos_of(a3.pitch), yaw3 = sincos_of(a3.yaw);
+  const SinCos roll3 = sin_cos(a3.roll), pitch3 = sin_cos(a3.pitch), yaw3 = sin_cos(a3.yaw);
   const double inv_cos3 = r.status == Status::ok ? 1 / r.cos_pitch : std::numeric_limits<double>::quiet_NaN();
   if (J_compose_t1 != nullptr) {
     Jacobian& J = *J_compose_t1;

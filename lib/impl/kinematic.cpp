@@ -38,7 +38,7 @@ PoseResult kinematic_inverse(const Pose& t, Jacobian* J_inv_t) {
     J.block<3, 3>(3, 3).setConstant(std::numeric_limits<double>::quiet_NaN());
     return result;
   }
-  const SinCos roll_out{std::sin(a.roll), std::cos(a.roll)};
+  const SinCos roll_out = sin_cos(a.roll);
   const SinCos pitch_out{-e.ax, a.cos_pitch};  // sin(theta') = -a_x, cos(theta') = c'
   J.block<3, 3>(3, 3) = (-1 / a.cos_pitch) * body_velocity_to_euler_rates_scaled(roll_out, pitch_out) * E_space;
   return result;

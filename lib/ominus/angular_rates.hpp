@@ -5,6 +5,8 @@
 // omega_s = phi' e_z + theta' Rz e_y + psi' Rz Ry e_x.
 #pragma once
 
+#include <cmath>
+
 #include "ominus/pose.hpp"
 
 namespace ominus {
@@ -12,6 +14,8 @@ namespace ominus {
 struct SinCos {
   double s, c;
 };
+
+inline SinCos sin_cos(double angle) { return {std::sin(angle), std::cos(angle)}; }
 
 // Columns: d/dpsi, d/dtheta, d/dphi.
 inline Eigen::Matrix3d euler_rates_to_space_velocity(SinCos pitch, SinCos yaw) {

@@ -40,8 +40,6 @@ inline PoseResult pose_result(const InverseValue& v) {
   return {v.pose, v.angles.cos_pitch, v.angles.cos_pitch > 0 ? Status::ok : Status::singular};
 }
 
-inline SinCos sin_cos(double angle) { return {std::sin(angle), std::cos(angle)}; }
-
 inline InverseValue evaluate_inverse(const Pose& t) {
   return evaluate_inverse(t, sin_cos(t[kRoll]), sin_cos(t[kPitch]), sin_cos(t[kYaw]));
 }
