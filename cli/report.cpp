@@ -51,12 +51,8 @@ std::string claim_text(const AccuracyClaim& c) {
 }
 
 std::string mutation_markdown(const std::vector<props::MutantVerdict>& verdicts, std::uint64_t seed) {
-  int killed = 0, equivalent = 0;
-  for (const auto& v : verdicts) {
-    killed += v.killed ? 1 : 0;
-    equivalent += v.equivalent ? 1 : 0;
-  }
-  const int scored = static_cast<int>(verdicts.size()) - equivalent;
+  const props::MutationScore s = props::score(verdicts);
+  const int killed = s.killed, equivalent = s.equivalent, scored = s.killed + s.survived;
   std::ostringstream md;
   md << "# Mutation score of the analytic implementation\n\n"
      << "Generated " << now_utc() << " by `ominus report`. Each mutant is `analytic` with one defect "
@@ -114,8 +110,7 @@ int report(const ReportOptions& options) {
   for (const Subject& s : props::registered_subjects())
     if (s.name == "analytic") analytic = &s;
   const auto verdicts = props::mutation_analysis(props::analytic_mutants(), *analytic, options.fixed_seed);
-  bool mutation_complete = true;
-  for (const auto& v : verdicts) mutation_complete = mutation_complete && (v.killed || v.equivalent);
+  const bool mutation_complete = props::score(verdicts).survived == 0;
 
   // 4. Accuracy against the oracle: generic poses, and the mix that concentrates on lock.
   std::cerr << "ominus report: oracle on " << options.accuracy_samples << " generic and " << options.accuracy_samples
@@ -167,14 +162,10 @@ int report(const ReportOptions& options) {
        << (r.outcome.passed ? "**survived**" : "rejected after " + std::to_string(r.outcome.successes)) << " | "
        << (r.outcome.passed ? "" : first_line_code(r.outcome.counterexample)) << " |\n";
 
-  int killed = 0, equivalent = 0;
-  for (const auto& v : verdicts) {
-    killed += v.killed ? 1 : 0;
-    equivalent += v.equivalent ? 1 : 0;
-  }
+  const props::MutationScore mutation = props::score(verdicts);
   md << "\n## Mutation score\n\n"
-     << killed << " of " << verdicts.size() - static_cast<std::size_t>(equivalent)
-     << " non-equivalent mutants of `analytic` killed, " << equivalent
+     << mutation.killed << " of " << mutation.killed + mutation.survived
+     << " non-equivalent mutants of `analytic` killed, " << mutation.equivalent
      << " equivalent; each with its counterexample in [mutation.md](mutation.md).\n";
 
   md << "\n## Accuracy on generic poses\n\n"

@@ -46,4 +46,10 @@ std::vector<MutantVerdict> mutation_analysis(const std::vector<Subject>& mutants
   return verdicts;
 }
 
+MutationScore score(const std::vector<MutantVerdict>& verdicts) {
+  MutationScore s;
+  for (const MutantVerdict& v : verdicts) ++(v.killed ? s.killed : v.equivalent ? s.equivalent : s.survived);
+  return s;
+}
+
 }  // namespace ominus::props

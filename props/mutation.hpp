@@ -19,6 +19,11 @@ struct MutantVerdict {
   bool equivalent = false;
 };
 
+struct MutationScore {
+  int killed = 0, equivalent = 0, survived = 0;
+};
+MutationScore score(const std::vector<MutantVerdict>& verdicts);
+
 // `original` is the subject the mutants were made from.  With
 // `every_property` false, each mutant stops at the first property that kills it.
 // `shrink` false: a failure is enough, its counterexample is left unshrunk.

@@ -256,10 +256,4 @@ const std::vector<Property>& catalogue() {
 
 std::span<const Property> properties() { return catalogue(); }
 
-const Property* find_property(std::string_view name) {
-  const auto& all = catalogue();
-  const auto it = std::find_if(all.begin(), all.end(), [&](const Property& p) { return p.name == name; });
-  return it == all.end() ? nullptr : &*it;
-}
-
 }  // namespace ominus::props

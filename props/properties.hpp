@@ -20,6 +20,5 @@ struct Property {
 };
 
 std::span<const Property> properties();
-const Property* find_property(std::string_view name);
 
 }  // namespace ominus::props
