@@ -49,11 +49,6 @@ Subject mutate_compose(const Subject& base, std::string name, int which, int row
   return m;
 }
 
-// The difference the seed's printed N(3,2) makes: + 2 a_z x cos(phi).
-double printed_n32_difference(const Pose& t) {
-  return 2 * std::cos(t[kPitch]) * std::cos(t[kRoll]) * t[kX] * std::cos(t[kYaw]);
-}
-
 std::vector<Subject> make_reference_mutants() {
   const Subject reference = subject_of(*find_implementation("reference"));
   Subject printed = reference;
@@ -119,6 +114,10 @@ std::vector<Subject> make_analytic_mutants() {
 }
 
 }  // namespace
+
+double printed_n32_difference(const Pose& t) {
+  return 2 * std::cos(t[kPitch]) * std::cos(t[kRoll]) * t[kX] * std::cos(t[kYaw]);
+}
 
 const std::vector<Subject>& registered_subjects() {
   static const std::vector<Subject> subjects = [] {

@@ -32,4 +32,8 @@ const std::vector<Subject>& reference_mutants();
 const std::vector<Subject>& analytic_mutants();
 const Subject* find_mutant(std::string_view name);
 
+// What the seed's printed N(3,2) adds to the correct one: 2 a_z x cos(phi),
+// a_z = cos(theta) cos(psi) (reports/errata.md).
+double printed_n32_difference(const Pose& t);
+
 }  // namespace ominus::props
