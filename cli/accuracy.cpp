@@ -85,10 +85,13 @@ AccuracyByDecade measure_by_decade(const props::Subject& subject, const OracleSa
   return by_decade;
 }
 
-std::string accuracy_markdown(const std::vector<props::Subject>& subjects, const OracleSample& sample,
-                              std::uint64_t seed) {
-  std::vector<AccuracyByDecade> results;
-  for (const props::Subject& s : subjects) results.push_back(measure_by_decade(s, sample));
+AccuracyBySubject measure_by_decade(const std::vector<props::Subject>& subjects, const OracleSample& sample) {
+  AccuracyBySubject measured;
+  for (const props::Subject& s : subjects) measured.emplace_back(s.name, measure_by_decade(s, sample));
+  return measured;
+}
+
+std::string accuracy_markdown(const AccuracyBySubject& measured, const OracleSample& sample, std::uint64_t seed) {
   AccuracyByDecade cases;  // which decades occur, and how often
   for (const oracle::Inverse& o : sample.truth) ++cases[decade_of(o.cos_pitch)].cases;
 
@@ -104,13 +107,13 @@ std::string accuracy_markdown(const std::vector<props::Subject>& subjects, const
 
   auto table = [&](const std::string& title, const std::string& note, auto cell) {
     md << "## " << title << "\n\n" << note << "\n\n| 1 - \\|a_x\\| | cases |";
-    for (const props::Subject& s : subjects) md << " " << s.name << " |";
+    for (const auto& [name, by_decade] : measured) md << " " << name << " |";
     md << "\n|---|---|";
-    for (std::size_t i = 0; i < subjects.size(); ++i) md << "---|";
+    for (std::size_t i = 0; i < measured.size(); ++i) md << "---|";
     md << "\n";
     for (const auto& [decade, count] : cases) {
       md << "| " << decade_label(decade) << " | " << count.cases << " |";
-      for (const AccuracyByDecade& r : results) {
+      for (const auto& [name, r] : measured) {
         const auto it = r.find(decade);
         md << " " << (it == r.end() ? std::string("-") : cell(it->second)) << " |";
       }

@@ -40,8 +40,11 @@ using AccuracyByDecade = std::map<int, Accuracy, std::greater<>>;
 Accuracy measure(const props::Subject& subject, const OracleSample& sample);
 AccuracyByDecade measure_by_decade(const props::Subject& subject, const OracleSample& sample);
 
+// Each subject's accuracy by decade, by name, in the subjects' order.
+using AccuracyBySubject = std::vector<std::pair<std::string, AccuracyByDecade>>;
+AccuracyBySubject measure_by_decade(const std::vector<props::Subject>& subjects, const OracleSample& sample);
+
 // reports/accuracy.md: one table per measure, decades down, implementations across.
-std::string accuracy_markdown(const std::vector<props::Subject>& subjects, const OracleSample& sample,
-                              std::uint64_t seed);
+std::string accuracy_markdown(const AccuracyBySubject& measured, const OracleSample& sample, std::uint64_t seed);
 
 }  // namespace ominus::cli

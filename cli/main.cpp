@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "eval.hpp"
+#include "gate.hpp"
 #include "ominus/implementation.hpp"
 #include "report.hpp"
 
@@ -45,7 +46,38 @@ int main(int argc, char** argv) {
   report->add_option("--samples", report_options.accuracy_samples, "Poses in the accuracy sample")
       ->capture_default_str();
 
+  auto* gate = app.add_subcommand(
+      "gate",
+      "The regression gate: the checks of `report`, then accuracy per implementation and decade of distance\n"
+      "  to lock against the committed baseline, and speed (ratios to the floor, from one benchmark run)\n"
+      "  against the baseline's ratios.  Writes gate.md and the reports.  Exit 1 on a regression or a failed\n"
+      "  check, 2 when it cannot compare.");
+  ominus::cli::GateOptions gate_options;
+  std::uint64_t gate_fresh_seed = 0;
+  gate->add_option("--out", gate_options.report.directory, "Directory for the reports")->capture_default_str();
+  gate->add_option("--seed", gate_options.report.fixed_seed, "The fixed seed (the baseline's)")->capture_default_str();
+  auto* gate_fresh =
+      gate->add_option("--fresh-seed", gate_fresh_seed, "The second seed (default: drawn at random, printed)");
+  gate->add_option("--samples", gate_options.report.accuracy_samples,
+                   "Poses in the accuracy sample (at most the baseline's)")
+      ->capture_default_str();
+  gate->add_option("--baseline", gate_options.baseline, "Directory of accuracy.csv and speed.csv")
+      ->capture_default_str();
+  gate->add_option("--bench", gate_options.bench_json, "Google Benchmark JSON of this run (ominus_bench)");
+  gate->add_option("--floor", gate_options.floor, "The benchmark speed is measured against")->capture_default_str();
+  gate->add_option("--speed-tolerance", gate_options.speed_tolerance, "Allowed growth of a time ratio (0.1 = 10 %)")
+      ->capture_default_str();
+  gate->add_flag("--update-baseline", gate_options.update_baseline, "Record this run as the baseline");
+  gate->add_flag("!--no-mutation", gate_options.report.mutation_analysis, "Skip the analytic mutation analysis");
+  gate->add_option("--inject", gate_options.inject,
+                   "implementation=mutant: check a mutant (props/mutants.cpp) in its place, to see the gate fail");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (gate->parsed()) {
+    if (gate_fresh->count() > 0) gate_options.report.fresh_seed = gate_fresh_seed;
+    return ominus::cli::gate(gate_options);
+  }
 
   if (report->parsed()) {
     if (fresh->count() > 0) report_options.fresh_seed = fresh_seed;

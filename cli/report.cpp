@@ -1,5 +1,6 @@
 #include "report.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -22,12 +23,6 @@ namespace {
 using props::CheckOutcome;
 using props::Property;
 using props::Subject;
-
-struct PropertyRun {
-  const Property* property;
-  std::string subject;
-  CheckOutcome fixed_seed, fresh_seed;
-};
 
 // The first line of a text, as Markdown code.
 std::string first_line_code(const std::string& text) {
@@ -77,56 +72,76 @@ std::string mutation_markdown(const std::vector<props::MutantVerdict>& verdicts,
 
 }  // namespace
 
-int report(const ReportOptions& options) {
-  const std::uint64_t fresh_seed = options.fresh_seed.value_or(std::random_device{}() * 0x9E3779B97F4A7C15ull);
-  std::cerr << "ominus report: properties with seeds " << options.fixed_seed << " (fixed) and " << fresh_seed
+bool ReportRun::all_properties_hold() const {
+  return std::all_of(property_runs.begin(), property_runs.end(),
+                     [](const PropertyRun& r) { return r.fixed_seed.passed && r.fresh_seed.passed; });
+}
+
+bool ReportRun::all_mutants_rejected() const {
+  return std::none_of(mutant_runs.begin(), mutant_runs.end(), [](const MutantRun& r) { return r.outcome.passed; });
+}
+
+bool ReportRun::mutation_complete() const { return props::score(verdicts).survived == 0; }
+
+ReportRun run_checks(const ReportOptions& options) {
+  ReportRun run;
+  run.fixed_seed = options.fixed_seed;
+  run.fresh_seed = options.fresh_seed.value_or(std::random_device{}() * 0x9E3779B97F4A7C15ull);
+  run.subjects = options.subjects.empty() ? props::registered_subjects() : options.subjects;
+  std::cerr << "ominus: properties with seeds " << run.fixed_seed << " (fixed) and " << run.fresh_seed
             << " (fresh)\n";
 
-  // 1. Every property on every registered implementation, two seeds.
-  std::vector<PropertyRun> property_runs;
-  bool all_hold = true;
+  // 1. Every property on every implementation, two seeds.
   for (const Property& p : props::properties())
-    for (const Subject& s : props::registered_subjects()) {
-      PropertyRun run{&p, s.name, props::run_property(p, s, {.seed = options.fixed_seed}),
-                      props::run_property(p, s, {.seed = fresh_seed})};
-      all_hold = all_hold && run.fixed_seed.passed && run.fresh_seed.passed;
-      property_runs.push_back(std::move(run));
-    }
+    for (const Subject& s : run.subjects)
+      run.property_runs.push_back({&p, s.name, props::run_property(p, s, {.seed = run.fixed_seed}),
+                                   props::run_property(p, s, {.seed = run.fresh_seed})});
 
   // 2. Every property on each reference mutant it must reject.
-  std::vector<MutantRun> mutant_runs;
-  bool all_rejected = true;
   for (const Property& p : props::properties())
     for (std::string_view name : p.must_reject) {
       const Subject* m = props::find_mutant(name);
-      MutantRun run{&p, m, props::run_property(p, *m, {.seed = options.fixed_seed, .failure_is_expected = true})};
-      all_rejected = all_rejected && !run.outcome.passed;
-      mutant_runs.push_back(std::move(run));
+      run.mutant_runs.push_back(
+          {&p, m, props::run_property(p, *m, {.seed = run.fixed_seed, .failure_is_expected = true})});
     }
 
   // 3. The mutation set of analytic against the whole catalogue.
-  std::cerr << "ominus report: mutation analysis of analytic\n";
-  const Subject* analytic = nullptr;
-  for (const Subject& s : props::registered_subjects())
-    if (s.name == "analytic") analytic = &s;
-  const auto verdicts = props::mutation_analysis(props::analytic_mutants(), *analytic, options.fixed_seed);
-  const bool mutation_complete = props::score(verdicts).survived == 0;
+  if (options.mutation_analysis) {
+    std::cerr << "ominus: mutation analysis of analytic\n";
+    const Subject* analytic = nullptr;
+    for (const Subject& s : props::registered_subjects())
+      if (s.name == "analytic") analytic = &s;
+    run.verdicts = props::mutation_analysis(props::analytic_mutants(), *analytic, run.fixed_seed);
+  }
 
   // 4. Accuracy against the oracle: generic poses, and the mix that concentrates on lock.
-  std::cerr << "ominus report: oracle on " << options.accuracy_samples << " generic and " << options.accuracy_samples
+  std::cerr << "ominus: oracle on " << options.accuracy_samples << " generic and " << options.accuracy_samples
             << " mixed poses\n";
-  const OracleSample generic = oracle_sample("generic", options.accuracy_samples, options.fixed_seed);
-  const OracleSample mixed = oracle_sample("any", options.accuracy_samples, options.fixed_seed);
+  run.generic = oracle_sample("generic", options.accuracy_samples, run.fixed_seed);
+  run.mixed = oracle_sample("any", options.accuracy_samples, run.fixed_seed);
+  run.accuracy_by_decade = measure_by_decade(run.subjects, run.mixed);
+  return run;
+}
 
-  const bool pass = all_hold && all_rejected && mutation_complete;
+void write_reports(const ReportRun& run, const ReportOptions& options, const std::string& verdict_section) {
+  const bool all_hold = run.all_properties_hold(), all_rejected = run.all_mutants_rejected();
+  const bool mutation_complete = run.mutation_complete(), pass = run.pass();
+  const std::uint64_t fresh_seed = run.fresh_seed;
+  const auto& property_runs = run.property_runs;
+  const auto& mutant_runs = run.mutant_runs;
+  const auto& verdicts = run.verdicts;
+  const auto& generic = run.generic;
   std::ostringstream md;
   md << "# ominus report\n\n"
      << "Generated " << now_utc() << " by `ominus report` on " << machine_description() << ".\n\n"
      << "**Verdict: " << (pass ? "PASS" : "FAIL") << "** - "
      << (all_hold ? "every property holds on every implementation" : "a property FAILS on an implementation") << "; "
      << (all_rejected ? "every property rejects the mutants it lists" : "a listed mutant SURVIVED") << "; "
-     << (mutation_complete ? "the analytic mutation set is fully killed" : "an analytic mutant SURVIVED") << ".\n\n";
-
+     << (verdicts.empty()       ? "the analytic mutation analysis was skipped"
+         : mutation_complete ? "the analytic mutation set is fully killed"
+                             : "an analytic mutant SURVIVED")
+     << ".\n\n"
+     << verdict_section;
   md << "## Implementations and their claims\n\n"
      << "Each implementation declares the accuracy it claims (lib/ominus/implementation.hpp); the properties hold it "
         "to that claim inside its domain and check the singularity contract everywhere.\n\n"
@@ -180,7 +195,7 @@ int report(const ReportOptions& options) {
        << sci(median(a.jacobian_frobenius)) << " | " << sci(a.max_jacobian_frobenius) << " | "
        << sci(a.max_jacobian_block) << " | " << a.non_finite << " |\n";
   };
-  for (const Subject& s : props::registered_subjects()) accuracy_row(s.name, s);
+  for (const Subject& s : run.subjects) accuracy_row(s.name, s);
   accuracy_row("*seed as printed*", *props::find_mutant("seed_as_printed"));
 
   md << "\n## Speed\n\n"
@@ -192,12 +207,18 @@ int report(const ReportOptions& options) {
   std::filesystem::create_directories(options.directory);
   std::ofstream(options.directory / "report.md") << md.str();
   std::ofstream(options.directory / "errata.md") << errata_markdown(generic, options.fixed_seed, mutant_runs);
-  std::ofstream(options.directory / "mutation.md") << mutation_markdown(verdicts, options.fixed_seed);
+  if (!verdicts.empty())
+    std::ofstream(options.directory / "mutation.md") << mutation_markdown(verdicts, options.fixed_seed);
   std::ofstream(options.directory / "accuracy.md")
-      << accuracy_markdown(props::registered_subjects(), mixed, options.fixed_seed);
-  std::cerr << "ominus report: wrote report.md, errata.md, mutation.md, accuracy.md in " << options.directory.string()
-            << "; verdict " << (pass ? "PASS" : "FAIL") << "\n";
-  return pass ? 0 : 1;
+      << accuracy_markdown(run.accuracy_by_decade, run.mixed, options.fixed_seed);
+  std::cerr << "ominus: wrote report.md, errata.md, mutation.md, accuracy.md in " << options.directory.string()
+            << "; checks " << (pass ? "PASS" : "FAIL") << "\n";
+}
+
+int report(const ReportOptions& options) {
+  const ReportRun run = run_checks(options);
+  write_reports(run, options);
+  return run.pass() ? 0 : 1;
 }
 
 }  // namespace ominus::cli

@@ -1,11 +1,20 @@
 // `ominus report`: runs the property catalogue and measures accuracy, then
-// writes reports/report.md and reports/errata.md.  Every number in them comes
-// from the run that wrote them.
+// writes reports/report.md, errata.md, mutation.md and accuracy.md.  Every
+// number in them comes from the run that wrote them.  `ominus gate` runs the
+// same checks and compares them with a baseline (gate.hpp).
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
+
+#include "accuracy.hpp"
+#include "check.hpp"
+#include "errata.hpp"
+#include "mutation.hpp"
+#include "subject.hpp"
 
 namespace ominus::cli {
 
@@ -14,10 +23,40 @@ struct ReportOptions {
   std::uint64_t fixed_seed = 1;             // the reproducible run
   std::optional<std::uint64_t> fresh_seed;  // the exploratory run; drawn when absent
   std::size_t accuracy_samples = 20000;
+  bool mutation_analysis = true;           // the analytic mutation set (the longest step)
+  std::vector<props::Subject> subjects;    // empty: every registered implementation
 };
 
-// 0 when every property holds on every implementation and every listed
-// mutant is rejected, 1 otherwise.
+struct PropertyRun {
+  const props::Property* property;
+  std::string subject;
+  props::CheckOutcome fixed_seed, fresh_seed;
+};
+
+// What the checks found, before anything is written.
+struct ReportRun {
+  std::uint64_t fixed_seed = 0, fresh_seed = 0;
+  std::vector<props::Subject> subjects;
+  std::vector<PropertyRun> property_runs;
+  std::vector<MutantRun> mutant_runs;
+  std::vector<props::MutantVerdict> verdicts;  // empty when the mutation analysis was skipped
+  OracleSample generic, mixed;
+  AccuracyBySubject accuracy_by_decade;  // on the mixed sample
+
+  bool all_properties_hold() const;
+  bool all_mutants_rejected() const;
+  bool mutation_complete() const;  // no surviving analytic mutant
+  bool pass() const { return all_properties_hold() && all_mutants_rejected() && mutation_complete(); }
+};
+
+ReportRun run_checks(const ReportOptions& options);
+
+// Writes the reports; `verdict_section` (Markdown, may be empty) is put
+// right after the verdict line of report.md, e.g. the gate's summary.
+void write_reports(const ReportRun& run, const ReportOptions& options, const std::string& verdict_section = {});
+
+// run_checks + write_reports: 0 when every property holds on every
+// implementation and every listed mutant is rejected, 1 otherwise.
 int report(const ReportOptions& options);
 
 }  // namespace ominus::cli

@@ -49,3 +49,16 @@ set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--jacobian" LA
 add_executable(ominus_mutation_test mutation_test.cpp)
 target_link_libraries(ominus_mutation_test PRIVATE ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_mutation_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mutation)
+
+add_executable(ominus_gate_test gate_test.cpp)
+target_link_libraries(ominus_gate_test PRIVATE ominus_cli_lib GTest::gtest GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_gate_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gate)
+
+# The whole gate against the committed baseline: green on unchanged code, red
+# on an injected sign error in one Jacobian entry (d psi' / d theta of analytic).
+set(gate_run $<TARGET_FILE:ominus> gate --baseline ${PROJECT_SOURCE_DIR}/reports/baseline --samples 2000 --no-mutation)
+add_test(NAME gate.unchanged_passes COMMAND ${gate_run} --out gate-unchanged)
+add_test(NAME gate.catches_injected_sign_error
+         COMMAND sh -c "! \"$0\" \"$@\" --out gate-injected --inject analytic=analytic_sign_J45 && grep -q 'analytic, .*Jacobian error' gate-injected/gate.md"
+                 ${gate_run})
+set_tests_properties(gate.unchanged_passes gate.catches_injected_sign_error PROPERTIES LABELS gate)
