@@ -12,6 +12,7 @@ endif()
 
 option(OMINUS_BUILD_TESTS "Build the property suite (props/)" ON)
 option(OMINUS_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
+option(OMINUS_TEST_BRING_YOUR_OWN "Test an out-of-tree implementation in a second build (examples/)" OFF)
 
 # Every dependency is a Debian package (scripts/setup installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -34,4 +35,7 @@ add_subdirectory(props)  # the property harness; its tests when OMINUS_BUILD_TES
 add_subdirectory(cli)
 if(OMINUS_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(OMINUS_BUILD_TESTS AND OMINUS_TEST_BRING_YOUR_OWN)
+  add_subdirectory(examples)
 endif()

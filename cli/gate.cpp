@@ -165,7 +165,9 @@ int gate(const GateOptions& options) {
   std::ostringstream summary;
   summary << "**Regression gate: " << (pass ? "PASS" : "FAIL") << "** - " << regressions
           << " regression(s) against the baseline; details in [gate.md](gate.md).\n\n";
-  write_reports(run, report_options, summary.str());
+  write_reports(run, report_options,
+                {summary.str(), options.bench_json ? read_median_throughput(*options.bench_json)
+                                                   : std::map<BenchKey, double>{}});
   std::cerr << "ominus gate: " << regressions << " regression(s); wrote gate.md; verdict "
             << (pass && run.pass() ? "PASS" : "FAIL") << "\n";
   return pass && run.pass() ? 0 : 1;

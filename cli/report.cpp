@@ -16,6 +16,7 @@
 #include "generators.hpp"
 #include "mutation.hpp"
 #include "report_format.hpp"
+#include "summary.hpp"
 
 namespace ominus::cli {
 namespace {
@@ -123,7 +124,7 @@ ReportRun run_checks(const ReportOptions& options) {
   return run;
 }
 
-void write_reports(const ReportRun& run, const ReportOptions& options, const std::string& verdict_section) {
+void write_reports(const ReportRun& run, const ReportOptions& options, const ReportExtras& extras) {
   const bool all_hold = run.all_properties_hold(), all_rejected = run.all_mutants_rejected();
   const bool mutation_complete = run.mutation_complete(), pass = run.pass();
   const std::uint64_t fresh_seed = run.fresh_seed;
@@ -141,7 +142,7 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const std
          : mutation_complete ? "the analytic mutation set is fully killed"
                              : "an analytic mutant SURVIVED")
      << ".\n\n"
-     << verdict_section;
+     << extras.verdict_section << summary_markdown(run, extras.throughput);
   md << "## Implementations and their claims\n\n"
      << "Each implementation declares the accuracy it claims (lib/ominus/implementation.hpp); the properties hold it "
         "to that claim inside its domain and check the singularity contract everywhere.\n\n"

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "accuracy.hpp"
+#include "bench_results.hpp"
 #include "check.hpp"
 #include "errata.hpp"
 #include "mutation.hpp"
@@ -51,9 +52,13 @@ struct ReportRun {
 
 ReportRun run_checks(const ReportOptions& options);
 
-// Writes the reports; `verdict_section` (Markdown, may be empty) is put
-// right after the verdict line of report.md, e.g. the gate's summary.
-void write_reports(const ReportRun& run, const ReportOptions& options, const std::string& verdict_section = {});
+// What the report shows beside the checks, when the caller has it.
+struct ReportExtras {
+  std::string verdict_section;              // Markdown after the verdict line, e.g. the gate's summary
+  std::map<BenchKey, double> throughput;    // median items/s of this job's benchmark run
+};
+
+void write_reports(const ReportRun& run, const ReportOptions& options, const ReportExtras& extras = {});
 
 // run_checks + write_reports: 0 when every property holds on every
 // implementation and every listed mutant is rejected, 1 otherwise.

@@ -7,6 +7,7 @@
 namespace ominus::impl {
 #define OMINUS_IMPLEMENTATION(name) extern const Implementation name;
 #include "implementations.list"
+#include "extra_implementations.list"
 #undef OMINUS_IMPLEMENTATION
 }  // namespace ominus::impl
 
@@ -15,11 +16,19 @@ namespace {
 constexpr std::array kRegistry = {
 #define OMINUS_IMPLEMENTATION(name) &impl::name,
 #include "implementations.list"
+#include "extra_implementations.list"
 #undef OMINUS_IMPLEMENTATION
 };
+// The in-tree ones come first.
+constexpr std::size_t kInTree = std::size({
+#define OMINUS_IMPLEMENTATION(name) &impl::name,
+#include "implementations.list"
+#undef OMINUS_IMPLEMENTATION
+});
 }  // namespace
 
 std::span<const Implementation* const> registry() { return kRegistry; }
+std::span<const Implementation* const> in_tree_registry() { return std::span(kRegistry).first(kInTree); }
 
 const Implementation* find_implementation(std::string_view name) {
   const auto it =

@@ -119,12 +119,21 @@ double printed_n32_difference(const Pose& t) {
   return 2 * std::cos(t[kPitch]) * std::cos(t[kRoll]) * t[kX] * std::cos(t[kYaw]);
 }
 
+namespace {
+std::vector<Subject> subjects_of(std::span<const Implementation* const> implementations) {
+  std::vector<Subject> s;
+  for (const Implementation* impl : implementations) s.push_back(subject_of(*impl));
+  return s;
+}
+}  // namespace
+
 const std::vector<Subject>& registered_subjects() {
-  static const std::vector<Subject> subjects = [] {
-    std::vector<Subject> s;
-    for (const Implementation* impl : registry()) s.push_back(subject_of(*impl));
-    return s;
-  }();
+  static const std::vector<Subject> subjects = subjects_of(registry());
+  return subjects;
+}
+
+const std::vector<Subject>& in_tree_subjects() {
+  static const std::vector<Subject> subjects = subjects_of(in_tree_registry());
   return subjects;
 }
 

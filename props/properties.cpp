@@ -170,15 +170,16 @@ void first_order_taylor(const Subject& s) {
   }
 }
 
-// Every registered implementation that claims accuracy here agrees with the
-// subject within the sum of the two claims.
+// Every in-tree implementation that claims accuracy here agrees with the
+// subject within the sum of the two claims.  (Implementations from outside the
+// tree and peers are checked against ours, never ours against them.)
 void implementations_agree(const Subject& s) {
   const Case c = draw_case();
   const double cp = c.truth.cos_pitch;
   RC_PRE(in_domain(s, cp));
   Jacobian J;
   const PoseResult r = s.inverse(c.t, &J);
-  for (const Subject& other : registered_subjects()) {
+  for (const Subject& other : in_tree_subjects()) {
     if (other.name == s.name || !in_domain(other, cp)) continue;
     Jacobian J_other;
     const PoseResult o = other.inverse(c.t, &J_other);

@@ -25,6 +25,8 @@ struct Subject {
 
 // One subject per registered implementation, in registry order.
 const std::vector<Subject>& registered_subjects();
+// Those of lib/implementations.list only (see in_tree_registry()).
+const std::vector<Subject>& in_tree_subjects();
 
 // Deliberately wrong subjects: mutants of the reference (each property lists
 // those it must reject) and the mutation set of the analytic implementation.

@@ -42,8 +42,14 @@ struct Implementation {
   void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) const;
 };
 
-// Every registered implementation, in the order of lib/implementations.list.
+// Every registered implementation, in the order of lib/implementations.list,
+// then those added from outside the tree (OMINUS_EXTRA_IMPLEMENTATIONS).
 std::span<const Implementation* const> registry();
+
+// Only those of lib/implementations.list: what other implementations are
+// cross-checked against, so that a wrong one brought from outside fails its
+// own checks and not ours.
+std::span<const Implementation* const> in_tree_registry();
 
 // The registered implementation of that name, or null.
 const Implementation* find_implementation(std::string_view name);

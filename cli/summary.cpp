@@ -1,0 +1,119 @@
+#include "summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "report_format.hpp"
+
+namespace ominus::cli {
+namespace {
+
+// "Usable" Jacobian: relative error below this (far below any EKF's noise).
+constexpr double kUsable = 1e-8;
+
+struct Row {
+  std::string name;
+  bool properties_hold = true;
+  double worst_jacobian = 0, worst_rotation_ulps = 0;  // over every decade with finite results
+  int non_finite = 0, unflagged_non_finite = 0;
+  int first_unusable_decade = 0;  // 0: usable in every decade sampled
+  double ns_per_pose_with_J = NAN, ns_per_pose_with_J_2 = NAN;
+};
+
+double ns_per_pose(const std::map<BenchKey, double>& throughput, const std::string& name, int threads) {
+  const auto it = throughput.find({"inverse/" + name + "/pose+J", threads});
+  return it == throughput.end() || it->second <= 0 ? NAN : 1e9 / it->second;
+}
+
+std::vector<Row> rows(const ReportRun& run, const std::map<BenchKey, double>& throughput) {
+  std::vector<Row> out;
+  for (const auto& [name, by_decade] : run.accuracy_by_decade) {
+    Row row{name};
+    for (const PropertyRun& p : run.property_runs)
+      if (p.subject == name) row.properties_hold = row.properties_hold && p.fixed_seed.passed && p.fresh_seed.passed;
+    for (const auto& [decade, a] : by_decade) {  // from far to near
+      row.non_finite += a.non_finite;
+      row.unflagged_non_finite += a.non_finite - std::min(a.non_finite, a.singular);
+      if (a.cases > a.non_finite) {
+        row.worst_jacobian = std::max(row.worst_jacobian, a.max_jacobian_block);
+        row.worst_rotation_ulps = std::max(row.worst_rotation_ulps, a.max_rotation_ulps);
+      }
+      const bool usable = a.non_finite == 0 && a.max_jacobian_block <= kUsable;
+      if (!usable && row.first_unusable_decade == 0) row.first_unusable_decade = decade;
+    }
+    row.ns_per_pose_with_J = ns_per_pose(throughput, name, 1);
+    row.ns_per_pose_with_J_2 = ns_per_pose(throughput, name, 2);
+    out.push_back(row);
+  }
+  return out;
+}
+
+std::string usable_text(const Row& r) {
+  if (r.first_unusable_decade == 0) return "everywhere sampled";
+  if (r.first_unusable_decade == -1) return "not even far from lock";
+  return "down to 1 - \\|a_x\\| ~ 1e" + std::to_string(r.first_unusable_decade + 1);
+}
+
+// The decade nearest to lock that the sample reaches short of exact lock.
+int nearest_decade(const ReportRun& run) {
+  int nearest = 0;
+  for (const auto& [name, by_decade] : run.accuracy_by_decade)
+    for (const auto& [decade, a] : by_decade)
+      if (decade > -400) nearest = std::min(nearest, decade);
+  return nearest;
+}
+
+}  // namespace
+
+std::string summary_markdown(const ReportRun& run, const std::map<BenchKey, double>& throughput) {
+  const std::vector<Row> all = rows(run, throughput);
+  // The recommendation: every property holds, J usable at every distance to
+  // lock that doubles reach; of those, the fastest (or, without benchmarks, the most accurate).
+  const Row* best = nullptr;
+  for (const Row& r : all) {
+    if (!r.properties_hold || r.first_unusable_decade != 0) continue;
+    const auto key = [&](const Row& x) {
+      return std::isnan(x.ns_per_pose_with_J) ? x.worst_jacobian : x.ns_per_pose_with_J;
+    };
+    if (best == nullptr || key(r) < key(*best)) best = &r;
+  }
+  const Row* fastest = nullptr;
+  for (const Row& r : all)
+    if (!std::isnan(r.ns_per_pose_with_J) && (fastest == nullptr || r.ns_per_pose_with_J < fastest->ns_per_pose_with_J))
+      fastest = &r;
+
+  std::ostringstream md;
+  md << "## Which implementation to use\n\n";
+  if (best == nullptr) {
+    md << "**None**: no implementation passes every property with a usable Jacobian (relative error <= "
+       << sci(kUsable, 0) << ") at every distance to lock sampled.\n\n";
+  } else {
+    md << "**`" << best->name << "`**: every property holds on it, and its Jacobian stays within " << sci(best->worst_jacobian)
+       << " of the oracle (by output block) and its pose within " << fixed(best->worst_rotation_ulps, 1)
+       << " u in rotation at every distance to gimbal lock sampled, down to 1 - |a_x| ~ 1e" << nearest_decade(run)
+       << ".";
+    if (!std::isnan(best->ns_per_pose_with_J))
+      md << " It takes " << fixed(best->ns_per_pose_with_J, 0) << " ns per pose with J on 1 thread.";
+    if (fastest != nullptr && fastest != best)
+      md << " Faster, but not usable at every distance to lock or failing a property: `" << fastest->name << "` ("
+         << fixed(fastest->ns_per_pose_with_J, 0) << " ns, Jacobian usable " << usable_text(*fastest) << ").";
+    md << "\n\n";
+  }
+  md << "| implementation | properties | worst J error | worst rotation [u] | J usable (error <= " << sci(kUsable, 0)
+     << ") | non-finite results (not flagged) | ns/pose with J, 1 thread | 2 threads |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  for (const Row& r : all)
+    md << "| " << r.name << " | " << (r.properties_hold ? "all hold" : "**FAIL**") << " | " << sci(r.worst_jacobian)
+       << " | " << fixed(r.worst_rotation_ulps, 1) << " | " << usable_text(r) << " | " << r.non_finite << " ("
+       << r.unflagged_non_finite << ") | " << (std::isnan(r.ns_per_pose_with_J) ? "-" : fixed(r.ns_per_pose_with_J, 0))
+       << " | " << (std::isnan(r.ns_per_pose_with_J_2) ? "-" : fixed(r.ns_per_pose_with_J_2, 0)) << " |\n";
+  md << "\nErrors against the oracle on " << run.mixed.poses.size()
+     << " poses of the mixed generator (seed " << run.fixed_seed
+     << "), worst over every decade of distance to lock; J by output block (translation rows and angle rows each "
+        "against their own norm); u = 2^-53. Speed: median of the benchmark run of the same job (bench.md).\n\n";
+  return md.str();
+}
+
+}  // namespace ominus::cli
