@@ -90,8 +90,11 @@ ReducedAngle reduce_angle(double angle) {
   return {hi, low - (hi - s2)};
 }
 
+// The spacing of doubles above |x| (at the largest double, where nothing is
+// above, the spacing below: the same binade).
 double spacing_at(double x) {
   const double a = std::abs(x);
+  if (a == std::numeric_limits<double>::max()) return a - std::nextafter(a, 0.0);
   return std::nextafter(a, std::numeric_limits<double>::infinity()) - a;
 }
 
@@ -131,10 +134,13 @@ std::array<double, 3> angle_changes(const AngleVectors& sample, const AngleVecto
 // centre its derivative there is exactly
 //   (d+ w- - d- w+) / (sin(s+) w- - sin(s-) w+),  w = 1 - cos(s) = 2 sin^2(s/2)
 // (d = sample - centre): one wide difference, rounding errors u |p| only.
+// The formula holds for any two offsets: next to the largest double, where
+// hi +- step overflows, both samples are taken on the other side.
 void translation_rows(const Pose& t, const InverseValue& v, int j, Jacobian& J) {
   const ReducedAngle angle = reduce_angle(t[j]);
   const double step = std::max(kTranslationRowStep, spacing_at(angle.hi));  // > pi/2 only beyond 2^50 rad
-  const double plus = angle.hi + step, minus = angle.hi - step;
+  const double plus = std::isfinite(angle.hi + step) ? angle.hi + step : angle.hi - 2 * step;
+  const double minus = std::isfinite(angle.hi - step) ? angle.hi - step : angle.hi + 2 * step;
   const double s_plus = (plus - angle.hi) - angle.lo, s_minus = (minus - angle.hi) - angle.lo;
   auto translation_at = [&](double at) {
     return Translation(inverse_translation(entries_with(t, v, j, at), t[kX], t[kY], t[kZ]) - v.pose.head<3>());

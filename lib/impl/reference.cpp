@@ -1,6 +1,7 @@
 // The seed's closed form for (-)t and J(-), transcribed equation by equation.
 // Equation numbers refer to the seed derivation; R' = R^T has columns n', o', a'
 // equal to the rows of R.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -40,7 +41,7 @@ PoseResult inverse(const Pose& t, Jacobian* J_inv_t, SeedForm form) {
   const double phip = std::atan2(npy, npx);
   const double cos_pitch = npx * std::cos(phip) + npy * std::sin(phip);
   r.pose << xp, yp, zp, canonical_angle(std::atan2(opz, apz)), std::atan2(-npz, cos_pitch), canonical_angle(phip);
-  r.cos_pitch = cos_pitch;
+  r.cos_pitch = std::clamp(cos_pitch, 0.0, 1.0);  // a distance to lock: eq. 3's form can round past 1
 
   const double one_minus_ax2 = 1 - ax * ax;  // (1 - a_x^2) of eq. 7
   r.status = one_minus_ax2 > 0 ? Status::ok : Status::singular;

@@ -53,7 +53,9 @@ inline Sum two_sum(double a, double b) {
 // other products exact but the last, and the small rest summed with
 // compensation, so r carries an error ~u |r| + u^2 |k| 1e-28 at most.  For
 // |x + y| >= 2^30 the sum's rounding e enters as sin(s) cos(e) + cos(s) sin(e),
-// whose cancellation costs u^2 |x + y| absolute.
+// whose cancellation costs u^2 |x + y| absolute.  Where x + y overflows, the
+// angle-addition formula: absolute errors of a few u (no accuracy is claimed
+// for angles beyond 2^50 rad anyway).
 inline SinCos sincos_of_exact_sum(double x, double y) {
   const Sum sum = two_sum(x, y);
   if (std::abs(sum.value) < 0x1p30) {
@@ -68,6 +70,10 @@ inline SinCos sincos_of_exact_sum(double x, double y) {
     r += compensation;
     const double sign = (static_cast<long long>(k) & 1) == 0 ? 1.0 : -1.0;
     return {sign * std::sin(r), sign * std::cos(r)};
+  }
+  if (!std::isfinite(sum.value)) {  // x + y overflows (both near the largest double): angle addition
+    const double sx = std::sin(x), cx = std::cos(x), sy = std::sin(y), cy = std::cos(y);
+    return {sx * cy + cx * sy, cx * cy - sx * sy};
   }
   const double ss = std::sin(sum.value), cs = std::cos(sum.value);
   const double se = std::sin(sum.error), ce = std::cos(sum.error);
