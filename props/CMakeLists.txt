@@ -6,6 +6,7 @@ add_library(ominus_props
   error_model.cpp
   mutants.cpp
   properties.cpp
+  extreme_inputs.cpp
   check.cpp
   mutation.cpp
 )

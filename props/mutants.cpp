@@ -72,6 +72,22 @@ std::vector<Subject> make_reference_mutants() {
       mutate(reference, "yaw_offset", [](const Pose&, PoseResult& r, Jacobian*) { r.pose[kYaw] += 1e-9; }),
       mutate(reference, "yaw_not_canonical",  // the same rotation, yaw' outside (-pi, pi]
              [](const Pose&, PoseResult& r, Jacobian*) { r.pose[kYaw] += 2 * std::numbers::pi; }),
+      // The edges of the doubles (extreme_inputs.hpp).
+      mutate(reference, "nonfinite_input_reported_ok",
+             [](const Pose&, PoseResult& r, Jacobian*) {
+               if (r.status == Status::invalid_input) r.status = Status::ok;
+             }),
+      mutate(reference, "nonfinite_translation_angles_computed",  // angles from finite angles, as if p did not matter
+             [](const Pose& t, PoseResult& r, Jacobian*) {
+               if (r.status != Status::invalid_input || !t.tail<3>().allFinite()) return;
+               Pose rotation_only = t;
+               rotation_only.head<3>().setZero();
+               r.pose.tail<3>() = find_implementation("reference")->inverse(rotation_only, nullptr).pose.tail<3>();
+             }),
+      mutate(reference, "huge_yaw_unreduced",  // yaw' = -phi, right only for a pure yaw, and not reduced
+             [](const Pose& t, PoseResult& r, Jacobian*) {
+               if (std::abs(t[kYaw]) > 1e6) r.pose[kYaw] = -t[kYaw];
+             }),
       mutate_compose(reference, "compose_J1_entry_flipped", 1, kX, kPitch),  // d x3 / d theta1
       mutate_compose(reference, "compose_J2_entry_flipped", 2, kYaw, kYaw),  // d phi3 / d phi2
   };

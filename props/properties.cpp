@@ -4,7 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "canonical.hpp"
 #include "error_model.hpp"
+#include "extreme_inputs.hpp"
 #include "generators.hpp"
 #include "ominus/oracle.hpp"
 #include "ominus/rotation.hpp"
@@ -57,10 +59,7 @@ void singularity_contract(const Subject& s) {
            << ")\n";
   RC_ASSERT(r.pose.allFinite());
   RC_ASSERT(r.status != Status::invalid_input);
-  constexpr double pi = std::numbers::pi;
-  RC_ASSERT(r.pose[kRoll] > -pi && r.pose[kRoll] <= pi);
-  RC_ASSERT(r.pose[kYaw] > -pi && r.pose[kYaw] <= pi);
-  RC_ASSERT(r.pose[kPitch] >= -pi / 2 && r.pose[kPitch] <= pi / 2);
+  RC_ASSERT(has_canonical_angles(r.pose));
   RC_ASSERT(std::isfinite(r.cos_pitch) && r.cos_pitch >= 0 && r.cos_pitch <= 1);
   if (r.status == Status::ok) RC_ASSERT(J.allFinite());
   // Singular only where the implementation said its claims end.
@@ -220,6 +219,11 @@ const std::vector<Property>& catalogue() {
        "finite canonical pose, status ok inside the claimed domain, finite J whenever the status is ok",
        singularity_contract,
        {"yaw_not_canonical"}},
+      {"extreme_inputs_follow_the_contract",
+       "NaN or +-inf in: invalid_input, all NaN out; any finite input (subnormal, 1e300, huge translation): ok or "
+       "singular, finite canonical angles, cos_pitch in [0, 1], finite J when ok",
+       extreme_inputs_follow_the_contract,
+       {"nonfinite_input_reported_ok", "nonfinite_translation_angles_computed", "huge_yaw_unreduced"}},
       {"compose_with_inverse_is_identity",
        "t (+) (-)t = 0 and (-)t (+) t = 0",
        compose_with_inverse_is_identity,
