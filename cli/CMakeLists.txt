@@ -1,4 +1,4 @@
-add_library(ominus_cli_lib csv.cpp eval.cpp report.cpp report_format.cpp accuracy.cpp errata.cpp)
+add_library(ominus_cli_lib csv.cpp csv_reader.cpp eval.cpp report.cpp report_format.cpp accuracy.cpp errata.cpp)
 target_include_directories(ominus_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ominus_cli_lib PUBLIC ominus_core ominus_oracle ominus_props PRIVATE ominus_warnings)
 

@@ -1,5 +1,6 @@
 #include "csv.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -10,6 +11,17 @@ std::string_view trim(std::string_view s) {
   if (first == std::string_view::npos) return {};
   const auto last = s.find_last_not_of(" \t");
   return s.substr(first, last - first + 1);
+}
+// A field for a message: at most 40 bytes, cut at a character boundary (a
+// field can be a megabyte long).
+std::string quoted(std::string_view field) {
+  constexpr std::size_t kShown = 40;
+  std::size_t cut = std::min(field.size(), kShown);
+  while (cut < field.size() && cut > 0 && (static_cast<unsigned char>(field[cut]) & 0xc0) == 0x80) --cut;
+  std::string text = "'";
+  text.append(field.substr(0, cut));
+  if (cut == field.size()) return text.append("'");
+  return text.append("...' (").append(std::to_string(field.size())).append(" bytes)");
 }
 std::string_view strip_line_end(std::string_view line) {
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
@@ -51,16 +63,16 @@ bool parse_number(std::string_view field, double& value, std::string& reason) {
   }
   // from_chars takes no sign of its own after we strip one: refuse "+-1", "--1".
   if (digits.empty() || digits.front() == '+' || digits.front() == '-') {
-    reason = "not a number: '" + std::string(field) + "'";
+    reason = "not a number: " + quoted(field);
     return false;
   }
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value, format);
   if (error == std::errc::result_out_of_range) {
-    reason = "out of the range of double: '" + std::string(field) + "'";
+    reason = "out of the range of double: " + quoted(field);
     return false;
   }
   if (error != std::errc() || end != digits.data() + digits.size()) {
-    reason = "not a number: '" + std::string(field) + "'";
+    reason = "not a number: " + quoted(field);
     return false;
   }
   if (negative) value = -value;

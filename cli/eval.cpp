@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "csv.hpp"
+#include "csv_reader.hpp"
 #include "ominus/compose.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/nonfinite.hpp"
@@ -72,38 +73,6 @@ void append_jacobian(std::string& out, const Jacobian& J) {
     }
 }
 
-// Where each input pose column and each passed-through column sit in a record.
-struct Layout {
-  std::vector<std::size_t> pose_fields;  // inverse: 6, compose: 12
-  std::vector<std::size_t> passthrough_fields;
-  std::size_t field_count = 0;
-};
-
-bool make_layout(const std::vector<std::string_view>& header, const std::vector<std::string>& wanted, Layout& layout,
-                 std::string& reason) {
-  layout.field_count = header.size();
-  layout.pose_fields.assign(wanted.size(), header.size());
-  for (std::size_t f = 0; f < header.size(); ++f) {
-    bool is_pose = false;
-    for (std::size_t w = 0; w < wanted.size(); ++w) {
-      if (header[f] != wanted[w]) continue;
-      if (layout.pose_fields[w] != header.size()) {
-        reason = "column '" + wanted[w] + "' appears twice";
-        return false;
-      }
-      layout.pose_fields[w] = f;
-      is_pose = true;
-    }
-    if (!is_pose) layout.passthrough_fields.push_back(f);
-  }
-  for (std::size_t w = 0; w < wanted.size(); ++w)
-    if (layout.pose_fields[w] == header.size()) {
-      reason = "missing column '" + wanted[w] + "'";
-      return false;
-    }
-  return true;
-}
-
 }  // namespace
 
 int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOptions& options) {
@@ -135,28 +104,20 @@ int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOp
     wanted = pose_columns("");
   }
 
-  std::string header_line, line;
-  long line_number = 0;
-  std::vector<std::string_view> header;  // views into header_line
-  while (header.empty() && std::getline(in, header_line)) {
-    ++line_number;
-    if (!csv::is_blank(header_line)) header = csv::split(header_line);
-  }
-  if (header.empty()) {
-    errors << "ominus eval: empty input: expected a header line naming the columns "
-           << (compose_op ? "x1..phi1,x2..phi2" : "x,y,z,psi,theta,phi") << "\n";
-    return 2;
-  }
-  Layout layout;
-  std::string reason;
-  if (!make_layout(header, wanted, layout, reason)) {
-    errors << "ominus eval: line " << line_number << ": bad header: " << reason << "\n";
+  csv::Reader reader(in, wanted);
+  csv::Problem problem;
+  if (!reader.read_header(problem)) {
+    if (problem.line_number == 0)
+      errors << "ominus eval: empty input: expected a header line naming the columns "
+             << (compose_op ? "x1..phi1,x2..phi2" : "x,y,z,psi,theta,phi") << "\n";
+    else
+      errors << "ominus eval: line " << problem.line_number << ": " << problem.reason << "\n";
     return 2;
   }
 
   std::string text;  // the output, written in large blocks
-  for (std::size_t f : layout.passthrough_fields) {
-    text += header[f];
+  for (std::string_view name : reader.passthrough_columns()) {
+    text += name;
     text += ',';
   }
   for (std::size_t w = 0; w < wanted.size(); ++w) text += (w ? "," : "") + wanted[w];
@@ -171,25 +132,16 @@ int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOp
   }
 
   int bad_lines = 0;
-  std::vector<double> numbers(wanted.size());
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (csv::is_blank(line)) continue;
-    const std::vector<std::string_view> fields = csv::split(line);
-    bool good = fields.size() == layout.field_count;
-    if (!good)
-      reason = "expected " + std::to_string(layout.field_count) + " fields, found " + std::to_string(fields.size());
-    for (std::size_t w = 0; good && w < wanted.size(); ++w) {
-      good = csv::parse_number(fields[layout.pose_fields[w]], numbers[w], reason);
-      if (!good) reason = "column '" + wanted[w] + "': " + reason;
-    }
-    if (!good) {
+  csv::Record record;
+  for (csv::Reader::Outcome outcome; (outcome = reader.next(record, problem)) != csv::Reader::Outcome::end;) {
+    if (outcome == csv::Reader::Outcome::bad_line) {
       ++bad_lines;
-      errors << "ominus eval: line " << line_number << ": " << reason << "\n";
+      errors << "ominus eval: line " << problem.line_number << ": " << problem.reason << "\n";
       continue;
     }
-    for (std::size_t f : layout.passthrough_fields) {
-      text += fields[f];
+    const std::vector<double>& numbers = record.numbers;
+    for (std::string_view field : record.passthrough) {
+      text += field;
       text += ',';
     }
     for (std::size_t w = 0; w < wanted.size(); ++w) {

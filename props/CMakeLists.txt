@@ -50,3 +50,10 @@ set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--jacobian" LA
 add_executable(ominus_mutation_test mutation_test.cpp)
 target_link_libraries(ominus_mutation_test PRIVATE ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_mutation_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mutation)
+
+# The CSV reader on bad input: properties over random bytes and corrupted
+# files, and one example per kind of bad input.
+add_executable(ominus_csv_reader_test csv_reader_test.cpp)
+target_link_libraries(ominus_csv_reader_test PRIVATE ominus_cli_lib rapidcheck_gtest GTest::gtest GTest::gtest_main
+                      ominus_warnings)
+gtest_discover_tests(ominus_csv_reader_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
