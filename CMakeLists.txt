@@ -13,6 +13,18 @@ endif()
 option(OMINUS_BUILD_TESTS "Build the property suite (props/)" ON)
 option(OMINUS_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
 
+# Warnings on our own targets only.
+add_library(ominus_warnings INTERFACE)
+target_compile_options(ominus_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wshadow)
+
+# The fuzz preset builds the CSV reader's fuzz target and nothing else.
+option(OMINUS_FUZZ_ONLY "Build only the libFuzzer target of the CSV reader (fuzz/; needs clang)" OFF)
+if(OMINUS_FUZZ_ONLY)
+  enable_testing()
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 # Every dependency is a Debian package (scripts/setup installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)          # Multiprecision (the oracle), Math constants
@@ -21,10 +33,6 @@ find_package(CLI11 2.1 REQUIRED)           # the command line of `ominus`
 
 # Source paths in assertion messages (and so in reports) relative to the tree.
 add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
-
-# Warnings on our own targets only.
-add_library(ominus_warnings INTERFACE)
-target_compile_options(ominus_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wshadow)
 
 if(OMINUS_BUILD_TESTS)
   enable_testing()
