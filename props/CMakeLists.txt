@@ -57,3 +57,12 @@ add_executable(ominus_csv_reader_test csv_reader_test.cpp)
 target_link_libraries(ominus_csv_reader_test PRIVATE ominus_cli_lib rapidcheck_gtest GTest::gtest GTest::gtest_main
                       ominus_warnings)
 gtest_discover_tests(ominus_csv_reader_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# Every implementation from two threads at once (also under ThreadSanitizer:
+# preset tsan, which builds only this and the benchmarks).
+find_package(Threads REQUIRED)
+add_executable(ominus_threads_test threads_test.cpp)
+target_link_libraries(ominus_threads_test PRIVATE ominus_core Threads::Threads GTest::gtest GTest::gtest_main
+                      ominus_warnings)
+gtest_discover_tests(ominus_threads_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
+
