@@ -66,3 +66,16 @@ target_link_libraries(ominus_threads_test PRIVATE ominus_core Threads::Threads G
                       ominus_warnings)
 gtest_discover_tests(ominus_threads_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
 
+# Reproducibility: a failure prints its seed and a reproduce string that
+# replays it (replay_demo fails on a mutant on purpose; only the script runs it).
+add_executable(ominus_replay_demo replay_demo.cpp)
+target_link_libraries(ominus_replay_demo PRIVATE ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
+add_test(NAME props.failure_prints_seed_and_replays
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.sh $<TARGET_FILE:ominus_replay_demo>)
+set_tests_properties(props.failure_prints_seed_and_replays PROPERTIES LABELS props)
+
+# Soak runs split across machines (scripts/soak): two GoogleTest shards of
+# the property catalogue together run every test exactly once.
+add_test(NAME props.two_shards_run_every_test_once
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sharding_test.sh $<TARGET_FILE:ominus_props_test> *PropertyHolds*)
+set_tests_properties(props.two_shards_run_every_test_once PROPERTIES LABELS props)
