@@ -1,6 +1,6 @@
 // The contract at the edges of the doubles: NaN, +-inf, subnormals, +-0,
-// angles of 1e300 rad and translations of 1e300 (design notes §2, README
-// "Inputs at the edges of the doubles").
+// angles of 1e300 rad and translations of 1e300 (design notes §2; README,
+// "Conventions").
 #pragma once
 
 #include <rapidcheck.h>
