@@ -84,9 +84,9 @@ std::vector<Subject> make_reference_mutants() {
                rotation_only.head<3>().setZero();
                r.pose.tail<3>() = find_implementation("reference")->inverse(rotation_only, nullptr).pose.tail<3>();
              }),
-      mutate(reference, "huge_yaw_unreduced",  // yaw' = -phi, right only for a pure yaw, and not reduced
+      mutate(reference, "huge_angles_unreduced",  // -angles, right for one axis only, and not reduced
              [](const Pose& t, PoseResult& r, Jacobian*) {
-               if (std::abs(t[kYaw]) > 1e6) r.pose[kYaw] = -t[kYaw];
+               if (t.tail<3>().cwiseAbs().maxCoeff() > 1e6) r.pose.tail<3>() = -t.tail<3>();
              }),
       mutate_compose(reference, "compose_J1_entry_flipped", 1, kX, kPitch),  // d x3 / d theta1
       mutate_compose(reference, "compose_J2_entry_flipped", 2, kYaw, kYaw),  // d phi3 / d phi2

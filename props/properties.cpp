@@ -223,7 +223,7 @@ const std::vector<Property>& catalogue() {
        "NaN or +-inf in: invalid_input, all NaN out; any finite input (subnormal, 1e300, huge translation): ok or "
        "singular, finite canonical angles, cos_pitch in [0, 1], finite J when ok",
        extreme_inputs_follow_the_contract,
-       {"nonfinite_input_reported_ok", "nonfinite_translation_angles_computed", "huge_yaw_unreduced"}},
+       {"nonfinite_input_reported_ok", "nonfinite_translation_angles_computed", "huge_angles_unreduced"}},
       {"compose_with_inverse_is_identity",
        "t (+) (-)t = 0 and (-)t (+) t = 0",
        compose_with_inverse_is_identity,
