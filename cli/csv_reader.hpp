@@ -31,6 +31,8 @@ struct Problem {
 class Reader {
  public:
   Reader(std::istream& in, std::vector<std::string> wanted_columns, std::size_t max_line_length = kMaxLineLength);
+  Reader(const Reader&) = delete;  // holds views into its own header line
+  Reader& operator=(const Reader&) = delete;
 
   // The header is the first line that is not blank (a UTF-8 byte-order mark
   // before it is ignored).  False when there is none or it lacks a wanted
