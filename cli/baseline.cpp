@@ -20,7 +20,7 @@ struct CsvFile {
 
 CsvFile read_csv(const std::filesystem::path& file, std::size_t columns) {
   std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read " + file.string());
+  if (!in) throw std::runtime_error("cannot read " + file.string() + " (`ominus gate --update-baseline` records one)");
   CsvFile csv;
   bool header = true;
   int number = 0;
