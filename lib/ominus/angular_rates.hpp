@@ -11,9 +11,12 @@
 
 namespace ominus {
 
-struct SinCos {
-  double s, c;
+// A sine and cosine of one angle; S is double or a vector of lanes (simd_*.hpp).
+template <class S>
+struct SinCosOf {
+  S s, c;
 };
+using SinCos = SinCosOf<double>;
 
 inline SinCos sin_cos(double angle) { return {std::sin(angle), std::cos(angle)}; }
 

@@ -21,14 +21,20 @@
 #include <cmath>
 
 #include "ominus/angular_rates.hpp"
+#include "ominus/lanes.hpp"
 
 namespace ominus {
 
-struct RotationEntries {
-  double nx, ny, nz;  // first column n
-  double ox, oy, oz;  // second column o
-  double ax, ay, az;  // third column a
+// Written once for S = double and for vectors of lanes (simd_*.hpp): branches
+// on a lane's value are selects, and a rarely needed form is computed only
+// when some lane needs it.
+template <class S>
+struct RotationEntriesOf {
+  S nx, ny, nz;  // first column n
+  S ox, oy, oz;  // second column o
+  S ax, ay, az;  // third column a
 };
+using RotationEntries = RotationEntriesOf<double>;
 
 // |a_x| above which the cancellation-free form is used (c' < 0.44: the plain
 // products would lose more than a factor 2.3 there).
@@ -39,11 +45,13 @@ namespace rotation_detail {
 // significant bits, so k * kPi[i] is exact for |k| < 2^30 without an fma.
 inline constexpr double kPi[5] = {0x1.921fb4p+1, 0x1.4442dp-23, 0x1.846988p-47, 0x1.8cc518p-71, -0x1.fc8f8cbb5bf6cp-96};
 
+template <class S>
 struct Sum {
-  double value, error;  // value + error = a + b exactly (Knuth's two-sum)
+  S value, error;  // value + error = a + b exactly (Knuth's two-sum)
 };
-inline Sum two_sum(double a, double b) {
-  const double s = a + b, b_virtual = s - a;
+template <class S>
+Sum<S> two_sum(const S& a, const S& b) {
+  const S s = a + b, b_virtual = s - a;
   return {s, (a - (s - b_virtual)) + (b - b_virtual)};
 }
 
@@ -54,51 +62,56 @@ inline Sum two_sum(double a, double b) {
 // compensation, so r carries an error ~u |r| + u^2 |k| 1e-28 at most.  For
 // |x + y| >= 2^30 the sum's rounding e enters as sin(s) cos(e) + cos(s) sin(e),
 // whose cancellation costs u^2 |x + y| absolute.
-inline SinCos sincos_of_exact_sum(double x, double y) {
-  const Sum sum = two_sum(x, y);
-  if (std::abs(sum.value) < 0x1p30) {
-    constexpr double kRound = 0x1.8p52;  // adding and subtracting it rounds to an integer
-    const double k = (sum.value * (1 / kPi[0]) + kRound) - kRound;
-    double r = sum.value - k * kPi[0], compensation = 0;
-    for (const double term : {-k * kPi[1], -k * kPi[2], -k * kPi[3], -k * kPi[4], sum.error}) {
-      const Sum step = two_sum(r, term);
-      r = step.value;
-      compensation += step.error;
-    }
-    r += compensation;
-    const double sign = (static_cast<long long>(k) & 1) == 0 ? 1.0 : -1.0;
-    return {sign * std::sin(r), sign * std::cos(r)};
+template <class S>
+SinCosOf<S> sincos_of_exact_sum(const S& x, const S& y) {
+  using std::abs;
+  const Sum<S> sum = two_sum(x, y);
+  const auto reducible = abs(sum.value) < 0x1p30;
+  const S k = round_to_integer(sum.value * (1 / kPi[0]));
+  S r = sum.value - k * kPi[0], compensation = 0;
+  for (const S term : {-k * kPi[1], -k * kPi[2], -k * kPi[3], -k * kPi[4], sum.error}) {
+    const Sum<S> step = two_sum(r, term);
+    r = step.value;
+    compensation += step.error;
   }
-  const double ss = std::sin(sum.value), cs = std::cos(sum.value);
-  const double se = std::sin(sum.error), ce = std::cos(sum.error);
-  return {ss * ce + cs * se, cs * ce - ss * se};
+  r += compensation;
+  const auto k_odd = round_to_integer(k * 0.5) != k * 0.5;
+  const SinCosOf<S> reduced = sin_cos(r);
+  SinCosOf<S> result{select(k_odd, -reduced.s, reduced.s), select(k_odd, -reduced.c, reduced.c)};
+  if (all_lanes(reducible)) return result;
+  const SinCosOf<S> of_value = sin_cos(sum.value), of_error = sin_cos(sum.error);
+  result.s = select(reducible, result.s, of_value.s * of_error.c + of_value.c * of_error.s);
+  result.c = select(reducible, result.c, of_value.c * of_error.c - of_value.s * of_error.s);
+  return result;
 }
 }  // namespace rotation_detail
 
 // R's entries from the angles and their sines and cosines.
-inline RotationEntries rotation_entries(double roll, double yaw, SinCos r, SinCos p, SinCos y) {
-  RotationEntries e;
+template <class S>
+RotationEntriesOf<S> rotation_entries(const S& roll, const S& yaw, SinCosOf<S> r, SinCosOf<S> p, SinCosOf<S> y) {
+  using std::abs;
+  RotationEntriesOf<S> e;
   e.nx = y.c * p.c;
   e.ny = y.s * p.c;
   e.nz = -p.s;
   e.oz = p.c * r.s;
   e.az = p.c * r.c;
   e.ax = y.c * p.s * r.c + y.s * r.s;
-  if (std::abs(e.ax) <= kNearLockAx) {
-    e.ox = y.c * p.s * r.s - y.s * r.c;
-    e.oy = y.s * p.s * r.s + y.c * r.c;
-    e.ay = y.s * p.s * r.c - y.c * r.s;
-    return e;
-  }
-  const SinCos plus = rotation_detail::sincos_of_exact_sum(roll, yaw);
-  const SinCos minus = rotation_detail::sincos_of_exact_sum(roll, -yaw);
-  const double c2 = p.c * p.c;
-  const double P = p.s >= 0 ? (1 + p.s) / 2 : c2 / (2 * (1 - p.s));
-  const double M = p.s >= 0 ? c2 / (2 * (1 + p.s)) : (1 - p.s) / 2;
-  e.ox = P * minus.s - M * plus.s;
-  e.oy = P * minus.c + M * plus.c;
-  e.ax = P * minus.c - M * plus.c;
-  e.ay = -P * minus.s - M * plus.s;
+  e.ox = y.c * p.s * r.s - y.s * r.c;
+  e.oy = y.s * p.s * r.s + y.c * r.c;
+  e.ay = y.s * p.s * r.c - y.c * r.s;
+  const auto plain = abs(e.ax) <= kNearLockAx;
+  if (all_lanes(plain)) return e;
+  const SinCosOf<S> plus = rotation_detail::sincos_of_exact_sum(roll, yaw);
+  const SinCosOf<S> minus = rotation_detail::sincos_of_exact_sum(roll, -yaw);
+  const S c2 = p.c * p.c;
+  const auto north = p.s >= 0;
+  const S P = select(north, (1 + p.s) / 2, c2 / (2 * (1 - p.s)));
+  const S M = select(north, c2 / (2 * (1 + p.s)), (1 - p.s) / 2);
+  e.ox = select(plain, e.ox, P * minus.s - M * plus.s);
+  e.oy = select(plain, e.oy, P * minus.c + M * plus.c);
+  e.ax = select(plain, e.ax, P * minus.c - M * plus.c);
+  e.ay = select(plain, e.ay, -P * minus.s - M * plus.s);
   return e;
 }
 

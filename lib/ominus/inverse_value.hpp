@@ -13,8 +13,14 @@
 namespace ominus {
 
 // Eq. 3: p' = -R^T p, whose components are -n.p, -o.p, -a.p.
-inline Translation inverse_translation(const RotationEntries& e, double x, double y, double z) {
+template <class S>
+Vector3<S> inverse_translation_of(const RotationEntriesOf<S>& e, const S& x, const S& y, const S& z) {
   return {-(e.nx * x + e.ny * y + e.nz * z), -(e.ox * x + e.oy * y + e.oz * z), -(e.ax * x + e.ay * y + e.az * z)};
+}
+
+inline Translation inverse_translation(const RotationEntries& e, double x, double y, double z) {
+  const Vector3<double> p = inverse_translation_of(e, x, y, z);
+  return {p[0], p[1], p[2]};
 }
 
 // (-)t with what it was computed from, for callers that go on to J(-).

@@ -9,20 +9,25 @@
 
 namespace ominus {
 
-struct InverseAngles {
-  double roll, pitch, yaw;
-  double cos_pitch;  // c' = |(n_x, o_x)|, relatively accurate when n_x, o_x are
+template <class S>
+struct InverseAnglesOf {
+  S roll, pitch, yaw;
+  S cos_pitch;  // c' = |(n_x, o_x)|, relatively accurate when n_x, o_x are
 };
+using InverseAngles = InverseAnglesOf<double>;
 
-inline InverseAngles inverse_angles(const RotationEntries& e) {
-  const double cos_pitch = std::sqrt(e.nx * e.nx + e.ox * e.ox);
-  const double pitch = std::atan2(-e.ax, cos_pitch);
-  if (cos_pitch == 0) {
-    // At lock only psi' -+ phi' is determined: take phi' = 0; then
-    // R^T = Ry(+-pi/2) Rx(psi') has (R^T)_22 = cos(psi'), (R^T)_23 = -sin(psi').
-    return {canonical_angle(std::atan2(-e.oz, e.oy)), pitch, 0.0, 0.0};
-  }
-  return {canonical_angle(std::atan2(e.ay, e.az)), pitch, canonical_angle(std::atan2(e.ox, e.nx)), cos_pitch};
+template <class S>
+InverseAnglesOf<S> inverse_angles(const RotationEntriesOf<S>& e) {
+  using std::atan2;
+  using std::sqrt;
+  const S cos_pitch = sqrt(e.nx * e.nx + e.ox * e.ox);
+  const S pitch = atan2(-e.ax, cos_pitch);
+  // At lock only psi' -+ phi' is determined: take phi' = 0; then
+  // R^T = Ry(+-pi/2) Rx(psi') has (R^T)_22 = cos(psi'), (R^T)_23 = -sin(psi').
+  const auto at_lock = cos_pitch == 0;
+  const S roll = canonical_angle(atan2(select(at_lock, -e.oz, e.ay), select(at_lock, e.oy, e.az)));
+  const S yaw = select(at_lock, S(0.0), canonical_angle(atan2(e.ox, e.nx)));
+  return {roll, pitch, yaw, cos_pitch};
 }
 
 }  // namespace ominus
