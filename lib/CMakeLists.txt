@@ -8,9 +8,26 @@ add_library(ominus_core
   impl/kinematic.cpp
   impl/numeric.cpp
   impl/quaternion.cpp
+  impl/simd.cpp
+  impl/simd_arrays.cpp
+  impl/simd_dispatch.cpp
+  impl/simd_avx2.cpp
+  impl/simd_avx512.cpp
 )
 target_include_directories(ominus_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ominus_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE ominus_warnings)
+
+# The SIMD kernels: one file per instruction set, compiled for it and called
+# only where the CPU has it (simd_dispatch.cpp); SLEEF's 1-ulp vector math.
+# No contraction into fma, so that the exact two-sums and the Cody-Waite
+# reduction of inverse_rotation.hpp stay exact, as in the scalar build.
+find_library(SLEEF_LIBRARY sleef REQUIRED)
+find_path(SLEEF_INCLUDE_DIR sleef.h REQUIRED)
+target_include_directories(ominus_core PRIVATE ${SLEEF_INCLUDE_DIR})
+target_link_libraries(ominus_core PRIVATE ${SLEEF_LIBRARY})
+set_source_files_properties(impl/simd_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=off")
+set_source_files_properties(impl/simd_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
+set_source_files_properties(impl/simd_dispatch.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 
 # The oracle is not a competitor: a separate library, linked by the
 # properties, the reports and the command-line tool.

@@ -1,0 +1,81 @@
+// The SIMD kernel on 4 lanes of AVX2, with SLEEF's avx2 functions (sin, cos,
+// atan2 within 1 ulp; they use FMA, so this level needs AVX2 and FMA).
+// Compiled with -mavx2 -mfma and called only when the CPU has both
+// (simd_dispatch.cpp); everything here but the entry point has internal linkage.
+#include <immintrin.h>
+#include <sleef.h>
+
+#include <boost/math/constants/constants.hpp>
+
+#include "ominus/simd_kernel.hpp"
+
+namespace ominus::simd {
+namespace {
+
+struct Mask {
+  __m256d lanes;  // all ones or all zeros per lane
+};
+
+struct Vec {
+  __m256d v;
+  Vec() = default;
+  Vec(double x) : v(_mm256_set1_pd(x)) {}  // NOLINT(google-explicit-constructor): constants in formulas
+  explicit Vec(__m256d x) : v(x) {}
+
+  friend Vec operator+(Vec a, Vec b) { return Vec(_mm256_add_pd(a.v, b.v)); }
+  friend Vec operator-(Vec a, Vec b) { return Vec(_mm256_sub_pd(a.v, b.v)); }
+  friend Vec operator*(Vec a, Vec b) { return Vec(_mm256_mul_pd(a.v, b.v)); }
+  friend Vec operator/(Vec a, Vec b) { return Vec(_mm256_div_pd(a.v, b.v)); }
+  // Flips the sign bit, as -x does (0 - x would lose the sign of zero).
+  friend Vec operator-(Vec a) { return Vec(_mm256_xor_pd(a.v, _mm256_set1_pd(-0.0))); }
+  Vec& operator+=(Vec b) { return *this = *this + b; }
+
+  friend Mask operator<(Vec a, Vec b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; }
+  friend Mask operator<=(Vec a, Vec b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LE_OQ)}; }
+  friend Mask operator>(Vec a, Vec b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)}; }
+  friend Mask operator>=(Vec a, Vec b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GE_OQ)}; }
+  friend Mask operator==(Vec a, Vec b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_EQ_OQ)}; }
+  friend Mask operator!=(Vec a, Vec b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_NEQ_UQ)}; }
+
+  friend Vec select(Mask m, Vec if_true, Vec if_false) { return Vec(_mm256_blendv_pd(if_false.v, if_true.v, m.lanes)); }
+  friend Vec abs(Vec a) { return Vec(_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)); }
+  friend Vec sqrt(Vec a) { return Vec(_mm256_sqrt_pd(a.v)); }
+  friend SinCosOf<Vec> sin_cos(Vec a) {
+    const Sleef___m256d_2 sc = Sleef_sincosd4_u10avx2(a.v);
+    return {Vec(sc.x), Vec(sc.y)};
+  }
+  friend Vec atan2(Vec y, Vec x) { return Vec(Sleef_atan2d4_u10avx2(y.v, x.v)); }
+  // euler.hpp's canonical_angle, lane by lane.
+  friend Vec canonical_angle(Vec angle) {
+    constexpr double pi = boost::math::constants::pi<double>();
+    return select(angle <= -pi, angle + (pi + pi), angle);
+  }
+};
+
+unsigned lane_bits(Mask m) { return static_cast<unsigned>(_mm256_movemask_pd(m.lanes)); }
+bool all_lanes(Mask m) { return lane_bits(m) == 0xF; }
+[[maybe_unused]] bool any_lane(Mask m) { return lane_bits(m) != 0; }
+
+}  // namespace
+
+template <>
+struct Lanes<Vec> {
+  static constexpr std::size_t count = 4;
+  static __m256i first(std::size_t n) {
+    return _mm256_cmpgt_epi64(_mm256_set1_epi64x(static_cast<long long>(n)), _mm256_setr_epi64x(0, 1, 2, 3));
+  }
+  static Vec load(const double* row, std::size_t n) {
+    return Vec(n == count ? _mm256_loadu_pd(row) : _mm256_maskload_pd(row, first(n)));
+  }
+  static void store(double* row, Vec value, std::size_t n) {
+    if (n == count)
+      _mm256_storeu_pd(row, value.v);
+    else
+      _mm256_maskstore_pd(row, first(n), value.v);
+  }
+  static unsigned bits(Mask m) { return lane_bits(m); }
+};
+
+void inverse_rows_avx2(const InverseRows& rows, std::size_t count) { inverse_rows_with<Vec>(rows, count); }
+
+}  // namespace ominus::simd

@@ -1,0 +1,85 @@
+// The SIMD kernel on 8 lanes of AVX-512F, with SLEEF's avx512f functions
+// (sin, cos, atan2 within 1 ulp).  Compiled with -mavx512f -mfma (Eigen, seen
+// through pose.hpp, insists on both; every AVX-512 CPU has FMA) and called only
+// when the CPU has it (simd_dispatch.cpp); everything here but the entry point has
+// internal linkage, so no AVX-512 code can stand in for a baseline function.
+#include <immintrin.h>
+#include <sleef.h>
+
+#include <boost/math/constants/constants.hpp>
+
+#include "ominus/simd_kernel.hpp"
+
+namespace ominus::simd {
+namespace {
+
+struct Mask {
+  __mmask8 bits;
+};
+
+struct Vec {
+  __m512d v;
+  Vec() = default;
+  Vec(double x) : v(_mm512_set1_pd(x)) {}  // NOLINT(google-explicit-constructor): constants in formulas
+  explicit Vec(__m512d x) : v(x) {}
+
+  friend Vec operator+(Vec a, Vec b) { return Vec(_mm512_add_pd(a.v, b.v)); }
+  friend Vec operator-(Vec a, Vec b) { return Vec(_mm512_sub_pd(a.v, b.v)); }
+  friend Vec operator*(Vec a, Vec b) { return Vec(_mm512_mul_pd(a.v, b.v)); }
+  friend Vec operator/(Vec a, Vec b) { return Vec(_mm512_div_pd(a.v, b.v)); }
+  // Flips the sign bit, as -x does (0 - x would lose the sign of zero).
+  friend Vec operator-(Vec a) {
+    return Vec(_mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(a.v), _mm512_set1_epi64(INT64_MIN))));
+  }
+  Vec& operator+=(Vec b) { return *this = *this + b; }
+
+  friend Mask operator<(Vec a, Vec b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)}; }
+  friend Mask operator<=(Vec a, Vec b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LE_OQ)}; }
+  friend Mask operator>(Vec a, Vec b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ)}; }
+  friend Mask operator>=(Vec a, Vec b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ)}; }
+  friend Mask operator==(Vec a, Vec b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_EQ_OQ)}; }
+  friend Mask operator!=(Vec a, Vec b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_NEQ_UQ)}; }
+
+  friend Vec select(Mask m, Vec if_true, Vec if_false) {
+    return Vec(_mm512_mask_blend_pd(m.bits, if_false.v, if_true.v));
+  }
+  friend Vec abs(Vec a) { return Vec(_mm512_abs_pd(a.v)); }
+  // The zero-masked form: _mm512_sqrt_pd starts from an undefined register,
+  // which GCC 12 reports as used uninitialized.
+  friend Vec sqrt(Vec a) { return Vec(_mm512_maskz_sqrt_pd(0xFF, a.v)); }
+  friend SinCosOf<Vec> sin_cos(Vec a) {
+    const Sleef___m512d_2 sc = Sleef_sincosd8_u10avx512f(a.v);
+    return {Vec(sc.x), Vec(sc.y)};
+  }
+  friend Vec atan2(Vec y, Vec x) { return Vec(Sleef_atan2d8_u10avx512f(y.v, x.v)); }
+  // euler.hpp's canonical_angle, lane by lane.
+  friend Vec canonical_angle(Vec angle) {
+    constexpr double pi = boost::math::constants::pi<double>();
+    return select(angle <= -pi, angle + (pi + pi), angle);
+  }
+};
+
+bool all_lanes(Mask m) { return m.bits == 0xFF; }
+[[maybe_unused]] bool any_lane(Mask m) { return m.bits != 0; }
+
+}  // namespace
+
+template <>
+struct Lanes<Vec> {
+  static constexpr std::size_t count = 8;
+  static __mmask8 first(std::size_t n) { return static_cast<__mmask8>((1u << n) - 1); }
+  static Vec load(const double* row, std::size_t n) {
+    return Vec(n == count ? _mm512_loadu_pd(row) : _mm512_maskz_loadu_pd(first(n), row));
+  }
+  static void store(double* row, Vec value, std::size_t n) {
+    if (n == count)
+      _mm512_storeu_pd(row, value.v);
+    else
+      _mm512_mask_storeu_pd(row, first(n), value.v);
+  }
+  static unsigned bits(Mask m) { return m.bits; }
+};
+
+void inverse_rows_avx512(const InverseRows& rows, std::size_t count) { inverse_rows_with<Vec>(rows, count); }
+
+}  // namespace ominus::simd

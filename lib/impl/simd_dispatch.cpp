@@ -1,0 +1,102 @@
+// The levels of the SIMD implementation and the choice among them at run
+// time; the one-lane kernel (glibc's functions: the arithmetic of `analytic`).
+//
+// Vector math: SLEEF 3.5.1 (Debian's libsleef-dev), the u10 sin/cos/atan2.
+// Measured here on 65536 arguments (AVX-512, against long double): SLEEF
+// u10 max 0.85 ulp (sin, cos) and 0.79 ulp (atan2), 1.2 ns per sincos and
+// 2.5 ns per atan2 value; glibc's libmvec is 3.1 ulp (cos) and 2.1 ulp
+// (atan2), xsimd 8.1 1.4 ulp (cos) and 2.3 ulp (atan2), both with a faster
+// atan2 (1.0-1.1 ns).  Only SLEEF keeps within 1 ulp, which is what lets
+// this kernel hold analytic's claim; the slower atan2 costs ~4 ns per pose.
+#include <atomic>
+#include <cstdlib>
+
+#include "ominus/simd.hpp"
+#include "ominus/simd_kernel.hpp"
+
+namespace ominus::simd {
+
+// One lane with glibc's functions: the same arithmetic as `analytic`.
+template <>
+struct Lanes<double> {
+  static constexpr std::size_t count = 1;
+  static double load(const double* row, std::size_t) { return *row; }
+  static void store(double* row, double value, std::size_t) { *row = value; }
+  static unsigned bits(bool mask) { return mask ? 1u : 0u; }
+};
+
+void inverse_rows_scalar(const InverseRows& rows, std::size_t count) { inverse_rows_with<double>(rows, count); }
+
+namespace {
+
+using RowsKernel = void (*)(const InverseRows&, std::size_t);
+
+RowsKernel kernel_of(Level level) {
+  switch (level) {
+    case Level::avx512:
+      return inverse_rows_avx512;
+    case Level::avx2:
+      return inverse_rows_avx2;
+    case Level::scalar:
+      break;
+  }
+  return inverse_rows_scalar;
+}
+
+Level initial_level() {
+  const char* forced = std::getenv("OMINUS_SIMD_LEVEL");
+  if (forced != nullptr)
+    for (const Level level : {Level::scalar, Level::avx2, Level::avx512})
+      if (to_string(level) == forced && supported(level)) return level;
+  return best_level();
+}
+
+std::atomic<Level>& active() {
+  static std::atomic<Level> level{initial_level()};
+  return level;
+}
+
+}  // namespace
+
+std::string_view to_string(Level level) {
+  switch (level) {
+    case Level::avx512:
+      return "avx512";
+    case Level::avx2:
+      return "avx2";
+    case Level::scalar:
+      break;
+  }
+  return "scalar";
+}
+
+bool supported(Level level) {
+  __builtin_cpu_init();  // may run before the constructors that would do it
+  switch (level) {
+    case Level::avx512:
+      return __builtin_cpu_supports("avx512f");
+    case Level::avx2:
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case Level::scalar:
+      break;
+  }
+  return true;
+}
+
+Level best_level() {
+  for (const Level level : {Level::avx512, Level::avx2})
+    if (supported(level)) return level;
+  return Level::scalar;
+}
+
+Level active_level() { return active().load(std::memory_order_relaxed); }
+
+bool use_level(Level level) {
+  if (!supported(level)) return false;
+  active().store(level, std::memory_order_relaxed);
+  return true;
+}
+
+void inverse_rows(const InverseRows& rows, std::size_t count) { kernel_of(active_level())(rows, count); }
+
+}  // namespace ominus::simd

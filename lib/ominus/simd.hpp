@@ -1,0 +1,74 @@
+// The SIMD batch implementation of (-)t (lib/impl/simd*.cpp): the formulas of
+// `analytic` (inverse_rotation.hpp, lock_angles.hpp, inverse_jacobian.hpp) on
+// vectors of poses in structure-of-arrays layout, with SLEEF's 1-ulp sine,
+// cosine and atan2, at the widest instruction set the CPU has (chosen at run
+// time: AVX-512, AVX2 + FMA, or one lane with glibc, which is `analytic`).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "ominus/pose.hpp"
+
+namespace ominus::simd {
+
+enum class Level : std::uint8_t { scalar, avx2, avx512 };
+
+std::string_view to_string(Level level);
+bool supported(Level level);  // by this CPU and operating system
+Level best_level();           // the widest supported
+// The level the kernels use: best_level(), or OMINUS_SIMD_LEVEL=scalar|avx2|avx512
+// from the environment when that is supported.
+Level active_level();
+// Makes a supported level the active one (for all threads); false, and no
+// change, when the CPU does not support it.
+bool use_level(Level level);
+
+// Structure of arrays: entry k of pose i is rows[k][i].  J holds the rows of
+// J(-) row-major (entry (r, c) in J[6 r + c]); all null: no Jacobian.
+struct InverseRows {
+  std::array<const double*, 6> t;
+  std::array<double*, 6> pose;
+  double* cos_pitch;
+  Status* status;
+  std::array<double*, 36> J;
+};
+
+// (-)t for poses 0 .. count-1 of the rows, at the active level.
+void inverse_rows(const InverseRows& rows, std::size_t count);
+
+// Rows of `count` doubles that own their storage.  Rows that are an exact power
+// of two apart (4096 doubles, say) map the same index of every row to the same
+// cache set, and the 49 rows of one pose then evict each other: the stride is
+// padded by one vector so that they are never so.
+class Rows {
+ public:
+  Rows(std::size_t rows, std::size_t count);
+  double* operator[](std::size_t row) { return data_.data() + row * stride_; }
+  const double* operator[](std::size_t row) const { return data_.data() + row * stride_; }
+  std::size_t stride() const { return stride_; }
+
+ private:
+  std::size_t stride_;
+  std::vector<double> data_;
+};
+
+// Input and output rows for `count` poses, and the InverseRows that views them.
+struct InverseArrays {
+  InverseArrays(std::size_t count, bool with_jacobian);
+  std::size_t count;
+  bool with_jacobian;
+  Rows t, pose, J;
+  std::vector<double> cos_pitch;
+  std::vector<Status> status;
+
+  void set_input(std::size_t i, const Pose& input);
+  PoseResult result(std::size_t i) const;
+  Jacobian jacobian(std::size_t i) const;
+  InverseRows rows();
+};
+
+}  // namespace ominus::simd

@@ -1,0 +1,71 @@
+// The kernel of the SIMD implementation, written once over a vector type V of
+// lanes and instantiated per instruction set (lib/impl/simd_avx512.cpp,
+// simd_avx2.cpp; simd_dispatch.cpp for one lane, V = double).  V provides arithmetic,
+// comparisons giving masks, select / all_lanes / any_lane, abs, sqrt, sin_cos,
+// atan2, canonical_angle; Lanes<V> loads and stores the first n lanes.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <limits>
+
+#include "ominus/inverse_jacobian.hpp"
+#include "ominus/inverse_rotation.hpp"
+#include "ominus/inverse_value.hpp"
+#include "ominus/lock_angles.hpp"
+#include "ominus/simd.hpp"
+
+namespace ominus::simd {
+
+template <class V>
+struct Lanes;  // count, load(row, n), store(row, value, n), bits(mask): lane j in bit j
+
+namespace kernel_detail {
+
+// Poses i .. i+n-1 (n <= Lanes<V>::count): lanes past n are zeros in, and not
+// stored out, so one pose alone goes through the same arithmetic as in a batch.
+template <class V>
+void inverse_lanes(const InverseRows& rows, std::size_t i, std::size_t n) {
+  using L = Lanes<V>;
+  std::array<V, 6> t;
+  for (std::size_t k = 0; k < 6; ++k) t[k] = L::load(rows.t[k] + i, n);
+  // 0 in a lane whose six inputs are finite, NaN where one is NaN or +-inf.
+  const V zero_if_finite = t[0] * 0.0 + t[1] * 0.0 + t[2] * 0.0 + t[3] * 0.0 + t[4] * 0.0 + t[5] * 0.0;
+  const auto finite = zero_if_finite == 0.0;
+  const V nan(std::numeric_limits<double>::quiet_NaN());
+  const auto store = [&](double* row, const V& value) { L::store(row + i, select(finite, value, nan), n); };
+
+  const SinCosOf<V> r = sin_cos(t[kRoll]), p = sin_cos(t[kPitch]), y = sin_cos(t[kYaw]);
+  const RotationEntriesOf<V> e = rotation_entries(t[kRoll], t[kYaw], r, p, y);
+  const InverseAnglesOf<V> a = inverse_angles(e);
+  const Vector3<V> translation = inverse_translation_of(e, t[kX], t[kY], t[kZ]);
+  const std::array<V, 6> pose{translation[0], translation[1], translation[2], a.roll, a.pitch, a.yaw};
+  for (std::size_t k = 0; k < 6; ++k) store(rows.pose[k], pose[k]);
+  store(rows.cos_pitch, a.cos_pitch);
+  // The statuses of pose_result (inverse_value.hpp), and invalid_input.
+  const unsigned finite_bits = L::bits(finite), regular_bits = L::bits(a.cos_pitch > 0);
+  for (std::size_t j = 0; j < n; ++j)
+    rows.status[i + j] = ((finite_bits >> j) & 1) == 0    ? Status::invalid_input
+                         : ((regular_bits >> j) & 1) != 0 ? Status::ok
+                                                          : Status::singular;
+  if (rows.J[0] == nullptr) return;
+  const std::array<V, 36> J = inverse_jacobian(e, r, p, y, a, t[kX], t[kY], t[kZ], pose[kY], pose[kZ]);
+  for (std::size_t k = 0; k < 36; ++k) store(rows.J[k], J[k]);
+}
+
+}  // namespace kernel_detail
+
+template <class V>
+void inverse_rows_with(const InverseRows& rows, std::size_t count) {
+  constexpr std::size_t lanes = Lanes<V>::count;
+  std::size_t i = 0;
+  for (; i + lanes <= count; i += lanes) kernel_detail::inverse_lanes<V>(rows, i, lanes);
+  if (i < count) kernel_detail::inverse_lanes<V>(rows, i, count - i);
+}
+
+// The instantiations, one per level (each in a file compiled for its target).
+void inverse_rows_scalar(const InverseRows& rows, std::size_t count);
+void inverse_rows_avx2(const InverseRows& rows, std::size_t count);
+void inverse_rows_avx512(const InverseRows& rows, std::size_t count);
+
+}  // namespace ominus::simd
