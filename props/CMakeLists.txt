@@ -49,3 +49,11 @@ set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--jacobian" LA
 add_executable(ominus_mutation_test mutation_test.cpp)
 target_link_libraries(ominus_mutation_test PRIVATE ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_mutation_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mutation)
+
+# The SIMD implementation at every level the CPU supports; and the whole
+# catalogue on it once more at AVX2 (the best level runs in ominus_props_test).
+add_executable(ominus_simd_test simd_test.cpp)
+target_link_libraries(ominus_simd_test PRIVATE ominus_props rapidcheck_gtest GTest::gtest GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_simd_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS simd)
+add_test(NAME simd.properties_avx2 COMMAND ominus_props_test --gtest_filter=*__simd)
+set_tests_properties(simd.properties_avx2 PROPERTIES ENVIRONMENT OMINUS_SIMD_LEVEL=avx2 LABELS simd)

@@ -40,10 +40,6 @@ struct Vec {
   friend Vec select(Mask m, Vec if_true, Vec if_false) { return Vec(_mm256_blendv_pd(if_false.v, if_true.v, m.lanes)); }
   friend Vec abs(Vec a) { return Vec(_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)); }
   friend Vec sqrt(Vec a) { return Vec(_mm256_sqrt_pd(a.v)); }
-  friend SinCosOf<Vec> sin_cos(Vec a) {
-    const Sleef___m256d_2 sc = Sleef_sincosd4_u10avx2(a.v);
-    return {Vec(sc.x), Vec(sc.y)};
-  }
   friend Vec atan2(Vec y, Vec x) { return Vec(Sleef_atan2d4_u10avx2(y.v, x.v)); }
   // euler.hpp's canonical_angle, lane by lane.
   friend Vec canonical_angle(Vec angle) {
@@ -75,6 +71,17 @@ struct Lanes<Vec> {
   }
   static unsigned bits(Mask m) { return lane_bits(m); }
 };
+
+namespace {
+// Found by argument-dependent lookup from the formulas; defined after Lanes<Vec>,
+// which it uses.
+SinCosOf<Vec> sin_cos(Vec a) {
+  return sin_cos_lane_by_lane(a, [](Vec x) {
+    const Sleef___m256d_2 sc = Sleef_sincosd4_u10avx2(x.v);
+    return SinCosOf<Vec>{Vec(sc.x), Vec(sc.y)};
+  });
+}
+}  // namespace
 
 void inverse_rows_avx2(const InverseRows& rows, std::size_t count) { inverse_rows_with<Vec>(rows, count); }
 

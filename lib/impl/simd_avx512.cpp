@@ -47,10 +47,6 @@ struct Vec {
   // The zero-masked form: _mm512_sqrt_pd starts from an undefined register,
   // which GCC 12 reports as used uninitialized.
   friend Vec sqrt(Vec a) { return Vec(_mm512_maskz_sqrt_pd(0xFF, a.v)); }
-  friend SinCosOf<Vec> sin_cos(Vec a) {
-    const Sleef___m512d_2 sc = Sleef_sincosd8_u10avx512f(a.v);
-    return {Vec(sc.x), Vec(sc.y)};
-  }
   friend Vec atan2(Vec y, Vec x) { return Vec(Sleef_atan2d8_u10avx512f(y.v, x.v)); }
   // euler.hpp's canonical_angle, lane by lane.
   friend Vec canonical_angle(Vec angle) {
@@ -79,6 +75,17 @@ struct Lanes<Vec> {
   }
   static unsigned bits(Mask m) { return m.bits; }
 };
+
+namespace {
+// Found by argument-dependent lookup from the formulas; defined after Lanes<Vec>,
+// which it uses.
+SinCosOf<Vec> sin_cos(Vec a) {
+  return sin_cos_lane_by_lane(a, [](Vec x) {
+    const Sleef___m512d_2 sc = Sleef_sincosd8_u10avx512f(x.v);
+    return SinCosOf<Vec>{Vec(sc.x), Vec(sc.y)};
+  });
+}
+}  // namespace
 
 void inverse_rows_avx512(const InverseRows& rows, std::size_t count) { inverse_rows_with<Vec>(rows, count); }
 

@@ -76,7 +76,8 @@ SinCosOf<S> sincos_of_exact_sum(const S& x, const S& y) {
   }
   r += compensation;
   const auto k_odd = round_to_integer(k * 0.5) != k * 0.5;
-  const SinCosOf<S> reduced = sin_cos(r);
+  // (r of a lane that is not reducible is not used: 0 spares a vector sine the work.)
+  const SinCosOf<S> reduced = sin_cos(select(reducible, r, S(0.0)));
   SinCosOf<S> result{select(k_odd, -reduced.s, reduced.s), select(k_odd, -reduced.c, reduced.c)};
   if (all_lanes(reducible)) return result;
   const SinCosOf<S> of_value = sin_cos(sum.value), of_error = sin_cos(sum.error);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 
@@ -19,6 +20,34 @@ namespace ominus::simd {
 
 template <class V>
 struct Lanes;  // count, load(row, n), store(row, value, n), bits(mask): lane j in bit j
+
+// sin and cos of any x, lane by lane.  SLEEF 3.5.1's sincos switches the
+// whole vector to another argument reduction when one lane is 15 or more (and
+// to Payne-Hanek at 1e14, or for a non-finite lane), which moves the other
+// lanes' results by an ulp now and then (20 in 100 000 arguments next to
+// multiples of pi/2, 1% at 1e14).  So SLEEF sees only lanes below 8, the
+// others set to 0, and the rare lanes at 8 or more (angles wrapped by 2 pi k,
+// 1e300, non-finite) take glibc's sin and cos one lane at a time: each lane's
+// result depends on its own argument only, and one pose alone gives what it
+// gives in any batch (props/simd_test.cpp checks it).  atan2 has no such switch.
+template <class V, class SleefSinCos>
+SinCosOf<V> sin_cos_lane_by_lane(const V& x, SleefSinCos sleef_sin_cos) {
+  using L = Lanes<V>;
+  const auto ordinary = abs(x) < 8.0;
+  if (all_lanes(ordinary)) return sleef_sin_cos(x);
+  const SinCosOf<V> vector = sleef_sin_cos(select(ordinary, x, V(0.0)));
+  double lanes[L::count], s[L::count], c[L::count];
+  L::store(lanes, x, L::count);
+  L::store(s, vector.s, L::count);
+  L::store(c, vector.c, L::count);
+  const unsigned ordinary_bits = L::bits(ordinary);
+  for (std::size_t j = 0; j < L::count; ++j)
+    if (((ordinary_bits >> j) & 1) == 0) {
+      s[j] = std::sin(lanes[j]);
+      c[j] = std::cos(lanes[j]);
+    }
+  return {L::load(s, L::count), L::load(c, L::count)};
+}
 
 namespace kernel_detail {
 

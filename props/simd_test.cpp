@@ -1,0 +1,216 @@
+// The SIMD implementation at every level this CPU supports: its batch entry
+// (AoS blocks) and its structure-of-arrays entry give bit for bit what its
+// scalar entry gives, pose by pose, whatever the other poses of the batch
+// (near lock, at lock, non-finite, angles of 1e300: lanes do not leak into each
+// other); the one-lane level is analytic; the non-finite and huge-angle
+// contract holds.  The properties of the catalogue check the scalar entry, and
+// so the vector code, against the oracle (run at the best level, and at AVX2
+// by the test simd.properties_avx2).
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "generators.hpp"
+#include "ominus/implementation.hpp"
+#include "ominus/simd.hpp"
+
+namespace ominus::props {
+namespace {
+
+using simd::Level;
+
+const Implementation& simd_impl() { return *find_implementation("simd"); }
+
+std::vector<Level> supported_levels() {
+  std::vector<Level> levels;
+  for (const Level level : {Level::scalar, Level::avx2, Level::avx512})
+    if (simd::supported(level)) levels.push_back(level);
+  return levels;
+}
+
+// Makes `level` active for the life of the object, then restores the previous one.
+class AtLevel {
+ public:
+  explicit AtLevel(Level level) : previous_(simd::active_level()) { ok_ = simd::use_level(level); }
+  ~AtLevel() { simd::use_level(previous_); }
+  AtLevel(const AtLevel&) = delete;
+  AtLevel& operator=(const AtLevel&) = delete;
+  bool ok() const { return ok_; }
+
+ private:
+  Level previous_;
+  bool ok_;
+};
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+bool same_bits(const PoseResult& a, const PoseResult& b) {
+  if (a.status != b.status || !same_bits(a.cos_pitch, b.cos_pitch)) return false;
+  for (Eigen::Index k = 0; k < 6; ++k)
+    if (!same_bits(a.pose[k], b.pose[k])) return false;
+  return true;
+}
+
+bool same_bits(const Jacobian& a, const Jacobian& b) {
+  for (Eigen::Index k = 0; k < 36; ++k)
+    if (!same_bits(a.data()[k], b.data()[k])) return false;
+  return true;
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A pose with one non-finite entry (NaN, +inf or -inf) at a random place.
+rc::Gen<Pose> non_finite_pose() {
+  return rc::gen::apply(
+      [](Pose t, int where, int which) {
+        t[where] = which == 0 ? kNaN : which == 1 ? kInf : -kInf;
+        return t;
+      },
+      any_pose(), rc::gen::inRange(0, 6), rc::gen::inRange(0, 3));
+}
+
+// Angles of +-1e300 (or 1e22) in place of some of a pose's.
+rc::Gen<Pose> huge_angle_pose() {
+  return rc::gen::apply(
+      [](Pose t, int mask, bool negative, bool very) {
+        const double huge = (negative ? -1 : 1) * (very ? 1e300 : 1e22);
+        for (int k = 0; k < 3; ++k)
+          if ((mask >> k) & 1) t[kRoll + k] = huge * (k + 1);
+        return t;
+      },
+      any_pose(), rc::gen::inRange(1, 8), rc::gen::arbitrary<bool>(), rc::gen::arbitrary<bool>());
+}
+
+// Batches that mix every kind of pose, of any length (tails of every size).
+rc::Gen<std::vector<Pose>> mixed_batch() {
+  return rc::gen::container<std::vector<Pose>>(rc::gen::weightedOneOf<Pose>({{4, any_pose()},
+                                                                             {2, output_near_lock_pose()},
+                                                                             {2, output_lock_family_pose()},
+                                                                             {1, non_finite_pose()},
+                                                                             {1, huge_angle_pose()}}));
+}
+
+TEST(Simd, IsRegisteredAndRunsAtTheBestLevel) {
+  ASSERT_NE(find_implementation("simd"), nullptr);
+  EXPECT_TRUE(simd::supported(Level::scalar));
+  EXPECT_TRUE(simd::supported(simd::best_level()));
+  for (const Level level : supported_levels()) {
+    const AtLevel at(level);
+    EXPECT_TRUE(at.ok());
+    EXPECT_EQ(simd::active_level(), level);
+  }
+  for (const Level level : {Level::avx2, Level::avx512})
+    if (!simd::supported(level)) {
+      EXPECT_FALSE(simd::use_level(level)) << simd::to_string(level);
+    }
+  std::cout << "best level on this CPU: " << simd::to_string(simd::best_level()) << "\n";
+}
+
+TEST(Simd, BatchEntryAgreesBitwiseWithScalarEntryAtEveryLevel) {
+  for (const Level level : supported_levels()) {
+    const AtLevel at(level);
+    ASSERT_TRUE(at.ok());
+    const bool passed = rc::check(std::string("batch == scalar at ") + std::string(simd::to_string(level)), [] {
+      const std::vector<Pose> poses = *mixed_batch();
+      std::vector<PoseResult> out(poses.size());
+      std::vector<Jacobian> J(poses.size());
+      simd_impl().inverse_many(poses, out, J);
+      std::vector<PoseResult> out_pose_only(poses.size());
+      simd_impl().inverse_many(poses, out_pose_only, {});
+      for (std::size_t i = 0; i < poses.size(); ++i) {
+        Jacobian J_scalar;
+        const PoseResult scalar = simd_impl().inverse(poses[i], &J_scalar);
+        RC_ASSERT(same_bits(out[i], scalar));
+        RC_ASSERT(same_bits(out_pose_only[i], scalar));
+        RC_ASSERT(same_bits(J[i], J_scalar));
+      }
+    });
+    EXPECT_TRUE(passed) << simd::to_string(level);
+  }
+}
+
+TEST(Simd, StructureOfArraysEntryAgreesBitwiseWithScalarEntryAtEveryLevel) {
+  for (const Level level : supported_levels()) {
+    const AtLevel at(level);
+    ASSERT_TRUE(at.ok());
+    const bool passed = rc::check(std::string("rows == scalar at ") + std::string(simd::to_string(level)), [] {
+      const std::vector<Pose> poses = *mixed_batch();
+      simd::InverseArrays arrays(poses.size(), true);
+      for (std::size_t i = 0; i < poses.size(); ++i) arrays.set_input(i, poses[i]);
+      simd::inverse_rows(arrays.rows(), poses.size());
+      for (std::size_t i = 0; i < poses.size(); ++i) {
+        Jacobian J_scalar;
+        const PoseResult scalar = simd_impl().inverse(poses[i], &J_scalar);
+        RC_ASSERT(same_bits(arrays.result(i), scalar));
+        RC_ASSERT(same_bits(arrays.jacobian(i), J_scalar));
+      }
+    });
+    EXPECT_TRUE(passed) << simd::to_string(level);
+  }
+}
+
+// The one-lane level is analytic's arithmetic with glibc's functions.
+RC_GTEST_PROP(Simd, OneLaneLevelIsAnalyticBitForBit, ()) {
+  const AtLevel at(Level::scalar);
+  const Pose t =
+      *rc::gen::weightedOneOf<Pose>({{4, any_pose()}, {2, output_lock_family_pose()}, {1, huge_angle_pose()}});
+  Jacobian J_simd, J_analytic;
+  const PoseResult simd = simd_impl().inverse(t, &J_simd);
+  const PoseResult analytic = find_implementation("analytic")->inverse(t, &J_analytic);
+  RC_ASSERT(same_bits(simd, analytic));
+  RC_ASSERT(same_bits(J_simd, J_analytic));
+}
+
+TEST(Simd, NonFiniteInputGivesInvalidInputAndNaNEverywhereAtEveryLevel) {
+  for (const Level level : supported_levels()) {
+    const AtLevel at(level);
+    ASSERT_TRUE(at.ok());
+    const bool passed = rc::check(std::string("non-finite at ") + std::string(simd::to_string(level)), [] {
+      const Pose t = *non_finite_pose();
+      Jacobian J;
+      const PoseResult r = simd_impl().inverse(t, &J);
+      RC_ASSERT(r.status == Status::invalid_input);
+      RC_ASSERT(std::isnan(r.cos_pitch));
+      RC_ASSERT(r.pose.array().isNaN().all());
+      RC_ASSERT(J.array().isNaN().all());
+    });
+    EXPECT_TRUE(passed) << simd::to_string(level);
+  }
+}
+
+TEST(Simd, HugeAnglesGiveAFiniteCanonicalPoseAtEveryLevel) {
+  for (const Level level : supported_levels()) {
+    const AtLevel at(level);
+    ASSERT_TRUE(at.ok());
+    const bool passed = rc::check(std::string("1e300 at ") + std::string(simd::to_string(level)), [] {
+      const Pose t = *huge_angle_pose();
+      const PoseResult r = simd_impl().inverse(t, nullptr);
+      RC_ASSERT(r.status != Status::invalid_input);
+      RC_ASSERT(r.pose.allFinite());
+      RC_ASSERT(std::isfinite(r.cos_pitch));
+      RC_ASSERT(r.pose[kRoll] > -std::numbers::pi && r.pose[kRoll] <= std::numbers::pi);
+      RC_ASSERT(r.pose[kYaw] > -std::numbers::pi && r.pose[kYaw] <= std::numbers::pi);
+      RC_ASSERT(std::abs(r.pose[kPitch]) <= std::numbers::pi / 2);
+    });
+    EXPECT_TRUE(passed) << simd::to_string(level);
+  }
+}
+
+// Rows 4096 doubles long are padded: never a power of two apart.
+TEST(Simd, RowsOfAPowerOfTwoArePaddedApart) {
+  const simd::Rows rows(6, 4096);
+  const std::size_t stride = rows.stride();
+  EXPECT_GE(stride, 4096u);
+  EXPECT_NE(stride & (stride - 1), 0u);
+}
+
+}  // namespace
+}  // namespace ominus::props
