@@ -1,3 +1,10 @@
 find_package(benchmark REQUIRED)
 add_executable(ominus_bench inverse_bench.cpp markdown_reporter.cpp)
 target_link_libraries(ominus_bench PRIVATE ominus_core benchmark::benchmark ominus_warnings)
+# The flags the library was built with, for reports/bench.md.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}}" build_flags)
+string(APPEND build_flags " (${CMAKE_BUILD_TYPE})")
+get_property(simd_kernel_flags GLOBAL PROPERTY OMINUS_SIMD_KERNEL_FLAGS)
+target_compile_definitions(ominus_bench PRIVATE "OMINUS_BUILD_FLAGS=\"${build_flags}\""
+                                                "OMINUS_SIMD_KERNEL_FLAGS=\"${simd_kernel_flags}\"")

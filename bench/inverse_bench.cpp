@@ -1,21 +1,38 @@
-// Google Benchmark over the registry: every implementation, pose only and
-// pose + Jacobian, over a batch of 4096 generic poses, on 1 and 2 threads;
-// and the transcendental floor, 3 sincos + 3 atan2 per pose, in the same run.
+// Google Benchmark over the registry, 1 and 2 threads, every benchmark in the
+// same run so that ratios between them survive a noisy machine:
+//   inverse/NAME/pose, inverse/NAME/pose+J   batch throughput over 4096 generic
+//                                            poses, in the registry's layout (AoS)
+//   inverse_soa/simd/...                     the same for simd in its own
+//                                            layout: structure of arrays
+//   latency/NAME/pose, latency/NAME/pose+J   the scalar entry, one pose at a time,
+//                                            each call waiting for the one before
+//   floor/3_sincos_3_atan2                   what any (-)t costs at least: glibc,
+//                                            one pose at a time
+//   floor/3_sincos_3_atan2_vector            the same in simd's vector math, SoA
+// Counters: poses/s and ns/pose (on 2 threads, both threads' poses over the
+// wall time).
 //   ominus_bench [--markdown=reports/bench.md] [Google Benchmark flags]
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "markdown_reporter.hpp"
 #include "ominus/implementation.hpp"
+#include "ominus/simd.hpp"
 
 namespace {
 
 constexpr std::size_t kBatch = 4096;
+// Each benchmark runs 5 times in the main job; 0.2 s each keeps the run
+// within a few minutes with every implementation registered.  A
+// --benchmark_min_time on the command line takes its place.
+constexpr double kMinTime = 0.2;
+bool min_time_given = false;
 
 std::vector<ominus::Pose> generic_poses() {
   std::mt19937_64 random(42);
@@ -26,8 +43,12 @@ std::vector<ominus::Pose> generic_poses() {
   return poses;
 }
 
-void count_poses(benchmark::State& state) {
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kBatch));
+void count_poses(benchmark::State& state, std::size_t poses_per_iteration) {
+  const double poses = static_cast<double>(state.iterations()) * static_cast<double>(poses_per_iteration);
+  state.SetItemsProcessed(static_cast<std::int64_t>(poses));
+  state.counters["poses/s"] = benchmark::Counter(poses, benchmark::Counter::kIsRate);
+  state.counters["ns/pose"] =
+      benchmark::Counter(poses * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void inverse_batch(benchmark::State& state, const ominus::Implementation* impl, bool with_jacobian) {
@@ -40,7 +61,39 @@ void inverse_batch(benchmark::State& state, const ominus::Implementation* impl, 
     benchmark::DoNotOptimize(J.data());
     benchmark::ClobberMemory();
   }
-  count_poses(state);
+  count_poses(state, kBatch);
+}
+
+// simd in its own layout: rows padded apart (ominus/simd.hpp), no conversion.
+void inverse_soa(benchmark::State& state, bool with_jacobian) {
+  const std::vector<ominus::Pose> poses = generic_poses();
+  ominus::simd::InverseArrays arrays(kBatch, with_jacobian);
+  for (std::size_t i = 0; i < kBatch; ++i) arrays.set_input(i, poses[i]);
+  const ominus::simd::InverseRows rows = arrays.rows();
+  for (auto _ : state) {
+    ominus::simd::inverse_rows(rows, kBatch);
+    benchmark::DoNotOptimize(arrays.pose[0]);
+    benchmark::ClobberMemory();
+  }
+  count_poses(state, kBatch);
+}
+
+// One pose at a time; the next input waits for the previous result (0 times
+// it, added to the angles, so that no part of the next call can start early).
+void latency(benchmark::State& state, const ominus::Implementation* impl, bool with_jacobian) {
+  const std::vector<ominus::Pose> poses = generic_poses();
+  ominus::Jacobian J = ominus::Jacobian::Zero();
+  double carry = 0;
+  for (auto _ : state) {
+    for (const ominus::Pose& pose : poses) {
+      ominus::Pose t = pose;
+      t.tail<3>().array() += carry;
+      const ominus::PoseResult r = impl->inverse(t, with_jacobian ? &J : nullptr);
+      carry = (r.pose[ominus::kX] + r.pose[ominus::kRoll] + r.pose[ominus::kYaw] + r.cos_pitch + J(3, 5)) * 0.0;
+    }
+    benchmark::DoNotOptimize(carry);
+  }
+  count_poses(state, kBatch);
 }
 
 // What every implementation must at least do: sine and cosine of the three
@@ -59,7 +112,37 @@ void floor_3_sincos_3_atan2(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  count_poses(state);
+  count_poses(state, kBatch);
+}
+
+// The same in simd's vector math (SLEEF at the active level), over rows.
+void floor_3_sincos_3_atan2_vector(benchmark::State& state) {
+  const std::vector<ominus::Pose> poses = generic_poses();
+  ominus::simd::Rows angles(3, kBatch);
+  for (std::size_t i = 0; i < kBatch; ++i)
+    for (std::size_t k = 0; k < 3; ++k) angles[k][i] = poses[i][static_cast<Eigen::Index>(3 + k)];
+  std::vector<double> out(kBatch);
+  for (auto _ : state) {
+    ominus::simd::transcendental_floor_rows({angles[0], angles[1], angles[2]}, out.data(), kBatch);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  count_poses(state, kBatch);
+}
+
+// "AMD EPYC 9R14" from /proc/cpuinfo (Google Benchmark 1.7 does not give it).
+std::string cpu_model() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);)
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown CPU";
+}
+
+template <class Function, class... Args>
+void add(const std::string& name, Function function, Args... args) {
+  benchmark::internal::Benchmark* b = benchmark::RegisterBenchmark(name.c_str(), function, args...);
+  b->ThreadRange(1, 2)->UseRealTime();
+  if (!min_time_given) b->MinTime(kMinTime);
 }
 
 }  // namespace
@@ -68,25 +151,40 @@ int main(int argc, char** argv) {
   std::string markdown;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
-    if (std::strncmp(argv[i], "--markdown=", 11) == 0)
+    if (std::strncmp(argv[i], "--markdown=", 11) == 0) {
       markdown = argv[i] + 11;
-    else
-      args.push_back(argv[i]);
+      continue;
+    }
+    if (std::strncmp(argv[i], "--benchmark_min_time", 20) == 0) min_time_given = true;
+    args.push_back(argv[i]);
   }
   int count = static_cast<int>(args.size());
 
-  benchmark::RegisterBenchmark("floor/3_sincos_3_atan2", floor_3_sincos_3_atan2)->ThreadRange(1, 2)->UseRealTime();
+  ominus::bench::Machine machine{cpu_model(), std::string(ominus::simd::to_string(ominus::simd::active_level())),
+                                 "g++ " __VERSION__, OMINUS_BUILD_FLAGS, OMINUS_SIMD_KERNEL_FLAGS};
+  benchmark::AddCustomContext("cpu_model", machine.cpu_model);
+  benchmark::AddCustomContext("simd_level", machine.simd_level);
+  benchmark::AddCustomContext("compiler", machine.compiler);
+  benchmark::AddCustomContext("build_flags", machine.build_flags);
+  benchmark::AddCustomContext("simd_kernel_flags", machine.simd_kernel_flags);
+
+  add("floor/3_sincos_3_atan2", floor_3_sincos_3_atan2);
+  add("floor/3_sincos_3_atan2_vector", floor_3_sincos_3_atan2_vector);
   for (const ominus::Implementation* impl : ominus::registry())
     for (bool with_jacobian : {false, true}) {
-      const std::string name = "inverse/" + std::string(impl->name) + (with_jacobian ? "/pose+J" : "/pose");
-      benchmark::RegisterBenchmark(name.c_str(), inverse_batch, impl, with_jacobian)->ThreadRange(1, 2)->UseRealTime();
+      const std::string suffix = std::string(impl->name) + (with_jacobian ? "/pose+J" : "/pose");
+      add("inverse/" + suffix, inverse_batch, impl, with_jacobian);
+      add("latency/" + suffix, latency, impl, with_jacobian);
     }
+  for (bool with_jacobian : {false, true})
+    add(std::string("inverse_soa/simd") + (with_jacobian ? "/pose+J" : "/pose"), inverse_soa, with_jacobian);
+
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;
   if (markdown.empty()) {
     benchmark::RunSpecifiedBenchmarks();
   } else {
-    ominus::bench::MarkdownReporter reporter(markdown);
+    ominus::bench::MarkdownReporter reporter(markdown, machine);
     benchmark::RunSpecifiedBenchmarks(&reporter);
   }
   benchmark::Shutdown();

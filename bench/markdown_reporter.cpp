@@ -8,17 +8,23 @@
 
 namespace ominus::bench {
 namespace {
+
 std::string number(double v, int digits = 1) {
+  if (v <= 0) return "-";
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;
   return s.str();
 }
+
+// a / b to 2 decimals, "-" when either did not run.
+std::string ratio(double a, double b) { return a > 0 && b > 0 ? number(a / b, 2) : "-"; }
+
 }  // namespace
 
 bool MarkdownReporter::ReportContext(const Context& context) {
   std::ostringstream s;
   s << context.cpu_info.num_cpus << " CPUs at " << context.cpu_info.cycles_per_second / 1e6 << " MHz";
-  context_ = s.str();
+  cpus_ = s.str();
   return ConsoleReporter::ReportContext(context);
 }
 
@@ -31,37 +37,84 @@ void MarkdownReporter::ReportRuns(const std::vector<Run>& runs) {
     const auto items = run.counters.find("items_per_second");
     if (items == run.counters.end() || items->second.value <= 0) continue;
     ns_per_pose_[run.run_name.function_name][run.threads] = 1e9 / items->second.value;
+    repetitions_ = run.repetitions;
   }
+}
+
+double MarkdownReporter::ns_per_pose(const std::string& name, std::int64_t threads) const {
+  const auto it = ns_per_pose_.find(name);
+  if (it == ns_per_pose_.end()) return 0.0;
+  const auto t = it->second.find(threads);
+  return t == it->second.end() ? 0.0 : t->second;
 }
 
 void MarkdownReporter::Finalize() {
   ConsoleReporter::Finalize();
-  auto get = [&](const std::string& name, std::int64_t threads) {
-    const auto it = ns_per_pose_.find(name);
-    if (it == ns_per_pose_.end()) return 0.0;
-    const auto t = it->second.find(threads);
-    return t == it->second.end() ? 0.0 : t->second;
-  };
-  const double floor1 = get("floor/3_sincos_3_atan2", 1);
-  const double reference1 = get("inverse/reference/pose+J", 1);
+  const auto get = [&](const std::string& name, std::int64_t threads) { return ns_per_pose(name, threads); };
+  const double scalar_floor = get("floor/3_sincos_3_atan2", 1), vector_floor = get("floor/3_sincos_3_atan2_vector", 1);
+  const double reference = get("inverse/reference/pose+J", 1);
+  const double reference_latency = get("latency/reference/pose+J", 1);
   std::ostringstream md;
   md << "# Speed\n\n"
-     << "Google Benchmark, median of the repetitions, on " << context_
-     << "; a batch of 4096 generic poses per iteration; ns per pose = 1 / throughput (on 2 threads, both threads' "
-        "poses over the wall time). Floor: 3 sincos + 3 atan2 per pose (glibc, scalar) in the same run: "
-     << number(floor1) << " ns per pose on 1 thread.\n\n"
-     << "| implementation | pose, 1 thread | pose, 2 threads | pose + J, 1 thread | pose + J, 2 threads | "
-        "pose + J / floor | pose + J / reference | 2 threads / 1 thread |\n|---|---|---|---|---|---|---|---|\n";
-  for (const Implementation* impl : registry()) {
-    const std::string base = "inverse/" + std::string(impl->name);
+     << "Google Benchmark, median of " << repetitions_ << " repetitions (random interleaving), on "
+     << machine_.cpu_model << " (" << cpus_ << "). `simd` ran at level **" << machine_.simd_level
+     << "**, chosen at run time. Built by " << machine_.compiler << ", flags `" << machine_.build_flags
+     << "`; simd kernels: `" << machine_.simd_kernel_flags << "`.\n\n"
+     << "4096 generic poses (|pitch| <= 1.3, other angles within +-3.14). ns per pose = 1 / throughput: on 2 threads, "
+        "both threads' poses over the wall time. Floors, 3 sincos + 3 atan2 per pose, in the same run: "
+     << number(scalar_floor) << " ns per pose scalar (glibc, one pose at a time), " << number(vector_floor)
+     << " ns vectorized (SLEEF at " << machine_.simd_level << ", structure of arrays), on 1 thread.\n\n";
+
+  md << "## Batch throughput\n\n"
+     << "| implementation | layout | pose, 1 thread | pose, 2 threads | pose + J, 1 thread | pose + J, 2 threads | "
+        "pose + J / scalar floor | pose + J / vector floor | pose + J / reference | 2 threads / 1 thread |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
+  const auto batch_row = [&](const std::string& label, const std::string& layout, const std::string& base) {
     const double p1 = get(base + "/pose", 1), p2 = get(base + "/pose", 2);
     const double j1 = get(base + "/pose+J", 1), j2 = get(base + "/pose+J", 2);
-    md << "| " << impl->name << " | " << number(p1) << " | " << number(p2) << " | " << number(j1) << " | " << number(j2)
-       << " | " << (floor1 > 0 ? number(j1 / floor1, 2) : "-") << " | "
-       << (reference1 > 0 ? number(j1 / reference1, 2) : "-") << " | " << (j2 > 0 ? number(j1 / j2, 2) : "-") << " |\n";
+    md << "| " << label << " | " << layout << " | " << number(p1) << " | " << number(p2) << " | " << number(j1) << " | "
+       << number(j2) << " | " << ratio(j1, scalar_floor) << " | " << ratio(j1, vector_floor) << " | "
+       << ratio(j1, reference) << " | " << ratio(j1, j2) << " |\n";
+  };
+  for (const Implementation* impl : registry())
+    batch_row(std::string(impl->name), "AoS", "inverse/" + std::string(impl->name));
+  batch_row("simd", "SoA", "inverse_soa/simd");
+  md << "\nAoS: the registry's spans of `Pose`, `PoseResult`, `Jacobian` (simd converts them to and from structure of "
+        "arrays in blocks of 64); SoA: simd's own rows, padded so that they are not a power of two apart. The last "
+        "column is the throughput gained by a second thread (2.0 = perfect scaling).\n\n";
+
+  md << "## Latency: one pose at a time\n\n"
+     << "The scalar entry, each call waiting for the result of the one before; ns per call (on 2 threads: per call "
+        "and thread, both threads running).\n\n"
+     << "| implementation | pose, 1 thread | pose + J, 1 thread | pose, 2 threads | pose + J, 2 threads | pose + J / "
+        "reference |\n|---|---|---|---|---|---|\n";
+  for (const Implementation* impl : registry()) {
+    const std::string base = "latency/" + std::string(impl->name);
+    const double p1 = get(base + "/pose", 1), j1 = get(base + "/pose+J", 1);
+    const double p2 = 2 * get(base + "/pose", 2), j2 = 2 * get(base + "/pose+J", 2);
+    md << "| " << impl->name << " | " << number(p1) << " | " << number(j1) << " | " << number(p2) << " | " << number(j2)
+       << " | " << ratio(j1, reference_latency) << " |\n";
   }
-  md << "\nAll times in ns per pose. The last column is the throughput gained by a second thread (2.0 = perfect "
-        "scaling).\n";
+
+  const double analytic_p = get("inverse/analytic/pose", 1), analytic_j = get("inverse/analytic/pose+J", 1);
+  const double soa_p = get("inverse_soa/simd/pose", 1), soa_j = get("inverse_soa/simd/pose+J", 1);
+  const double soa_j2 = get("inverse_soa/simd/pose+J", 2);
+  const double target = machine_.simd_level == "avx512" ? 6 : machine_.simd_level == "avx2" ? 3 : 1;
+  const auto verdict = [](bool met) { return met ? "met" : "**not met**"; };
+  md << "\n## simd against analytic\n\n"
+     << "- Batch, 1 thread, simd (SoA) against analytic: " << ratio(analytic_p, soa_p) << "x faster for the pose, "
+     << ratio(analytic_j, soa_j) << "x for pose + J (target at " << machine_.simd_level << ": " << number(target, 0)
+     << "x; " << verdict(soa_j > 0 && analytic_j / soa_j >= target)
+     << "). simd through the registry's AoS spans: " << ratio(analytic_j, get("inverse/simd/pose+J", 1))
+     << "x for pose + J.\n"
+     << "- simd (SoA) pose + J is " << ratio(soa_j, vector_floor) << "x its vector floor and "
+     << ratio(soa_j, scalar_floor) << "x the scalar floor.\n"
+     << "- 2 threads / 1 thread, simd (SoA) pose + J: " << ratio(soa_j, soa_j2) << " (target 1.8; "
+     << verdict(soa_j2 > 0 && soa_j / soa_j2 >= 1.8) << ").\n"
+     << "- Latency of the scalar entry (a batch of one), pose + J: simd " << number(get("latency/simd/pose+J", 1))
+     << " ns, analytic " << number(get("latency/analytic/pose+J", 1)) << " ns.\n\n"
+     << "All times in ns per pose; the machine is shared, so absolute times move from run to run more than the "
+        "ratios do.\n";
   std::ofstream(path_) << md.str();
 }
 

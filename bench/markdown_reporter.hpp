@@ -1,7 +1,9 @@
 // A console reporter that also keeps the median of every benchmark and, at
-// the end, writes a Markdown table: ns per pose on 1 and 2 threads, and the
-// ratios to the transcendental floor and to the reference measured in the
-// same run (ratios from one run are what survive a noisy machine).
+// the end, writes a Markdown report: batch throughput and latency in ns per
+// pose on 1 and 2 threads, the ratios to the transcendental floors (scalar and
+// vector) and to the reference measured in the same run (ratios from one run
+// are what survive a noisy machine), simd against analytic, and the machine
+// and build.
 #pragma once
 
 #include <benchmark/benchmark.h>
@@ -11,17 +13,30 @@
 
 namespace ominus::bench {
 
+struct Machine {
+  std::string cpu_model;
+  std::string simd_level;  // chosen at run time
+  std::string compiler;
+  std::string build_flags;
+  std::string simd_kernel_flags;
+};
+
 class MarkdownReporter : public benchmark::ConsoleReporter {
  public:
-  explicit MarkdownReporter(std::string path) : path_(std::move(path)) {}
+  MarkdownReporter(std::string path, Machine machine) : path_(std::move(path)), machine_(std::move(machine)) {}
   bool ReportContext(const Context& context) override;
   void ReportRuns(const std::vector<Run>& runs) override;
   void Finalize() override;
 
  private:
+  // Median ns per pose of that benchmark ("inverse/analytic/pose+J") on that
+  // many threads, 0 when it did not run.
+  double ns_per_pose(const std::string& name, std::int64_t threads) const;
+
   std::string path_;
-  std::string context_;
-  // function name ("inverse/analytic/pose+J") -> threads -> ns per pose (median)
+  Machine machine_;
+  std::string cpus_;
+  std::int64_t repetitions_ = 1;
   std::map<std::string, std::map<std::int64_t, double>> ns_per_pose_;
 };
 

@@ -25,9 +25,14 @@ find_library(SLEEF_LIBRARY sleef REQUIRED)
 find_path(SLEEF_INCLUDE_DIR sleef.h REQUIRED)
 target_include_directories(ominus_core PRIVATE ${SLEEF_INCLUDE_DIR})
 target_link_libraries(ominus_core PRIVATE ${SLEEF_LIBRARY})
-set_source_files_properties(impl/simd_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=off")
-set_source_files_properties(impl/simd_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
+set(simd_avx512_flags -mavx512f -mfma -ffp-contract=off)
+set(simd_avx2_flags -mavx2 -mfma -ffp-contract=off)
+set_source_files_properties(impl/simd_avx512.cpp PROPERTIES COMPILE_OPTIONS "${simd_avx512_flags}")
+set_source_files_properties(impl/simd_avx2.cpp PROPERTIES COMPILE_OPTIONS "${simd_avx2_flags}")
 set_source_files_properties(impl/simd_dispatch.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+string(JOIN " " avx512 ${simd_avx512_flags})
+string(JOIN " " avx2 ${simd_avx2_flags})
+set_property(GLOBAL PROPERTY OMINUS_SIMD_KERNEL_FLAGS "simd_avx512.cpp: ${avx512}, simd_avx2.cpp: ${avx2}")
 
 # The oracle is not a competitor: a separate library, linked by the
 # properties, the reports and the command-line tool.

@@ -1,8 +1,8 @@
 // `simd`: analytic's formulas on vectors of poses (simd_kernel.hpp), at the
 // widest level the CPU supports (simd_dispatch.cpp).  The batch entry moves
 // the poses into structure-of-arrays blocks, runs the kernel, and moves the
-// results back; the scalar entry is a batch of one, so that every property,
-// which calls the scalar entry, checks the vector code.
+// results back; the scalar entry runs the same kernel on rows of one pose, so
+// that every property, which calls the scalar entry, checks the vector code.
 #include <algorithm>
 #include <span>
 
@@ -61,9 +61,23 @@ void simd_inverse_batch(std::span<const Pose> poses, std::span<PoseResult> out, 
   }
 }
 
+// One pose in rows of length one: the kernel's first lane, the others padding.
 PoseResult simd_inverse(const Pose& t, Jacobian* J_inv_t) {
+  double input[6], pose[6], J[36];
   PoseResult result;
-  simd_inverse_batch({&t, 1}, {&result, 1}, J_inv_t == nullptr ? std::span<Jacobian>() : std::span(J_inv_t, 1));
+  lanes::InverseRows rows{};
+  for (std::size_t k = 0; k < 6; ++k) {
+    input[k] = t[static_cast<Eigen::Index>(k)];
+    rows.t[k] = &input[k];
+    rows.pose[k] = &pose[k];
+  }
+  rows.cos_pitch = &result.cos_pitch;
+  rows.status = &result.status;
+  if (J_inv_t != nullptr)
+    for (std::size_t k = 0; k < 36; ++k) rows.J[k] = &J[k];
+  lanes::inverse_rows(rows, 1);
+  for (std::size_t k = 0; k < 6; ++k) result.pose[static_cast<Eigen::Index>(k)] = pose[k];
+  if (J_inv_t != nullptr) *J_inv_t = Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(J);
   return result;
 }
 

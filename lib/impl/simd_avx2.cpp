@@ -85,4 +85,8 @@ SinCosOf<Vec> sin_cos(Vec a) {
 
 void inverse_rows_avx2(const InverseRows& rows, std::size_t count) { inverse_rows_with<Vec>(rows, count); }
 
+void transcendental_floor_avx2(const std::array<const double*, 3>& angles, double* out, std::size_t count) {
+  transcendental_floor_with<Vec>(angles, out, count);
+}
+
 }  // namespace ominus::simd

@@ -89,4 +89,8 @@ SinCosOf<Vec> sin_cos(Vec a) {
 
 void inverse_rows_avx512(const InverseRows& rows, std::size_t count) { inverse_rows_with<Vec>(rows, count); }
 
+void transcendental_floor_avx512(const std::array<const double*, 3>& angles, double* out, std::size_t count) {
+  transcendental_floor_with<Vec>(angles, out, count);
+}
+
 }  // namespace ominus::simd

@@ -27,20 +27,28 @@ struct Lanes<double> {
 
 void inverse_rows_scalar(const InverseRows& rows, std::size_t count) { inverse_rows_with<double>(rows, count); }
 
+void transcendental_floor_scalar(const std::array<const double*, 3>& angles, double* out, std::size_t count) {
+  transcendental_floor_with<double>(angles, out, count);
+}
+
 namespace {
 
-using RowsKernel = void (*)(const InverseRows&, std::size_t);
+// The kernels of one level.
+struct Kernels {
+  void (*inverse)(const InverseRows& rows, std::size_t count);
+  void (*floor)(const std::array<const double*, 3>& angles, double* out, std::size_t count);
+};
 
-RowsKernel kernel_of(Level level) {
+Kernels kernels_of(Level level) {
   switch (level) {
     case Level::avx512:
-      return inverse_rows_avx512;
+      return {inverse_rows_avx512, transcendental_floor_avx512};
     case Level::avx2:
-      return inverse_rows_avx2;
+      return {inverse_rows_avx2, transcendental_floor_avx2};
     case Level::scalar:
       break;
   }
-  return inverse_rows_scalar;
+  return {inverse_rows_scalar, transcendental_floor_scalar};
 }
 
 Level initial_level() {
@@ -97,6 +105,10 @@ bool use_level(Level level) {
   return true;
 }
 
-void inverse_rows(const InverseRows& rows, std::size_t count) { kernel_of(active_level())(rows, count); }
+void inverse_rows(const InverseRows& rows, std::size_t count) { kernels_of(active_level()).inverse(rows, count); }
+
+void transcendental_floor_rows(const std::array<const double*, 3>& angles, double* out, std::size_t count) {
+  kernels_of(active_level()).floor(angles, out, count);
+}
 
 }  // namespace ominus::simd

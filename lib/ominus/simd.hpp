@@ -40,6 +40,11 @@ struct InverseRows {
 // (-)t for poses 0 .. count-1 of the rows, at the active level.
 void inverse_rows(const InverseRows& rows, std::size_t count);
 
+// What any (-)t costs at least, in the same vector math and at the same
+// level: sine and cosine of 3 input angles and 3 atan2 per pose, over rows of
+// angles (roll, pitch, yaw); out[i] sums the atan2s.  For the benchmarks.
+void transcendental_floor_rows(const std::array<const double*, 3>& angles, double* out, std::size_t count);
+
 // Rows of `count` doubles that own their storage.  Rows that are an exact power
 // of two apart (4096 doubles, say) map the same index of every row to the same
 // cache set, and the 49 rows of one pose then evict each other: the stride is

@@ -84,17 +84,37 @@ void inverse_lanes(const InverseRows& rows, std::size_t i, std::size_t n) {
 
 }  // namespace kernel_detail
 
-template <class V>
-void inverse_rows_with(const InverseRows& rows, std::size_t count) {
+// f(i, n) for the vectors of lanes i .. i+n-1 that cover 0 .. count-1.
+template <class V, class F>
+void for_each_vector(std::size_t count, F f) {
   constexpr std::size_t lanes = Lanes<V>::count;
   std::size_t i = 0;
-  for (; i + lanes <= count; i += lanes) kernel_detail::inverse_lanes<V>(rows, i, lanes);
-  if (i < count) kernel_detail::inverse_lanes<V>(rows, i, count - i);
+  for (; i + lanes <= count; i += lanes) f(i, lanes);
+  if (i < count) f(i, count - i);
+}
+
+template <class V>
+void inverse_rows_with(const InverseRows& rows, std::size_t count) {
+  for_each_vector<V>(count, [&](std::size_t i, std::size_t n) { kernel_detail::inverse_lanes<V>(rows, i, n); });
+}
+
+// The floor: 3 sincos and 3 atan2 per pose in the kernel's own functions.
+template <class V>
+void transcendental_floor_with(const std::array<const double*, 3>& angles, double* out, std::size_t count) {
+  using L = Lanes<V>;
+  for_each_vector<V>(count, [&](std::size_t i, std::size_t n) {
+    const SinCosOf<V> r = sin_cos(L::load(angles[0] + i, n)), p = sin_cos(L::load(angles[1] + i, n)),
+                      y = sin_cos(L::load(angles[2] + i, n));
+    L::store(out + i, atan2(r.s, p.c) + atan2(p.s, y.c) + atan2(y.s, r.c), n);
+  });
 }
 
 // The instantiations, one per level (each in a file compiled for its target).
 void inverse_rows_scalar(const InverseRows& rows, std::size_t count);
 void inverse_rows_avx2(const InverseRows& rows, std::size_t count);
 void inverse_rows_avx512(const InverseRows& rows, std::size_t count);
+void transcendental_floor_scalar(const std::array<const double*, 3>& angles, double* out, std::size_t count);
+void transcendental_floor_avx2(const std::array<const double*, 3>& angles, double* out, std::size_t count);
+void transcendental_floor_avx512(const std::array<const double*, 3>& angles, double* out, std::size_t count);
 
 }  // namespace ominus::simd
