@@ -5,8 +5,6 @@
 #include <immintrin.h>
 #include <sleef.h>
 
-#include <boost/math/constants/constants.hpp>
-
 #include "ominus/simd_kernel.hpp"
 
 namespace ominus::simd {
@@ -41,11 +39,7 @@ struct Vec {
   friend Vec abs(Vec a) { return Vec(_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)); }
   friend Vec sqrt(Vec a) { return Vec(_mm256_sqrt_pd(a.v)); }
   friend Vec atan2(Vec y, Vec x) { return Vec(Sleef_atan2d4_u10avx2(y.v, x.v)); }
-  // euler.hpp's canonical_angle, lane by lane.
-  friend Vec canonical_angle(Vec angle) {
-    constexpr double pi = boost::math::constants::pi<double>();
-    return select(angle <= -pi, angle + (pi + pi), angle);
-  }
+  friend Vec canonical_angle(Vec angle) { return canonical_angle_of_lanes(angle); }
 };
 
 unsigned lane_bits(Mask m) { return static_cast<unsigned>(_mm256_movemask_pd(m.lanes)); }

@@ -6,8 +6,6 @@
 #include <immintrin.h>
 #include <sleef.h>
 
-#include <boost/math/constants/constants.hpp>
-
 #include "ominus/simd_kernel.hpp"
 
 namespace ominus::simd {
@@ -48,11 +46,7 @@ struct Vec {
   // which GCC 12 reports as used uninitialized.
   friend Vec sqrt(Vec a) { return Vec(_mm512_maskz_sqrt_pd(0xFF, a.v)); }
   friend Vec atan2(Vec y, Vec x) { return Vec(Sleef_atan2d8_u10avx512f(y.v, x.v)); }
-  // euler.hpp's canonical_angle, lane by lane.
-  friend Vec canonical_angle(Vec angle) {
-    constexpr double pi = boost::math::constants::pi<double>();
-    return select(angle <= -pi, angle + (pi + pi), angle);
-  }
+  friend Vec canonical_angle(Vec angle) { return canonical_angle_of_lanes(angle); }
 };
 
 bool all_lanes(Mask m) { return m.bits == 0xFF; }

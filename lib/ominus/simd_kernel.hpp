@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <boost/math/constants/constants.hpp>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -20,6 +21,13 @@ namespace ominus::simd {
 
 template <class V>
 struct Lanes;  // count, load(row, n), store(row, value, n), bits(mask): lane j in bit j
+
+// euler.hpp's canonical_angle, lane by lane: (-pi, pi] from atan2's [-pi, pi].
+template <class V>
+V canonical_angle_of_lanes(const V& atan2_result) {
+  constexpr double pi = boost::math::constants::pi<double>();
+  return select(atan2_result <= -pi, atan2_result + (pi + pi), atan2_result);
+}
 
 // sin and cos of any x, lane by lane.  SLEEF 3.5.1's sincos switches the
 // whole vector to another argument reduction when one lane is 15 or more (and
