@@ -7,3 +7,11 @@ if(OMINUS_BUILD_TESTS)
   add_test(NAME bench.threads COMMAND ominus_bench --benchmark_min_time=0.001)
   set_tests_properties(bench.threads PROPERTIES LABELS threads)
 endif()
+
+# The flags the library was built with, for reports/bench.md.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}}" build_flags)
+string(APPEND build_flags " (${CMAKE_BUILD_TYPE})")
+get_property(simd_kernel_flags GLOBAL PROPERTY OMINUS_SIMD_KERNEL_FLAGS)
+target_compile_definitions(ominus_bench PRIVATE "OMINUS_BUILD_FLAGS=\"${build_flags}\""
+                                                "OMINUS_SIMD_KERNEL_FLAGS=\"${simd_kernel_flags}\"")

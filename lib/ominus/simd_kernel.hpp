@@ -1,0 +1,128 @@
+// The kernel of the SIMD implementation, written once over a vector type V of
+// lanes and instantiated per instruction set (lib/impl/simd_avx512.cpp,
+// simd_avx2.cpp; simd_dispatch.cpp for one lane, V = double).  V provides arithmetic,
+// comparisons giving masks, select / all_lanes / any_lane, abs, sqrt, sin_cos,
+// atan2, canonical_angle; Lanes<V> loads and stores the first n lanes.
+#pragma once
+
+#include <array>
+#include <boost/math/constants/constants.hpp>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+#include "ominus/inverse_jacobian.hpp"
+#include "ominus/inverse_rotation.hpp"
+#include "ominus/inverse_value.hpp"
+#include "ominus/lock_angles.hpp"
+#include "ominus/simd.hpp"
+
+namespace ominus::simd {
+
+template <class V>
+struct Lanes;  // count, load(row, n), store(row, value, n), bits(mask): lane j in bit j
+
+// euler.hpp's canonical_angle, lane by lane: (-pi, pi] from atan2's [-pi, pi].
+template <class V>
+V canonical_angle_of_lanes(const V& atan2_result) {
+  constexpr double pi = boost::math::constants::pi<double>();
+  return select(atan2_result <= -pi, atan2_result + (pi + pi), atan2_result);
+}
+
+// sin and cos of any x, lane by lane.  SLEEF 3.5.1's sincos switches the
+// whole vector to another argument reduction when one lane is 15 or more (and
+// to Payne-Hanek at 1e14, or for a non-finite lane), which moves the other
+// lanes' results by an ulp now and then (20 in 100 000 arguments next to
+// multiples of pi/2, 1% at 1e14).  So SLEEF sees only lanes below 8, the
+// others set to 0, and the rare lanes at 8 or more (angles wrapped by 2 pi k,
+// 1e300, non-finite) take glibc's sin and cos one lane at a time: each lane's
+// result depends on its own argument only, and one pose alone gives what it
+// gives in any batch (props/simd_test.cpp checks it).  atan2 has no such switch.
+template <class V, class SleefSinCos>
+SinCosOf<V> sin_cos_lane_by_lane(const V& x, SleefSinCos sleef_sin_cos) {
+  using L = Lanes<V>;
+  const auto ordinary = abs(x) < 8.0;
+  if (all_lanes(ordinary)) return sleef_sin_cos(x);
+  const SinCosOf<V> vector = sleef_sin_cos(select(ordinary, x, V(0.0)));
+  double lanes[L::count], s[L::count], c[L::count];
+  L::store(lanes, x, L::count);
+  L::store(s, vector.s, L::count);
+  L::store(c, vector.c, L::count);
+  const unsigned ordinary_bits = L::bits(ordinary);
+  for (std::size_t j = 0; j < L::count; ++j)
+    if (((ordinary_bits >> j) & 1) == 0) {
+      s[j] = std::sin(lanes[j]);
+      c[j] = std::cos(lanes[j]);
+    }
+  return {L::load(s, L::count), L::load(c, L::count)};
+}
+
+namespace kernel_detail {
+
+// Poses i .. i+n-1 (n <= Lanes<V>::count): lanes past n are zeros in, and not
+// stored out, so one pose alone goes through the same arithmetic as in a batch.
+template <class V>
+void inverse_lanes(const InverseRows& rows, std::size_t i, std::size_t n) {
+  using L = Lanes<V>;
+  std::array<V, 6> t;
+  for (std::size_t k = 0; k < 6; ++k) t[k] = L::load(rows.t[k] + i, n);
+  // 0 in a lane whose six inputs are finite, NaN where one is NaN or +-inf.
+  const V zero_if_finite = t[0] * 0.0 + t[1] * 0.0 + t[2] * 0.0 + t[3] * 0.0 + t[4] * 0.0 + t[5] * 0.0;
+  const auto finite = zero_if_finite == 0.0;
+  const V nan(std::numeric_limits<double>::quiet_NaN());
+  const auto store = [&](double* row, const V& value) { L::store(row + i, select(finite, value, nan), n); };
+
+  const SinCosOf<V> r = sin_cos(t[kRoll]), p = sin_cos(t[kPitch]), y = sin_cos(t[kYaw]);
+  const RotationEntriesOf<V> e = rotation_entries(t[kRoll], t[kYaw], r, p, y);
+  const InverseAnglesOf<V> a = inverse_angles(e);
+  const Vector3<V> translation = inverse_translation_of(e, t[kX], t[kY], t[kZ]);
+  const std::array<V, 6> pose{translation[0], translation[1], translation[2], a.roll, a.pitch, a.yaw};
+  for (std::size_t k = 0; k < 6; ++k) store(rows.pose[k], pose[k]);
+  store(rows.cos_pitch, a.cos_pitch);
+  // The statuses of pose_result (inverse_value.hpp), and invalid_input.
+  const unsigned finite_bits = L::bits(finite), regular_bits = L::bits(a.cos_pitch > 0);
+  for (std::size_t j = 0; j < n; ++j)
+    rows.status[i + j] = ((finite_bits >> j) & 1) == 0    ? Status::invalid_input
+                         : ((regular_bits >> j) & 1) != 0 ? Status::ok
+                                                          : Status::singular;
+  if (rows.J[0] == nullptr) return;
+  const std::array<V, 36> J = inverse_jacobian(e, r, p, y, a, t[kX], t[kY], t[kZ], pose[kY], pose[kZ]);
+  for (std::size_t k = 0; k < 36; ++k) store(rows.J[k], J[k]);
+}
+
+}  // namespace kernel_detail
+
+// f(i, n) for the vectors of lanes i .. i+n-1 that cover 0 .. count-1.
+template <class V, class F>
+void for_each_vector(std::size_t count, F f) {
+  constexpr std::size_t lanes = Lanes<V>::count;
+  std::size_t i = 0;
+  for (; i + lanes <= count; i += lanes) f(i, lanes);
+  if (i < count) f(i, count - i);
+}
+
+template <class V>
+void inverse_rows_with(const InverseRows& rows, std::size_t count) {
+  for_each_vector<V>(count, [&](std::size_t i, std::size_t n) { kernel_detail::inverse_lanes<V>(rows, i, n); });
+}
+
+// The floor: 3 sincos and 3 atan2 per pose in the kernel's own functions.
+template <class V>
+void transcendental_floor_with(const std::array<const double*, 3>& angles, double* out, std::size_t count) {
+  using L = Lanes<V>;
+  for_each_vector<V>(count, [&](std::size_t i, std::size_t n) {
+    const SinCosOf<V> r = sin_cos(L::load(angles[0] + i, n)), p = sin_cos(L::load(angles[1] + i, n)),
+                      y = sin_cos(L::load(angles[2] + i, n));
+    L::store(out + i, atan2(r.s, p.c) + atan2(p.s, y.c) + atan2(y.s, r.c), n);
+  });
+}
+
+// The instantiations, one per level (each in a file compiled for its target).
+void inverse_rows_scalar(const InverseRows& rows, std::size_t count);
+void inverse_rows_avx2(const InverseRows& rows, std::size_t count);
+void inverse_rows_avx512(const InverseRows& rows, std::size_t count);
+void transcendental_floor_scalar(const std::array<const double*, 3>& angles, double* out, std::size_t count);
+void transcendental_floor_avx2(const std::array<const double*, 3>& angles, double* out, std::size_t count);
+void transcendental_floor_avx512(const std::array<const double*, 3>& angles, double* out, std::size_t count);
+
+}  // namespace ominus::simd
