@@ -1,6 +1,27 @@
-add_library(ominus_cli_lib csv.cpp eval.cpp report.cpp report_format.cpp accuracy.cpp errata.cpp)
+add_library(ominus_cli_lib csv.cpp eval.cpp report.cpp report_format.cpp accuracy.cpp errata.cpp
+  sweep.cpp plot.cpp progress.cpp)
 target_include_directories(ominus_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ominus_cli_lib PUBLIC ominus_core ominus_oracle ominus_props PRIVATE ominus_warnings)
+target_link_libraries(ominus_cli_lib PUBLIC ominus_core ominus_oracle ominus_props PRIVATE CLI11::CLI11 ominus_warnings)
 
 add_executable(ominus main.cpp)
 target_link_libraries(ominus PRIVATE ominus_cli_lib CLI11::CLI11 ominus_warnings)
+
+if(OMINUS_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(ominus_sweep_test sweep_test.cpp)
+  target_link_libraries(ominus_sweep_test PRIVATE ominus_cli_lib GTest::gtest GTest::gtest_main ominus_warnings)
+  gtest_discover_tests(ominus_sweep_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+  # The tool end to end: a small sweep, and an unknown implementation refused by name.
+  add_test(NAME cli.sweep_small
+           COMMAND ominus sweep --impl analytic,reference --approach input_lock --from 1e-2 --to 1e-6 --no-plots
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-small)
+  set_tests_properties(cli.sweep_small PROPERTIES PASS_REGULAR_EXPRESSION "rows in .*sweep.csv" LABELS cli)
+  add_test(NAME cli.sweep_unknown_impl COMMAND ominus sweep --impl nosuch --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-bad)
+  set_tests_properties(cli.sweep_unknown_impl PROPERTIES WILL_FAIL TRUE LABELS cli)
+  add_test(NAME cli.sweep_unknown_impl_message
+           COMMAND sh -c "$<TARGET_FILE:ominus> sweep --impl nosuch --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-bad 2>&1")
+  set_tests_properties(cli.sweep_unknown_impl_message PROPERTIES
+                       PASS_REGULAR_EXPRESSION "unknown implementation 'nosuch' \\(registered: reference" LABELS cli)
+endif()

@@ -5,6 +5,7 @@
 #include "eval.hpp"
 #include "ominus/implementation.hpp"
 #include "report.hpp"
+#include "sweep.hpp"
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   report->add_option("--samples", report_options.accuracy_samples, "Poses in the accuracy sample")
       ->capture_default_str();
 
+  ominus::cli::add_sweep_subcommand(app);  // runs within the parse
   CLI11_PARSE(app, argc, argv);
 
   if (report->parsed()) {
