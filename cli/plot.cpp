@@ -76,8 +76,8 @@ std::string gnuplot_script(const Figure& figure, const std::filesystem::path& pn
   const int columns = std::max(1, figure.columns);
   const int rows = (static_cast<int>(figure.panels.size()) + columns - 1) / columns;
   std::ostringstream s;
-  s << "# Draws " << png.filename().string() << " from " << figure.data_file.string()
-    << "; run `gnuplot " << png.filename().string() << ".gp` in this directory.\n"
+  s << "# Draws " << png.filename().string() << " from " << figure.data_file.string() << "; run `gnuplot "
+    << png.filename().string() << ".gp` in this directory.\n"
     << "set terminal pngcairo size " << 640 * columns << "," << 80 + 540 * rows
     << " font 'DejaVu Sans,10' linewidth 1.2\n"
     << "set output " << gnuplot_string(png.filename().string()) << "\n"
@@ -125,8 +125,7 @@ std::string gnuplot_script(const Figure& figure, const std::filesystem::path& pn
 
 PlotOutcome draw(const Figure& figure, const std::filesystem::path& png, const std::string& gnuplot_program) {
   const std::string program = find_program(gnuplot_program);
-  if (program.empty())
-    return {false, "'" + gnuplot_program + "' not found (install gnuplot-nox for the plots)"};
+  if (program.empty()) return {false, "'" + gnuplot_program + "' not found (install gnuplot-nox for the plots)"};
   const std::filesystem::path directory = png.has_parent_path() ? png.parent_path() : std::filesystem::path(".");
   const std::string script_name = png.filename().string() + ".gp";
   {

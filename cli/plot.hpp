@@ -12,11 +12,11 @@
 namespace ominus::cli {
 
 struct Curve {
-  std::string title;      // the legend entry
-  int data_index = 0;     // gnuplot `index` in the figure's data file (blocks separated by two blank lines)
-  int x_column = 1;       // 1-based columns of that block
+  std::string title;   // the legend entry
+  int data_index = 0;  // gnuplot `index` in the figure's data file (blocks separated by two blank lines)
+  int x_column = 1;    // 1-based columns of that block
   int y_column = 2;
-  std::string style;      // gnuplot style, e.g. "lines lw 2 lc rgb '#1b9e77'"
+  std::string style;  // gnuplot style, e.g. "lines lw 2 lc rgb '#1b9e77'"
 };
 
 struct Panel {
@@ -30,8 +30,8 @@ struct Figure {
   std::filesystem::path data_file;  // every curve reads from it (a name relative to the PNG's directory)
   std::vector<Panel> panels;        // laid out `columns` wide, row by row
   int columns = 2;
-  double x_left = 0, x_right = 0;   // the x range, left to right (x_left > x_right draws toward 0 to the right)
-  double y_min = 0;                 // the bottom of every panel's y range (0: gnuplot's choice)
+  double x_left = 0, x_right = 0;  // the x range, left to right (x_left > x_right draws toward 0 to the right)
+  double y_min = 0;                // the bottom of every panel's y range (0: gnuplot's choice)
   // When set, a top axis labelled with c' = cos(theta') for an x that is 1 - |a_x| (c' = sqrt(x (2 - x))).
   bool cos_pitch_top_axis = false;
 };

@@ -19,7 +19,11 @@ std::string seconds_text(double seconds) {
 }  // namespace
 
 Progress::Progress(std::ostream& out, std::string what, std::size_t total, bool enabled)
-    : out_(out), what_(std::move(what)), total_(total), enabled_(enabled && total > 0), in_place_(stderr_is_terminal()) {}
+    : out_(out),
+      what_(std::move(what)),
+      total_(total),
+      enabled_(enabled && total > 0),
+      in_place_(stderr_is_terminal()) {}
 
 bool Progress::stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
 

@@ -100,10 +100,10 @@ std::vector<Approach> make_approaches() {
   approaches.push_back(std::move(pitch_family));
 
   // Input psi = s1 pi/2, phi = pi/2 (a_x = s1): leave by roll, yaw or both; theta fixed per direction.
-  Approach roll_yaw{{"roll_yaw_family",
-                     "inputs psi = +-pi/2, phi = pi/2 (any theta) pushed off by delta in roll, in yaw, or both"},
-                    false,
-                    {}};
+  Approach roll_yaw{
+      {"roll_yaw_family", "inputs psi = +-pi/2, phi = pi/2 (any theta) pushed off by delta in roll, in yaw, or both"},
+      false,
+      {}};
   for (double s : {1.0, -1.0}) {
     roll_yaw.directions.push_back(
         {"roll theta=0.6", [s](double delta) { return make_pose(s * half_pi + delta, 0.6, half_pi); }});
@@ -117,10 +117,10 @@ std::vector<Approach> make_approaches() {
   approaches.push_back(std::move(roll_yaw));
 
   // The input's own lock, theta -> s pi/2, with roll and yaw that keep the output away from lock.
-  Approach input{{"input_lock",
-                  "the input's pitch theta -> +-pi/2 (roll, yaw fixed: 3 pairs); the output stays away from lock"},
-                 true,
-                 {}};
+  Approach input{
+      {"input_lock", "the input's pitch theta -> +-pi/2 (roll, yaw fixed: 3 pairs); the output stays away from lock"},
+      true,
+      {}};
   const std::pair<double, double> input_roll_yaw[] = {{0.4, -1.3}, {2.2, 2.9}, {-0.6, 0.2}};
   for (double s : {1.0, -1.0})
     for (const auto& [r, y] : input_roll_yaw)
@@ -223,12 +223,15 @@ void append_exact(std::string& out, double v) {
 
 // Per implementation and approach: the counts and the worst finite errors.
 struct Tally {
-  int rows = 0, singular = 0, non_finite = 0, non_finite_singular = 0;
+  int rows = 0, singular = 0, non_finite = 0, non_finite_singular = 0, non_finite_pose = 0;
   double max_jacobian_error = 0, at_distance = 0, max_rotation_ulps = 0;
   void add(const Measured& m, double distance) {
     ++rows;
     if (m.status == Status::singular) ++singular;
-    if (std::isfinite(m.rotation_ulps)) max_rotation_ulps = std::max(max_rotation_ulps, m.rotation_ulps);
+    if (std::isfinite(m.rotation_ulps))
+      max_rotation_ulps = std::max(max_rotation_ulps, m.rotation_ulps);
+    else
+      ++non_finite_pose;
     if (!m.finite) {
       ++non_finite;
       if (m.status == Status::singular) ++non_finite_singular;
@@ -270,8 +273,9 @@ const std::vector<std::pair<std::string_view, std::string_view>>& sweep_columns(
       {"pole", "+1 or -1: the sign of the pitch that tends to +-pi/2 (the output's; the input's for input_lock)"},
       {"step", "index on the grid, 0 at --from"},
       {"target", "the grid value of 1 - |a_x| aimed at"},
-      {"distance", "exact 1 - |a_x| of the lock approached, from the oracle (the input's 1 - |sin theta| for "
-                   "input_lock)"},
+      {"distance",
+       "exact 1 - |a_x| of the lock approached, from the oracle (the input's 1 - |sin theta| for "
+       "input_lock)"},
       {"cos_pitch", "exact c' = cos(theta') of the output, from the oracle"},
       {"x", "input pose, 17 significant digits (feed it to `ominus eval`)"},
       {"y", ""},
@@ -282,7 +286,8 @@ const std::vector<std::pair<std::string_view, std::string_view>>& sweep_columns(
       {"impl", "implementation"},
       {"status", "ok, singular or invalid_input, as the implementation says"},
       {"finite", "1 when the returned pose and Jacobian are all finite, else 0"},
-      {"jacobian_error", "relative J error by output block vs the oracle (props/error_model.hpp); nan when J has a NaN"},
+      {"jacobian_error",
+       "relative J error by output block vs the oracle (props/error_model.hpp); nan when J has a NaN"},
       {"jacobian_frobenius_error", "|J - J_oracle|_F / |J_oracle|_F"},
       {"condition", "kappa = (1 + |psi| + |theta| + |phi|) / c', the condition number of J"},
       {"jacobian_error_kappa_u", "jacobian_error / (kappa u), u = 2^-53"},
@@ -380,8 +385,8 @@ int sweep(const SweepOptions& options, std::ostream& out, std::ostream& errors) 
     for (std::size_t i = 0; i < points.size(); ++i) {
       const SweepPoint& p = points[i];
       const Truth& t = truths[i];
-      const std::size_t a = static_cast<std::size_t>(std::find(approaches.begin(), approaches.end(), p.approach) -
-                                                     approaches.begin());
+      const std::size_t a =
+          static_cast<std::size_t>(std::find(approaches.begin(), approaches.end(), p.approach) - approaches.begin());
       std::string prefix = std::string(p.approach->info.name) + "," + p.direction->label + "," +
                            (t.pole > 0 ? "+1" : "-1") + "," + std::to_string(p.step) + ",";
       for (double v : {p.target, t.distance, t.inverse.cos_pitch}) {
@@ -429,7 +434,8 @@ int sweep(const SweepOptions& options, std::ostream& out, std::ostream& errors) 
         << " + implementation); per grid step the worst over the approach's directions and poles.\n"
            "# Exact zeros are written as the plots' floor ("
         << kErrorFloor << " relative, " << kUlpsFloor
-        << " u); non-finite results are left out (nan when a step has none finite; the rotation needs only a finite pose).\n"
+        << " u); non-finite results are left out (nan when a step has none finite; the rotation needs only a finite "
+           "pose).\n"
            "# step  distance_J  jacobian_error  distance_rotation  rotation_error_ulps  distance_first  "
            "jacobian_norm_first  oracle_norm_first  kappa_u_first\n";
     for (std::size_t a = 0; a < approaches.size(); ++a) {
@@ -495,14 +501,17 @@ int sweep(const SweepOptions& options, std::ostream& out, std::ostream& errors) 
       }
       return f;
     };
-    auto style = [](std::size_t j) {
-      return "linespoints lw 1.5 pt " + std::to_string(4 + 2 * static_cast<int>(j % 6)) + " ps 0.6 lc rgb '" +
-             kPalette[j % std::size(kPalette)] + "'";
+    // Implementations that share a value function give identical curves: the earlier ones are drawn wider,
+    // so that each stays visible under the next.
+    auto style = [&](std::size_t j) {
+      return "linespoints lw " + fixed(1 + 0.35 * static_cast<double>(impls.size() - 1 - j), 1) + " pt " +
+             std::to_string(4 + 2 * static_cast<int>(j % 6)) + " ps 0.6 lc rgb '" + kPalette[j % std::size(kPalette)] +
+             "'";
     };
-    auto impl_title = [&](std::size_t a, std::size_t j) {
-      const Tally& t = tallies[a][j];
+    auto impl_title = [&](std::size_t a, std::size_t j, bool pose_only = false) {
+      const int non_finite = pose_only ? tallies[a][j].non_finite_pose : tallies[a][j].non_finite;
       std::string title(impls[j]->name);
-      if (t.non_finite > 0) title += " (" + std::to_string(t.non_finite) + " non-finite)";
+      if (non_finite > 0) title += " (" + std::to_string(non_finite) + " non-finite)";
       return title;
     };
     auto index = [&](std::size_t a, std::size_t j) { return static_cast<int>(a * impls.size() + j); };
@@ -510,23 +519,26 @@ int sweep(const SweepOptions& options, std::ostream& out, std::ostream& errors) 
         "Jacobian error vs distance to gimbal lock (worst over directions and poles; non-finite results not drawn)",
         "relative error of J, worst output block  (0 drawn at 10^{-18})", kErrorFloor,
         [&](std::size_t a, std::vector<Curve>& curves) {
-          for (std::size_t j = 0; j < impls.size(); ++j) curves.push_back({impl_title(a, j), index(a, j), 2, 3, style(j)});
-          curves.push_back({"{/Symbol k} u (first direction)", index(a, 0), 6, 9, "lines dt 2 lw 1.5 lc rgb '#444444'"});
+          for (std::size_t j = 0; j < impls.size(); ++j)
+            curves.push_back({impl_title(a, j), index(a, j), 2, 3, style(j)});
+          curves.push_back(
+              {"{/Symbol k} u (first direction)", index(a, 0), 6, 9, "lines dt 2 lw 1.5 lc rgb '#444444'"});
         });
-    const Figure rotation = figure("Rotation error of the returned pose vs distance to gimbal lock (worst over "
-                                   "directions and poles; non-finite poses not drawn)",
-                                   "geodesic angle to the exact rotation, units of u = 2^{-53}  (0 drawn at 0.1)",
-                                   kUlpsFloor, [&](std::size_t a, std::vector<Curve>& curves) {
-                                     for (std::size_t j = 0; j < impls.size(); ++j)
-                                       curves.push_back({impl_title(a, j), index(a, j), 4, 5, style(j)});
-                                   });
-    const Figure norm = figure(
-        "Frobenius norm of J vs distance to gimbal lock (first direction of each approach)",
-        "Frobenius norm of the Jacobian (no units)", 0,
+    const Figure rotation = figure(
+        "Rotation error of the returned pose vs distance to gimbal lock (worst over "
+        "directions and poles; non-finite poses not drawn)",
+        "geodesic angle to the exact rotation, units of u = 2^{-53}  (0 drawn at 0.1)", kUlpsFloor,
         [&](std::size_t a, std::vector<Curve>& curves) {
-          curves.push_back({"oracle", index(a, 0), 6, 8, "lines lw 5 lc rgb '#bbbbbb'"});
-          for (std::size_t j = 0; j < impls.size(); ++j) curves.push_back({impl_title(a, j), index(a, j), 6, 7, style(j)});
+          for (std::size_t j = 0; j < impls.size(); ++j)
+            curves.push_back({impl_title(a, j, true), index(a, j), 4, 5, style(j)});
         });
+    const Figure norm =
+        figure("Frobenius norm of J vs distance to gimbal lock (first direction of each approach)",
+               "Frobenius norm of the Jacobian (no units)", 0, [&](std::size_t a, std::vector<Curve>& curves) {
+                 curves.push_back({"oracle", index(a, 0), 6, 8, "lines lw 5 lc rgb '#bbbbbb'"});
+                 for (std::size_t j = 0; j < impls.size(); ++j)
+                   curves.push_back({impl_title(a, j), index(a, j), 6, 7, style(j)});
+               });
     for (const auto& [f, name] : {std::pair{&jacobian, "sweep-jacobian.png"}, std::pair{&norm, "sweep-norm.png"},
                                   std::pair{&rotation, "sweep-rotation.png"}}) {
       const PlotOutcome outcome = draw(*f, options.directory / name, options.gnuplot);

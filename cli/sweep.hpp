@@ -31,7 +31,7 @@ struct SweepOptions {
   std::vector<std::string> approaches;       // names of sweep_approaches(); empty: all
   double from = 1e-1;                        // the grid of the approached distance 1 - |a_x|, from ..
   double to = 1e-32;                         // .. to (either order)
-  int points_per_decade = 4;
+  int points_per_decade = 2;                 // of 1 - |a_x|: 4 a decade of c'
   std::filesystem::path directory = "sweep";
   bool progress = false;  // on stderr; also whenever stderr is a terminal
   bool plots = true;

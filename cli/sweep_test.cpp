@@ -144,7 +144,7 @@ TEST_F(Sweep, AnalyticStaysAccurateWhileTheReferenceDegradesTowardLock) {
       ++reference_singular;
       EXPECT_EQ(row.at("finite"), "0");
       EXPECT_EQ(row.at("jacobian_error"), "nan");  // written as such, not as a number
-      EXPECT_LT(distance, 1e-15);                   // 1 - a_x^2 rounds to 0 only there
+      EXPECT_LT(distance, 1e-15);                  // 1 - a_x^2 rounds to 0 only there
       continue;
     }
     if (distance >= 1e-3) reference_far = std::max(reference_far, error);
