@@ -23,7 +23,8 @@ Progress::Progress(std::ostream& out, std::string what, std::size_t total, bool 
       what_(std::move(what)),
       total_(total),
       enabled_(enabled && total > 0),
-      in_place_(stderr_is_terminal()) {}
+      in_place_(stderr_is_terminal()),
+      shown_(in_place_ ? -1 : 0) {}  // a log gets its first line at 10 %
 
 bool Progress::stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
 

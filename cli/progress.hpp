@@ -24,7 +24,7 @@ class Progress {
   std::string what_;
   std::size_t total_, done_ = 0;
   bool enabled_, in_place_;
-  int shown_ = -1;  // the last percent (tty) or tenth (otherwise) drawn
+  int shown_;  // the last percent (tty) or tenth (otherwise) drawn
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 

@@ -277,7 +277,7 @@ const std::vector<std::pair<std::string_view, std::string_view>>& sweep_columns(
        "exact 1 - |a_x| of the lock approached, from the oracle (the input's 1 - |sin theta| for "
        "input_lock)"},
       {"cos_pitch", "exact c' = cos(theta') of the output, from the oracle"},
-      {"x", "input pose, 17 significant digits (feed it to `ominus eval`)"},
+      {"x", "x, y, z, psi, theta, phi: the input pose, 17 significant digits (it round-trips into `ominus eval`)"},
       {"y", ""},
       {"z", ""},
       {"psi", ""},
