@@ -1,5 +1,5 @@
 add_library(ominus_cli_lib csv.cpp eval.cpp report.cpp report_format.cpp accuracy.cpp errata.cpp
-  sweep.cpp plot.cpp progress.cpp)
+  sweep.cpp approaches.cpp plot.cpp progress.cpp)
 target_include_directories(ominus_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ominus_cli_lib PUBLIC ominus_core ominus_oracle ominus_props PRIVATE CLI11::CLI11 ominus_warnings)
 

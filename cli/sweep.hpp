@@ -28,7 +28,7 @@ namespace ominus::cli {
 
 struct SweepOptions {
   std::vector<std::string> implementations;  // registered names; empty: all
-  std::vector<std::string> approaches;       // names of sweep_approaches(); empty: all
+  std::vector<std::string> approaches;       // names of lock_approaches() (approaches.hpp); empty: all
   double from = 1e-1;                        // the grid of the approached distance 1 - |a_x|, from ..
   double to = 1e-32;                         // .. to (either order)
   int points_per_decade = 2;                 // of 1 - |a_x|: 4 a decade of c'
@@ -38,14 +38,6 @@ struct SweepOptions {
   std::string gnuplot = "gnuplot";  // the program that draws the plots
   unsigned threads = 0;             // 0: one per hardware thread
 };
-
-struct ApproachInfo {
-  std::string_view name;
-  std::string_view description;
-};
-
-// The families of approach, in the order the sweep runs them.
-const std::vector<ApproachInfo>& sweep_approaches();
 
 // The CSV's columns, in order, and what each holds (for --help and the tests).
 const std::vector<std::pair<std::string_view, std::string_view>>& sweep_columns();
