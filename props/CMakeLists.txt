@@ -6,6 +6,7 @@ add_library(ominus_props
   error_model.cpp
   mutants.cpp
   properties.cpp
+  extreme_inputs.cpp
   check.cpp
   mutation.cpp
 )
@@ -49,3 +50,45 @@ set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--jacobian" LA
 add_executable(ominus_mutation_test mutation_test.cpp)
 target_link_libraries(ominus_mutation_test PRIVATE ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_mutation_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mutation)
+
+# The CSV reader on bad input: properties over random bytes and corrupted
+# files, and one example per kind of bad input.
+add_executable(ominus_csv_reader_test csv_reader_test.cpp)
+target_link_libraries(ominus_csv_reader_test PRIVATE ominus_cli_lib rapidcheck_gtest GTest::gtest GTest::gtest_main
+                      ominus_warnings)
+gtest_discover_tests(ominus_csv_reader_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# Every implementation from two threads at once (also under ThreadSanitizer:
+# preset tsan, which builds only this and the benchmarks).
+find_package(Threads REQUIRED)
+add_executable(ominus_threads_test threads_test.cpp)
+target_link_libraries(ominus_threads_test PRIVATE ominus_core Threads::Threads GTest::gtest GTest::gtest_main
+                      ominus_warnings)
+gtest_discover_tests(ominus_threads_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
+
+# Reproducibility: a failure prints its seed and a reproduce string that
+# replays it (replay_demo fails on a mutant on purpose; only the script runs it).
+add_executable(ominus_replay_demo replay_demo.cpp)
+target_link_libraries(ominus_replay_demo PRIVATE ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
+add_test(NAME props.failure_prints_seed_and_replays
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.sh $<TARGET_FILE:ominus_replay_demo>)
+set_tests_properties(props.failure_prints_seed_and_replays PROPERTIES LABELS props)
+
+# Soak runs split across machines (scripts/soak): two GoogleTest shards of
+# the property catalogue together run every test exactly once.
+add_test(NAME props.two_shards_run_every_test_once
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sharding_test.sh $<TARGET_FILE:ominus_props_test> *PropertyHolds*)
+set_tests_properties(props.two_shards_run_every_test_once PROPERTIES LABELS props)
+
+add_executable(ominus_gate_test gate_test.cpp)
+target_link_libraries(ominus_gate_test PRIVATE ominus_cli_lib GTest::gtest GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_gate_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gate)
+
+# The whole gate against the committed baseline: green on unchanged code, red
+# on an injected sign error in one Jacobian entry (d psi' / d theta of analytic).
+set(gate_run $<TARGET_FILE:ominus> gate --baseline ${PROJECT_SOURCE_DIR}/reports/baseline --samples 2000 --no-mutation)
+add_test(NAME gate.unchanged_passes COMMAND ${gate_run} --out gate-unchanged)
+add_test(NAME gate.catches_injected_sign_error
+         COMMAND sh -c "! \"$0\" \"$@\" --out gate-injected --inject analytic=analytic_sign_J45 && grep -q 'analytic, .*Jacobian error' gate-injected/gate.md"
+                 ${gate_run})
+set_tests_properties(gate.unchanged_passes gate.catches_injected_sign_error PROPERTIES LABELS gate)

@@ -72,6 +72,22 @@ std::vector<Subject> make_reference_mutants() {
       mutate(reference, "yaw_offset", [](const Pose&, PoseResult& r, Jacobian*) { r.pose[kYaw] += 1e-9; }),
       mutate(reference, "yaw_not_canonical",  // the same rotation, yaw' outside (-pi, pi]
              [](const Pose&, PoseResult& r, Jacobian*) { r.pose[kYaw] += 2 * std::numbers::pi; }),
+      // The edges of the doubles (extreme_inputs.hpp).
+      mutate(reference, "nonfinite_input_reported_ok",
+             [](const Pose&, PoseResult& r, Jacobian*) {
+               if (r.status == Status::invalid_input) r.status = Status::ok;
+             }),
+      mutate(reference, "nonfinite_translation_angles_computed",  // angles from finite angles, as if p did not matter
+             [](const Pose& t, PoseResult& r, Jacobian*) {
+               if (r.status != Status::invalid_input || !t.tail<3>().allFinite()) return;
+               Pose rotation_only = t;
+               rotation_only.head<3>().setZero();
+               r.pose.tail<3>() = find_implementation("reference")->inverse(rotation_only, nullptr).pose.tail<3>();
+             }),
+      mutate(reference, "huge_angles_unreduced",  // -angles, right for one axis only, and not reduced
+             [](const Pose& t, PoseResult& r, Jacobian*) {
+               if (t.tail<3>().cwiseAbs().maxCoeff() > 1e6) r.pose.tail<3>() = -t.tail<3>();
+             }),
       mutate_compose(reference, "compose_J1_entry_flipped", 1, kX, kPitch),  // d x3 / d theta1
       mutate_compose(reference, "compose_J2_entry_flipped", 2, kYaw, kYaw),  // d phi3 / d phi2
   };
@@ -119,12 +135,21 @@ double printed_n32_difference(const Pose& t) {
   return 2 * std::cos(t[kPitch]) * std::cos(t[kRoll]) * t[kX] * std::cos(t[kYaw]);
 }
 
+namespace {
+std::vector<Subject> subjects_of(std::span<const Implementation* const> implementations) {
+  std::vector<Subject> s;
+  for (const Implementation* impl : implementations) s.push_back(subject_of(*impl));
+  return s;
+}
+}  // namespace
+
 const std::vector<Subject>& registered_subjects() {
-  static const std::vector<Subject> subjects = [] {
-    std::vector<Subject> s;
-    for (const Implementation* impl : registry()) s.push_back(subject_of(*impl));
-    return s;
-  }();
+  static const std::vector<Subject> subjects = subjects_of(registry());
+  return subjects;
+}
+
+const std::vector<Subject>& in_tree_subjects() {
+  static const std::vector<Subject> subjects = subjects_of(in_tree_registry());
   return subjects;
 }
 
