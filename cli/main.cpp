@@ -6,6 +6,7 @@
 #include "gate.hpp"
 #include "ominus/implementation.hpp"
 #include "report.hpp"
+#include "sweep.hpp"
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
@@ -72,6 +73,7 @@ int main(int argc, char** argv) {
   gate->add_option("--inject", gate_options.inject,
                    "implementation=mutant: check a mutant (props/mutants.cpp) in its place, to see the gate fail");
 
+  ominus::cli::add_sweep_subcommand(app);  // runs within the parse
   CLI11_PARSE(app, argc, argv);
 
   if (gate->parsed()) {
