@@ -15,3 +15,12 @@ string(APPEND build_flags " (${CMAKE_BUILD_TYPE})")
 get_property(simd_kernel_flags GLOBAL PROPERTY OMINUS_SIMD_KERNEL_FLAGS)
 target_compile_definitions(ominus_bench PRIVATE "OMINUS_BUILD_FLAGS=\"${build_flags}\""
                                                 "OMINUS_SIMD_KERNEL_FLAGS=\"${simd_kernel_flags}\"")
+
+# The speed gate on real benchmarks: 5 unchanged reruns pass, an injected
+# 20 % slowdown of one implementation fails (main preset: benchmarks are built).
+if(OMINUS_BUILD_TESTS)
+  add_test(NAME gate.speed_catches_slowdown_not_noise
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_speed_test.sh $<TARGET_FILE:ominus> $<TARGET_FILE:ominus_bench>
+                   ${PROJECT_SOURCE_DIR}/reports/baseline/accuracy.csv ${CMAKE_CURRENT_BINARY_DIR}/gate-speed)
+  set_tests_properties(gate.speed_catches_slowdown_not_noise PROPERTIES LABELS gate RUN_SERIAL TRUE)
+endif()

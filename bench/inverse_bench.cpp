@@ -14,7 +14,10 @@
 //   ominus_bench [--markdown=reports/bench.md] [Google Benchmark flags]
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -52,16 +55,47 @@ void count_poses(benchmark::State& state, std::size_t poses_per_iteration) {
       benchmark::Counter(poses * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void inverse_batch(benchmark::State& state, const ominus::Implementation* impl, bool with_jacobian) {
-  const std::vector<ominus::Pose> poses = generic_poses();
-  std::vector<ominus::PoseResult> out(kBatch);
-  std::vector<ominus::Jacobian> J(with_jacobian ? kBatch : 0);
-  for (auto _ : state) {
-    impl->inverse_many(poses, out, J);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::DoNotOptimize(J.data());
+// --slow-down=NAME:FACTOR makes NAME's batch benchmarks do FACTOR times the
+// work for the same count of poses: a real slowdown, to show that the
+// regression gate (ominus gate) catches one.
+struct SlowDown {
+  std::string implementation;
+  double factor = 1;
+} slow_down;
+
+std::size_t extra_poses(const ominus::Implementation* impl) {
+  if (impl->name != slow_down.implementation) return 0;
+  return static_cast<std::size_t>(static_cast<double>(kBatch) * (slow_down.factor - 1));
+}
+
+// One batch of an implementation's work, with its buffers: what inverse/* times,
+// and one side of paired/*.
+class Batch {
+ public:
+  Batch(const ominus::Implementation* impl, bool with_jacobian)
+      : impl_(impl), poses_(generic_poses()), out_(kBatch), J_(with_jacobian ? kBatch : 0),
+        extra_(std::min(extra_poses(impl), kBatch)) {}
+  void run() {
+    impl_->inverse_many(poses_, out_, J_);
+    if (extra_ > 0)
+      impl_->inverse_many(std::span(poses_).first(extra_), std::span(out_).first(extra_),
+                          J_.empty() ? std::span<ominus::Jacobian>() : std::span(J_).first(extra_));
+    benchmark::DoNotOptimize(out_.data());
+    benchmark::DoNotOptimize(J_.data());
     benchmark::ClobberMemory();
   }
+
+ private:
+  const ominus::Implementation* impl_;
+  std::vector<ominus::Pose> poses_;
+  std::vector<ominus::PoseResult> out_;
+  std::vector<ominus::Jacobian> J_;
+  std::size_t extra_;
+};
+
+void inverse_batch(benchmark::State& state, const ominus::Implementation* impl, bool with_jacobian) {
+  Batch batch(impl, with_jacobian);
+  for (auto _ : state) batch.run();
   count_poses(state, kBatch);
 }
 
@@ -99,21 +133,60 @@ void latency(benchmark::State& state, const ominus::Implementation* impl, bool w
 
 // What every implementation must at least do: sine and cosine of the three
 // input angles, and three atan2 for the output angles.
-void floor_3_sincos_3_atan2(benchmark::State& state) {
-  const std::vector<ominus::Pose> poses = generic_poses();
-  std::vector<double> out(kBatch);
-  for (auto _ : state) {
+class ScalarFloor {
+ public:
+  ScalarFloor() : poses_(generic_poses()), out_(kBatch) {}
+  void run() {
     for (std::size_t i = 0; i < kBatch; ++i) {
-      const ominus::Pose& t = poses[i];
+      const ominus::Pose& t = poses_[i];
       const double s0 = std::sin(t[3]), c0 = std::cos(t[3]);
       const double s1 = std::sin(t[4]), c1 = std::cos(t[4]);
       const double s2 = std::sin(t[5]), c2 = std::cos(t[5]);
-      out[i] = std::atan2(s0, c1) + std::atan2(s1, c2) + std::atan2(s2, c0);
+      out_[i] = std::atan2(s0, c1) + std::atan2(s1, c2) + std::atan2(s2, c0);
     }
-    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(out_.data());
     benchmark::ClobberMemory();
   }
+
+ private:
+  std::vector<ominus::Pose> poses_;
+  std::vector<double> out_;
+};
+
+void floor_3_sincos_3_atan2(benchmark::State& state) {
+  ScalarFloor floor;
+  for (auto _ : state) floor.run();
   count_poses(state, kBatch);
+}
+
+// The regression gate's measure: a subject and a partner (the reference)
+// alternate batch by batch, each timed on
+// its own, so that whatever the machine does during the run (other jobs,
+// clock changes) hits both alike.  Counter time_ratio = subject's time /
+// partner's; Google Benchmark's median over repetitions is the gate's number.
+template <class Subject, class Partner>
+void paired(benchmark::State& state, Subject subject, Partner partner) {
+  using Clock = std::chrono::steady_clock;
+  Clock::duration subject_time{}, partner_time{};
+  auto timed = [](auto& work, Clock::duration& total) {
+    const auto start = Clock::now();
+    work.run();
+    total += Clock::now() - start;
+  };
+  bool subject_first = true;
+  for (auto _ : state) {
+    if (subject_first) {
+      timed(subject, subject_time);
+      timed(partner, partner_time);
+    } else {
+      timed(partner, partner_time);
+      timed(subject, subject_time);
+    }
+    subject_first = !subject_first;
+  }
+  state.counters["time_ratio"] = benchmark::Counter(
+      static_cast<double>(subject_time.count()) / static_cast<double>(partner_time.count()),
+      benchmark::Counter::kAvgThreads);
 }
 
 // The same in simd's vector math (SLEEF at the active level), over rows.
@@ -156,6 +229,16 @@ int main(int argc, char** argv) {
       markdown = argv[i] + 11;
       continue;
     }
+    if (std::strncmp(argv[i], "--slow-down=", 12) == 0) {
+      const std::string spec = argv[i] + 12;
+      const auto colon = spec.find(':');
+      slow_down = {spec.substr(0, colon), colon == std::string::npos ? 1.0 : std::stod(spec.substr(colon + 1))};
+      if (!(slow_down.factor >= 1 && slow_down.factor <= 2)) {
+        std::fprintf(stderr, "--slow-down=NAME:FACTOR needs 1 <= FACTOR <= 2\n");
+        return 1;
+      }
+      continue;
+    }
     if (std::strncmp(argv[i], "--benchmark_min_time", 20) == 0) min_time_given = true;
     args.push_back(argv[i]);
   }
@@ -177,6 +260,13 @@ int main(int argc, char** argv) {
       add("inverse/" + suffix, inverse_batch, impl, with_jacobian);
       add("latency/" + suffix, latency, impl, with_jacobian);
     }
+  // The gate's pairs: pose + J of every implementation against the reference.
+  // (Against the scalar floor the ratios move by 15 % with the load on the
+  // other core: libm and our code do not slow down alike.)
+  const ominus::Implementation* reference = ominus::find_implementation("reference");
+  for (const ominus::Implementation* impl : ominus::registry())
+    if (impl != reference) add("paired/" + std::string(impl->name) + "/pose+J", paired<Batch, Batch>,
+                               Batch(impl, true), Batch(reference, true));
   for (bool with_jacobian : {false, true})
     add(std::string("inverse_soa/simd") + (with_jacobian ? "/pose+J" : "/pose"), inverse_soa, with_jacobian);
 

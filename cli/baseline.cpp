@@ -95,7 +95,7 @@ AccuracyBaseline read_accuracy_csv(const std::filesystem::path& file) {
 
 void write_speed_csv(const std::filesystem::path& file, const SpeedBaseline& speed) {
   std::ofstream out(file);
-  out << "# cpu=" << speed.cpu << "\nbenchmark,threads,ratio_to_floor\n";
+  out << "# cpu=" << speed.cpu << "\nbenchmark,threads,time_ratio\n";
   for (const auto& [key, ratio] : speed.ratios) {
     std::string line = key.name + "," + std::to_string(key.threads) + ",";
     csv::append_number(line, ratio);
@@ -155,7 +155,7 @@ std::vector<Finding> compare_speed(const SpeedBaseline& baseline, const std::map
     }
     const double change = now / it->second - 1;
     std::ostringstream what;
-    what << "time / floor " << fixed(it->second, 3) << " -> " << fixed(now, 3) << " (" << (change >= 0 ? "+" : "")
+    what << "time ratio " << fixed(it->second, 3) << " -> " << fixed(now, 3) << " (" << (change >= 0 ? "+" : "")
          << fixed(100 * change, 1) << " %)";
     if (change > tolerance)
       findings.push_back({Finding::Kind::regression, subject, what.str()});

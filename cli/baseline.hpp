@@ -1,6 +1,6 @@
 // The committed baseline the gate compares a run with (reports/baseline/):
 // accuracy per implementation and decade of distance to gimbal lock, and speed
-// as ratios to the floor.  Both are plain CSV so that a change to them reads
+// as the time ratios of the paired benchmarks.  Both are plain CSV so that a change to them reads
 // as a diff in review.
 #pragma once
 
@@ -54,7 +54,7 @@ struct Finding {
 // drawn with the same seed (samples are prefixes of one another).
 std::vector<Finding> compare_accuracy(const AccuracyBaseline& baseline, const AccuracyTable& current);
 
-// Speed: a regression when a ratio to the floor grew by more than `tolerance`
+// Speed: a regression when a time ratio grew by more than `tolerance`
 // (0.10 = 10 %) over its baseline.
 std::vector<Finding> compare_speed(const SpeedBaseline& baseline, const std::map<BenchKey, double>& current,
                                    double tolerance);

@@ -18,15 +18,15 @@ std::string family_name(std::string run_name) {
 
 }  // namespace
 
-std::map<BenchKey, double> read_median_throughput(const std::filesystem::path& json) {
+std::map<BenchKey, double> read_median(const std::filesystem::path& json, const std::string& field) {
   std::ifstream in(json);
   if (!in) throw std::runtime_error("cannot read " + json.string());
   const nlohmann::json doc = nlohmann::json::parse(in);
   std::map<BenchKey, double> medians, singles;
   for (const auto& b : doc.at("benchmarks")) {
-    if (!b.contains("items_per_second")) continue;
+    if (!b.contains(field)) continue;
     const BenchKey key{family_name(b.at("run_name").get<std::string>()), b.value("threads", 1)};
-    const double items = b.at("items_per_second").get<double>();
+    const double items = b.at(field).get<double>();
     if (b.value("run_type", "") == "aggregate") {
       if (b.value("aggregate_name", "") == "median") medians[key] = items;
     } else {
@@ -35,16 +35,6 @@ std::map<BenchKey, double> read_median_throughput(const std::filesystem::path& j
   }
   for (const auto& [key, items] : singles) medians.try_emplace(key, items);
   return medians;
-}
-
-std::map<BenchKey, double> ratios_to_floor(const std::map<BenchKey, double>& throughput, const std::string& floor) {
-  std::map<BenchKey, double> ratios;
-  for (const auto& [key, items] : throughput) {
-    if (key.name == floor) continue;
-    const auto f = throughput.find({floor, key.threads});
-    if (f != throughput.end() && items > 0) ratios[key] = f->second / items;
-  }
-  return ratios;
 }
 
 }  // namespace ominus::cli

@@ -1,6 +1,6 @@
-// Google Benchmark's JSON output (--benchmark_out_format=json) read back as
-// speed ratios: each benchmark's median throughput against a floor's, both
-// from the same run, so that the speed of the machine cancels.
+// Google Benchmark's JSON output (--benchmark_out_format=json) read back:
+// median throughputs for the report, and the paired benchmarks' time ratios
+// (bench/inverse_bench.cpp, paired/*) for the regression gate.
 #pragma once
 
 #include <filesystem>
@@ -15,13 +15,13 @@ struct BenchKey {
   auto operator<=>(const BenchKey&) const = default;
 };
 
-// Median items per second of every benchmark in the file (the "median"
-// aggregate of its repetitions, or the single run when there is no aggregate).
-std::map<BenchKey, double> read_median_throughput(const std::filesystem::path& json);
+// The median of a field ("items_per_second", or a counter such as
+// "time_ratio") of every benchmark that has it: the "median" aggregate of its
+// repetitions, or the single run when there is no aggregate.
+std::map<BenchKey, double> read_median(const std::filesystem::path& json, const std::string& field);
 
-// Time per item relative to the floor's on the same thread count: floor
-// throughput / benchmark throughput (2.0 = twice as slow as the floor).  The
-// floor itself and benchmarks without a floor on their thread count are left out.
-std::map<BenchKey, double> ratios_to_floor(const std::map<BenchKey, double>& throughput, const std::string& floor);
+inline std::map<BenchKey, double> read_median_throughput(const std::filesystem::path& json) {
+  return read_median(json, "items_per_second");
+}
 
 }  // namespace ominus::cli

@@ -89,8 +89,9 @@ int gate(const GateOptions& options) {
                                     " and at most that many --samples");
     }
     if (options.bench_json) {
-      speed = ratios_to_floor(read_median_throughput(*options.bench_json), options.floor);
-      if (speed.empty()) throw std::invalid_argument(options.bench_json->string() + ": no benchmark with a floor");
+      speed = read_median(*options.bench_json, "time_ratio");
+      if (speed.empty())
+        throw std::invalid_argument(options.bench_json->string() + ": no paired benchmark (paired/*, time_ratio)");
       if (!options.update_baseline) speed_baseline = read_speed_csv(options.baseline / "speed.csv");
     }
   } catch (const std::exception& e) {
@@ -145,8 +146,8 @@ int gate(const GateOptions& options) {
      << "; a regression is an error above twice its baseline, or more non-finite or singular results.\n";
   if (options.bench_json)
     md << "- Speed: " << speed.size() << " benchmarks of " << options.bench_json->string()
-       << ", each as median time per pose / the median of `" << options.floor
-       << "` on as many threads in the same run; a regression is a ratio more than "
+       << " (paired/*: each implementation's batches alternating with the reference's), each the median over repetitions of its time / its partner's; a regression is a "
+          "ratio more than "
        << fixed(100 * options.speed_tolerance, 0) << " % above " << (options.baseline / "speed.csv").string()
        << (same_cpu || options.update_baseline ? "" : " (measured on " + speed_baseline.cpu + ": not judged here)")
        << ".\n";

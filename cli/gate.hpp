@@ -1,8 +1,9 @@
 // `ominus gate`: the regression gate.  Runs the checks of `ominus report`
 // (every property with a fixed and a fresh seed, the mutants, accuracy against
 // the oracle), compares accuracy per implementation and decade of distance to
-// gimbal lock with the committed baseline, compares speed as ratios to the
-// floor measured in one benchmark run with the baseline's ratios, and writes
+// gimbal lock with the committed baseline, compares speed -- time ratios of
+// paired benchmarks, each implementation against the reference in one run --
+// with the baseline's, and writes
 // gate.md beside the other reports.
 #pragma once
 
@@ -19,7 +20,6 @@ struct GateOptions {
   ReportOptions report;
   std::filesystem::path baseline = "reports/baseline";
   std::optional<std::filesystem::path> bench_json;  // Google Benchmark JSON of this run; no speed check without
-  std::string floor = "floor/3_sincos_3_atan2";      // the benchmark speed ratios are taken against
   double speed_tolerance = 0.10;                     // a ratio may grow by this much
   bool update_baseline = false;                      // write this run as the new baseline instead of comparing
   // "implementation=mutant": run the checks on a mutant (props/mutants.cpp) in

@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   auto* gate = app.add_subcommand(
       "gate",
       "The regression gate: the checks of `report`, then accuracy per implementation and decade of distance\n"
-      "  to lock against the committed baseline, and speed (ratios to the floor, from one benchmark run)\n"
+      "  to lock against the committed baseline, and speed (time ratios of the paired benchmarks, paired/*)\n"
       "  against the baseline's ratios.  Writes gate.md and the reports.  Exit 1 on a regression or a failed\n"
       "  check, 2 when it cannot compare.");
   ominus::cli::GateOptions gate_options;
@@ -65,7 +65,6 @@ int main(int argc, char** argv) {
   gate->add_option("--baseline", gate_options.baseline, "Directory of accuracy.csv and speed.csv")
       ->capture_default_str();
   gate->add_option("--bench", gate_options.bench_json, "Google Benchmark JSON of this run (ominus_bench)");
-  gate->add_option("--floor", gate_options.floor, "The benchmark speed is measured against")->capture_default_str();
   gate->add_option("--speed-tolerance", gate_options.speed_tolerance, "Allowed growth of a time ratio (0.1 = 10 %)")
       ->capture_default_str();
   gate->add_flag("--update-baseline", gate_options.update_baseline, "Record this run as the baseline");

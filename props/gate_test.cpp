@@ -83,48 +83,45 @@ TEST(AccuracyGate, BaselineRoundTripsThroughCsv) {
 SpeedBaseline speed_baseline() {
   SpeedBaseline s;
   s.cpu = "a CPU";
-  s.ratios[{"inverse/analytic/pose+J", 1}] = 1.8;
-  s.ratios[{"inverse/reference/pose+J", 1}] = 1.85;
+  s.ratios[{"paired/analytic/pose+J", 1}] = 1.02;
+  s.ratios[{"paired/reference/pose+J", 1}] = 1.85;
   return s;
 }
 
 TEST(SpeedGate, TwentyPercentSlowerIsARegression) {
   const SpeedBaseline b = speed_baseline();
   auto now = b.ratios;
-  now[{"inverse/analytic/pose+J", 1}] *= 1.2;
+  now[{"paired/analytic/pose+J", 1}] *= 1.2;
   const auto findings = compare_speed(b, now, 0.10);
   ASSERT_EQ(regressions(findings), 1);
-  EXPECT_EQ(findings[0].subject, "inverse/analytic/pose+J, 1 thread(s)");
+  EXPECT_EQ(findings[0].subject, "paired/analytic/pose+J, 1 thread(s)");
 }
 
 TEST(SpeedGate, FivePercentIsNoise) {
   const SpeedBaseline b = speed_baseline();
   auto now = b.ratios;
-  now[{"inverse/analytic/pose+J", 1}] *= 1.05;
-  now[{"inverse/reference/pose+J", 1}] *= 0.95;
+  now[{"paired/analytic/pose+J", 1}] *= 1.05;
+  now[{"paired/reference/pose+J", 1}] *= 0.95;
   EXPECT_TRUE(compare_speed(b, now, 0.10).empty());
 }
 
-TEST(SpeedGate, RatiosComeFromMediansAgainstTheFloorOnTheSameThreads) {
+TEST(SpeedGate, RatiosAreTheMediansOfThePairedBenchmarks) {
   const auto file = std::filesystem::temp_directory_path() / "ominus_gate_test_bench.json";
   std::ofstream(file) << R"({"context": {}, "benchmarks": [
-    {"name": "floor/f/real_time/threads:1_median", "run_name": "floor/f/real_time/threads:1", "run_type": "aggregate",
-     "aggregate_name": "median", "threads": 1, "items_per_second": 1.0e7},
-    {"name": "floor/f/real_time/threads:1_mean", "run_name": "floor/f/real_time/threads:1", "run_type": "aggregate",
-     "aggregate_name": "mean", "threads": 1, "items_per_second": 5.0e6},
-    {"name": "floor/f/real_time/threads:2_median", "run_name": "floor/f/real_time/threads:2", "run_type": "aggregate",
-     "aggregate_name": "median", "threads": 2, "items_per_second": 2.0e7},
+    {"name": "paired/a/pose+J/real_time/threads:1_median", "run_name": "paired/a/pose+J/real_time/threads:1",
+     "run_type": "aggregate", "aggregate_name": "median", "threads": 1, "time_ratio": 1.25},
+    {"name": "paired/a/pose+J/real_time/threads:1_mean", "run_name": "paired/a/pose+J/real_time/threads:1",
+     "run_type": "aggregate", "aggregate_name": "mean", "threads": 1, "time_ratio": 3.0},
+    {"name": "paired/a/pose+J/real_time/threads:2", "run_name": "paired/a/pose+J/real_time/threads:2",
+     "run_type": "iteration", "threads": 2, "time_ratio": 1.5},
     {"name": "inverse/a/pose/real_time/threads:1_median", "run_name": "inverse/a/pose/real_time/threads:1",
-     "run_type": "aggregate", "aggregate_name": "median", "threads": 1, "items_per_second": 5.0e6},
-    {"name": "inverse/a/pose/real_time/threads:2", "run_name": "inverse/a/pose/real_time/threads:2",
-     "run_type": "iteration", "threads": 2, "items_per_second": 4.0e6},
-    {"name": "inverse/b/pose/real_time/threads:4", "run_name": "inverse/b/pose/real_time/threads:4",
-     "run_type": "iteration", "threads": 4, "items_per_second": 4.0e6}
+     "run_type": "aggregate", "aggregate_name": "median", "threads": 1, "items_per_second": 5.0e6}
   ]})";
-  const auto ratios = ratios_to_floor(read_median_throughput(file), "floor/f");
-  ASSERT_EQ(ratios.size(), 2u);  // inverse/b has no floor on 4 threads
-  EXPECT_DOUBLE_EQ(ratios.at({"inverse/a/pose", 1}), 2.0);
-  EXPECT_DOUBLE_EQ(ratios.at({"inverse/a/pose", 2}), 5.0);
+  const auto ratios = read_median(file, "time_ratio");
+  ASSERT_EQ(ratios.size(), 2u);  // inverse/a has no time_ratio
+  EXPECT_DOUBLE_EQ(ratios.at({"paired/a/pose+J", 1}), 1.25);
+  EXPECT_DOUBLE_EQ(ratios.at({"paired/a/pose+J", 2}), 1.5);
+  EXPECT_DOUBLE_EQ(read_median_throughput(file).at({"inverse/a/pose", 1}), 5.0e6);
 }
 
 TEST(SpeedGate, BaselineRoundTripsThroughCsv) {
