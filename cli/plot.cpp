@@ -124,13 +124,18 @@ std::string gnuplot_script(const Figure& figure, const std::filesystem::path& pn
 }
 
 PlotOutcome draw(const Figure& figure, const std::filesystem::path& png, const std::string& gnuplot_program) {
+  return draw_script(gnuplot_script(figure, png), png, gnuplot_program);
+}
+
+PlotOutcome draw_script(const std::string& script_text, const std::filesystem::path& png,
+                        const std::string& gnuplot_program) {
   const std::string program = find_program(gnuplot_program);
   if (program.empty()) return {false, "'" + gnuplot_program + "' not found (install gnuplot-nox for the plots)"};
   const std::filesystem::path directory = png.has_parent_path() ? png.parent_path() : std::filesystem::path(".");
   const std::string script_name = png.filename().string() + ".gp";
   {
     std::ofstream script(directory / script_name);
-    script << gnuplot_script(figure, png);
+    script << script_text;
     if (!script) return {false, "cannot write " + (directory / script_name).string()};
   }
   const std::filesystem::path log = std::filesystem::absolute(directory / (png.filename().string() + ".log"));

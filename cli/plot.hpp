@@ -47,4 +47,8 @@ struct PlotOutcome {
 // Writes the script as PNG-name.gp next to `png` and runs `gnuplot_program` on it, in the PNG's directory.
 PlotOutcome draw(const Figure& figure, const std::filesystem::path& png, const std::string& gnuplot_program);
 
+// The same for a script of the caller's (any other kind of plot).
+PlotOutcome draw_script(const std::string& script, const std::filesystem::path& png,
+                        const std::string& gnuplot_program);
+
 }  // namespace ominus::cli

@@ -16,6 +16,7 @@
 #include "generators.hpp"
 #include "mutation.hpp"
 #include "report_format.hpp"
+#include "speed_plot.hpp"
 #include "summary.hpp"
 
 namespace ominus::cli {
@@ -69,6 +70,68 @@ std::string mutation_markdown(const std::vector<props::MutantVerdict>& verdicts,
     md << " | " << (v.killed ? first_line_code(v.outcome.counterexample) : "") << " |\n";
   }
   return md.str();
+}
+
+// The sweep's plots (ominus sweep --out DIR/sweep), when the job ran it.
+std::string near_lock_markdown(const std::filesystem::path& directory) {
+  std::ostringstream md;
+  md << "## Accuracy next to gimbal lock\n\n"
+     << "By decade of the distance to lock 1 - |a_x|, every implementation: [accuracy.md](accuracy.md) (the mixed "
+        "sample above).\n";
+  if (std::filesystem::exists(directory / "sweep" / "sweep-jacobian.png"))
+    md << "Walked toward the lock along four families of approach, both poles, several directions "
+          "(`ominus sweep`; numbers in [sweep/sweep.md](sweep/sweep.md), every point in [sweep/sweep.csv]"
+          "(sweep/sweep.csv)):\n\n"
+       << "![Jacobian error vs distance to lock](sweep/sweep-jacobian.png)\n\n"
+       << "![Rotation error of the returned pose vs distance to lock](sweep/sweep-rotation.png)\n\n"
+       << "![Norm of J vs distance to lock](sweep/sweep-norm.png)\n";
+  return md.str() + "\n";
+}
+
+std::string ns(const std::map<BenchKey, double>& throughput, const std::string& name, int threads) {
+  const auto it = throughput.find({name, threads});
+  return it == throughput.end() || it->second <= 0 ? "-" : fixed(1e9 / it->second, 1);
+}
+
+std::string speed_markdown(const ReportRun& run, const std::filesystem::path& directory,
+                           const std::map<BenchKey, double>& throughput) {
+  std::ostringstream md;
+  md << "## Speed\n\n";
+  if (throughput.empty()) {
+    md << "Not measured in this run (the main job's benchmarks write [bench.md](bench.md)).\n\n";
+    return md.str();
+  }
+  md << "ns per pose, median of the repetitions of this job's benchmark run; batches of 4096 generic poses; on 2 "
+        "threads, wall time per pose with both threads working. Latency: one pose at a time, each call waiting for "
+        "the one before. All ratios and the machine: [bench.md](bench.md).\n\n"
+     << "| implementation | pose | pose + J | pose + J, 2 threads | latency, pose + J |\n|---|---|---|---|---|\n"
+     << "| *floor: 3 sincos + 3 atan2 (scalar)* | " << ns(throughput, "floor/3_sincos_3_atan2", 1) << " | | "
+     << ns(throughput, "floor/3_sincos_3_atan2", 2) << " | |\n"
+     << "| *floor (vector)* | " << ns(throughput, "floor/3_sincos_3_atan2_vector", 1) << " | | "
+     << ns(throughput, "floor/3_sincos_3_atan2_vector", 2) << " | |\n";
+  for (const props::Subject& s : run.subjects) {
+    const std::string batch = "inverse/" + s.name;
+    md << "| " << s.name << " | " << ns(throughput, batch + "/pose", 1) << " | " << ns(throughput, batch + "/pose+J", 1)
+       << " | " << ns(throughput, batch + "/pose+J", 2) << " | " << ns(throughput, "latency/" + s.name + "/pose+J", 1)
+       << " |\n";
+  }
+  if (throughput.count({"inverse_soa/simd/pose+J", 1}))
+    md << "| simd, on its own SoA rows | " << ns(throughput, "inverse_soa/simd/pose", 1) << " | "
+       << ns(throughput, "inverse_soa/simd/pose+J", 1) << " | " << ns(throughput, "inverse_soa/simd/pose+J", 2)
+       << " | |\n";
+  const PlotOutcome plot = draw_speed_plot(throughput, directory / "speed.png");
+  if (plot.drawn)
+    md << "\n![ns per pose with J, 1 and 2 threads](speed.png)\n";
+  else
+    md << "\n(No plot: " << plot.message << ".)\n";
+  return md.str() + "\n";
+}
+
+// Links the peers' verdicts when `ominus peers` wrote them into the same directory.
+std::string peers_markdown(const std::filesystem::path& directory) {
+  if (!std::filesystem::exists(directory / "peers.md")) return {};
+  return "\n## Peers from other libraries\n\nMRPT, Ceres and Orocos KDL behind the same interface, judged by the "
+         "same properties: [peers.md](peers.md).\n";
 }
 
 }  // namespace
@@ -142,7 +205,10 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
          : mutation_complete ? "the analytic mutation set is fully killed"
                              : "an analytic mutant SURVIVED")
      << ".\n\n"
-     << extras.verdict_section << summary_markdown(run, extras.throughput);
+     << extras.verdict_section << summary_markdown(run, extras.throughput)
+     << near_lock_markdown(options.directory) << speed_markdown(run, options.directory, extras.throughput)
+     << "## Errata in the seed\n\n"
+     << errata_summary() << peers_markdown(options.directory) << "\n# What was checked\n\n";
   md << "## Implementations and their claims\n\n"
      << "Each implementation declares the accuracy it claims (lib/ominus/implementation.hpp); the properties hold it "
         "to that claim inside its domain and check the singularity contract everywhere.\n\n"
@@ -199,11 +265,10 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
   for (const Subject& s : run.subjects) accuracy_row(s.name, s);
   accuracy_row("*seed as printed*", *props::find_mutant("seed_as_printed"));
 
-  md << "\n## Speed\n\n"
-     << "The main job's benchmark step writes [bench.md](bench.md) right after this report: ns per pose on 1 and 2 "
-        "threads, and ratios to the transcendental floor and to the reference measured in the same run.\n";
-
-  md << "\n## Errata in the seed\n\n" << errata_summary();
+  md << "\n## Reproducing\n\n"
+     << "Every number above comes from this run. `ominus report --seed " << run.fixed_seed << " --fresh-seed "
+     << run.fresh_seed << "` repeats its checks; a failing property replays with the `RC_PARAMS` line it prints "
+        "(README, \"Reproducing a failure\").\n";
 
   std::filesystem::create_directories(options.directory);
   std::ofstream(options.directory / "report.md") << md.str();
