@@ -213,10 +213,18 @@ std::string cpu_model() {
 }
 
 template <class Function, class... Args>
-void add(const std::string& name, Function function, Args... args) {
+benchmark::internal::Benchmark* add_on(int threads_from, int threads_to, const std::string& name, Function function,
+                                       Args... args) {
   benchmark::internal::Benchmark* b = benchmark::RegisterBenchmark(name.c_str(), function, args...);
-  b->ThreadRange(1, 2)->UseRealTime();
+  b->ThreadRange(threads_from, threads_to)->UseRealTime();
   if (!min_time_given) b->MinTime(kMinTime);
+  return b;
+}
+
+// On 1 and 2 threads.
+template <class Function, class... Args>
+void add(const std::string& name, Function function, Args... args) {
+  add_on(1, 2, name, function, args...);
 }
 
 }  // namespace
@@ -260,13 +268,15 @@ int main(int argc, char** argv) {
       add("inverse/" + suffix, inverse_batch, impl, with_jacobian);
       add("latency/" + suffix, latency, impl, with_jacobian);
     }
-  // The gate's pairs: pose + J of every implementation against the reference.
-  // (Against the scalar floor the ratios move by 15 % with the load on the
-  // other core: libm and our code do not slow down alike.)
+  // The gate's pairs: pose + J of every implementation against the reference,
+  // on 1 thread.  (Against the scalar floor, or on 2 threads, the ratios move
+  // by 15 % and more with what the other core runs: the codes do not slow down
+  // alike when they share a core's resources.)
   const ominus::Implementation* reference = ominus::find_implementation("reference");
   for (const ominus::Implementation* impl : ominus::registry())
-    if (impl != reference) add("paired/" + std::string(impl->name) + "/pose+J", paired<Batch, Batch>,
-                               Batch(impl, true), Batch(reference, true));
+    if (impl != reference)
+      add_on(1, 1, "paired/" + std::string(impl->name) + "/pose+J", paired<Batch, Batch>, Batch(impl, true),
+             Batch(reference, true));
   for (bool with_jacobian : {false, true})
     add(std::string("inverse_soa/simd") + (with_jacobian ? "/pose+J" : "/pose"), inverse_soa, with_jacobian);
 

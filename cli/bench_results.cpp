@@ -1,5 +1,6 @@
 #include "bench_results.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -7,13 +8,19 @@
 namespace ominus::cli {
 namespace {
 
-// "inverse/analytic/pose+J/real_time/threads:2" -> "inverse/analytic/pose+J"
-std::string family_name(std::string run_name) {
-  for (const std::string suffix : {"/threads:", "/real_time"}) {
-    const auto at = run_name.rfind(suffix);
-    if (at != std::string::npos) run_name.erase(at, run_name.find('/', at + 1) - at);
+// "inverse/analytic/pose+J/min_time:0.200/real_time/threads:2" -> "inverse/analytic/pose+J":
+// without the settings Google Benchmark appends (key:value, real_time).
+std::string family_name(const std::string& run_name) {
+  std::string name;
+  std::size_t start = 0;
+  while (start <= run_name.size()) {
+    const std::size_t end = std::min(run_name.find('/', start), run_name.size());
+    const std::string part = run_name.substr(start, end - start);
+    if (part.find(':') == std::string::npos && part != "real_time" && part != "process_time")
+      name += (name.empty() ? "" : "/") + part;
+    start = end + 1;
   }
-  return run_name;
+  return name;
 }
 
 }  // namespace

@@ -19,11 +19,11 @@ struct Row {
   double worst_jacobian = 0, worst_rotation_ulps = 0;  // over every decade with finite results
   int non_finite = 0, unflagged_non_finite = 0;
   int first_unusable_decade = 0;  // 0: usable in every decade sampled
-  double ns_per_pose_with_J = NAN, ns_per_pose_with_J_2 = NAN;
+  double ns_per_pose_with_J = NAN, ns_per_pose_with_J_2 = NAN, latency_with_J = NAN;
 };
 
-double ns_per_pose(const std::map<BenchKey, double>& throughput, const std::string& name, int threads) {
-  const auto it = throughput.find({"inverse/" + name + "/pose+J", threads});
+double ns_per_pose(const std::map<BenchKey, double>& throughput, const std::string& benchmark, int threads) {
+  const auto it = throughput.find({benchmark, threads});
   return it == throughput.end() || it->second <= 0 ? NAN : 1e9 / it->second;
 }
 
@@ -43,8 +43,9 @@ std::vector<Row> rows(const ReportRun& run, const std::map<BenchKey, double>& th
       const bool usable = a.non_finite == 0 && a.max_jacobian_block <= kUsable;
       if (!usable && row.first_unusable_decade == 0) row.first_unusable_decade = decade;
     }
-    row.ns_per_pose_with_J = ns_per_pose(throughput, name, 1);
-    row.ns_per_pose_with_J_2 = ns_per_pose(throughput, name, 2);
+    row.ns_per_pose_with_J = ns_per_pose(throughput, "inverse/" + name + "/pose+J", 1);
+    row.ns_per_pose_with_J_2 = ns_per_pose(throughput, "inverse/" + name + "/pose+J", 2);
+    row.latency_with_J = ns_per_pose(throughput, "latency/" + name + "/pose+J", 1);
     out.push_back(row);
   }
   return out;
@@ -67,48 +68,54 @@ int nearest_decade(const ReportRun& run) {
 
 }  // namespace
 
-std::string summary_markdown(const ReportRun& run, const std::map<BenchKey, double>& throughput) {
-  const std::vector<Row> all = rows(run, throughput);
-  // The recommendation: every property holds, J usable at every distance to
-  // lock that doubles reach; of those, the fastest (or, without benchmarks, the most accurate).
+// The one to use: every property holds and J is usable at every distance to
+// lock sampled; of those the fastest by `time` (NaN: not measured, then the
+// most accurate).
+const Row* best_by(const std::vector<Row>& all, double Row::*time) {
   const Row* best = nullptr;
   for (const Row& r : all) {
     if (!r.properties_hold || r.first_unusable_decade != 0) continue;
-    const auto key = [&](const Row& x) {
-      return std::isnan(x.ns_per_pose_with_J) ? x.worst_jacobian : x.ns_per_pose_with_J;
-    };
+    const auto key = [&](const Row& x) { return std::isnan(x.*time) ? x.worst_jacobian : x.*time; };
     if (best == nullptr || key(r) < key(*best)) best = &r;
   }
-  const Row* fastest = nullptr;
-  for (const Row& r : all)
-    if (!std::isnan(r.ns_per_pose_with_J) && (fastest == nullptr || r.ns_per_pose_with_J < fastest->ns_per_pose_with_J))
-      fastest = &r;
+  return best;
+}
+
+std::string summary_markdown(const ReportRun& run, const std::map<BenchKey, double>& throughput) {
+  const std::vector<Row> all = rows(run, throughput);
+  const Row* batch = best_by(all, &Row::ns_per_pose_with_J);
+  const Row* single = best_by(all, &Row::latency_with_J);
 
   std::ostringstream md;
   md << "## Which implementation to use\n\n";
-  if (best == nullptr) {
+  if (batch == nullptr) {
     md << "**None**: no implementation passes every property with a usable Jacobian (relative error <= "
        << sci(kUsable, 0) << ") at every distance to lock sampled.\n\n";
   } else {
-    md << "**`" << best->name << "`**: every property holds on it, and its Jacobian stays within " << sci(best->worst_jacobian)
-       << " of the oracle (by output block) and its pose within " << fixed(best->worst_rotation_ulps, 1)
-       << " u in rotation at every distance to gimbal lock sampled, down to 1 - |a_x| ~ 1e" << nearest_decade(run)
-       << ".";
-    if (!std::isnan(best->ns_per_pose_with_J))
-      md << " It takes " << fixed(best->ns_per_pose_with_J, 0) << " ns per pose with J on 1 thread.";
-    if (fastest != nullptr && fastest != best)
-      md << " Faster, but not usable at every distance to lock or failing a property: `" << fastest->name << "` ("
-         << fixed(fastest->ns_per_pose_with_J, 0) << " ns, Jacobian usable " << usable_text(*fastest) << ").";
-    md << "\n\n";
+    auto accuracy = [&](const Row& r) {
+      return "its Jacobian stays within " + sci(r.worst_jacobian) + " of the oracle (by output block) and its pose within " +
+             fixed(r.worst_rotation_ulps, 1) + " u in rotation at every distance to gimbal lock sampled, down to 1 - |a_x| ~ 1e" +
+             std::to_string(nearest_decade(run));
+    };
+    md << "- **Batches: `" << batch->name << "`**. Every property holds on it, and " << accuracy(*batch) << ".";
+    if (!std::isnan(batch->ns_per_pose_with_J))
+      md << " " << fixed(batch->ns_per_pose_with_J, 0) << " ns per pose with J on 1 thread.";
+    md << "\n";
+    if (single != nullptr && single != batch && !std::isnan(single->latency_with_J))
+      md << "- **One pose at a time: `" << single->name << "`**, " << fixed(single->latency_with_J, 0)
+         << " ns per call with J (latency; `" << batch->name << "`: " << fixed(batch->latency_with_J, 0)
+         << " ns). Every property holds on it, and " << accuracy(*single) << ".\n";
+    md << "\n";
   }
   md << "| implementation | properties | worst J error | worst rotation [u] | J usable (error <= " << sci(kUsable, 0)
-     << ") | non-finite results (not flagged) | ns/pose with J, 1 thread | 2 threads |\n"
-     << "|---|---|---|---|---|---|---|---|\n";
+     << ") | non-finite results (not flagged) | ns/pose with J, 1 thread | 2 threads | latency with J |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  auto ns = [](double v) { return std::isnan(v) ? std::string("-") : fixed(v, 0); };
   for (const Row& r : all)
     md << "| " << r.name << " | " << (r.properties_hold ? "all hold" : "**FAIL**") << " | " << sci(r.worst_jacobian)
        << " | " << fixed(r.worst_rotation_ulps, 1) << " | " << usable_text(r) << " | " << r.non_finite << " ("
-       << r.unflagged_non_finite << ") | " << (std::isnan(r.ns_per_pose_with_J) ? "-" : fixed(r.ns_per_pose_with_J, 0))
-       << " | " << (std::isnan(r.ns_per_pose_with_J_2) ? "-" : fixed(r.ns_per_pose_with_J_2, 0)) << " |\n";
+       << r.unflagged_non_finite << ") | " << ns(r.ns_per_pose_with_J) << " | " << ns(r.ns_per_pose_with_J_2) << " | "
+       << ns(r.latency_with_J) << " |\n";
   md << "\nErrors against the oracle on " << run.mixed.poses.size()
      << " poses of the mixed generator (seed " << run.fixed_seed
      << "), worst over every decade of distance to lock; J by output block (translation rows and angle rows each "

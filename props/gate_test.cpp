@@ -112,7 +112,8 @@ TEST(SpeedGate, RatiosAreTheMediansOfThePairedBenchmarks) {
      "run_type": "aggregate", "aggregate_name": "median", "threads": 1, "time_ratio": 1.25},
     {"name": "paired/a/pose+J/real_time/threads:1_mean", "run_name": "paired/a/pose+J/real_time/threads:1",
      "run_type": "aggregate", "aggregate_name": "mean", "threads": 1, "time_ratio": 3.0},
-    {"name": "paired/a/pose+J/real_time/threads:2", "run_name": "paired/a/pose+J/real_time/threads:2",
+    {"name": "paired/a/pose+J/min_time:0.200/real_time/threads:2",
+     "run_name": "paired/a/pose+J/min_time:0.200/real_time/threads:2",
      "run_type": "iteration", "threads": 2, "time_ratio": 1.5},
     {"name": "inverse/a/pose/real_time/threads:1_median", "run_name": "inverse/a/pose/real_time/threads:1",
      "run_type": "aggregate", "aggregate_name": "median", "threads": 1, "items_per_second": 5.0e6}
