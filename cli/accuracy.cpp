@@ -18,17 +18,13 @@ int decade_of(double cos_pitch) {
   return std::min(-1, static_cast<int>(std::floor(std::log10(d))));
 }
 
-std::string decade_label(int decade) {
-  if (decade == -1) return ">= 1e-1";
-  if (decade == -400) return "0";
-  return "[1e" + std::to_string(decade) + ", 1e" + std::to_string(decade + 1) + ")";
-}
-
-void add(Accuracy& a, const AccuracyClaim& claim, const Pose& t, const oracle::Inverse& truth, const PoseResult& r,
+// A subject without a Jacobian (a value-only peer) has its pose measured, its J fields left at 0.
+void add(Accuracy& a, const props::Subject& s, const Pose& t, const oracle::Inverse& truth, const PoseResult& r,
          const Jacobian& J) {
+  const AccuracyClaim& claim = s.accuracy;
   ++a.cases;
   if (r.status == Status::singular) ++a.singular;
-  if (!r.pose.allFinite() || !J.allFinite()) {
+  if (!r.pose.allFinite() || (s.has_jacobian && !J.allFinite())) {
     ++a.non_finite;
     return;
   }
@@ -37,6 +33,10 @@ void add(Accuracy& a, const AccuracyClaim& claim, const Pose& t, const oracle::I
   a.max_rotation_ulps = std::max(a.max_rotation_ulps, rotation / u);
   a.max_translation_ulps =
       std::max(a.max_translation_ulps, props::translation_error(r.pose, truth.pose, t.head<3>().norm()) / u);
+  if (truth.cos_pitch >= claim.min_cos_pitch)
+    a.max_rotation_claim_ratio =
+        std::max(a.max_rotation_claim_ratio, rotation / claim.rotation_tolerance(truth.cos_pitch));
+  if (!s.has_jacobian) return;
   const double block = props::relative_jacobian_error(J, truth.J_inv_t, t.head<3>().norm());
   const double frobenius = props::relative_frobenius_error(J, truth.J_inv_t);
   a.max_jacobian_block = std::max(a.max_jacobian_block, block);
@@ -44,12 +44,9 @@ void add(Accuracy& a, const AccuracyClaim& claim, const Pose& t, const oracle::I
   a.jacobian_frobenius.push_back(frobenius);
   a.max_jacobian_condition_units =
       std::max(a.max_jacobian_condition_units, block / (props::jacobian_condition(t, truth.cos_pitch) * u));
-  if (truth.cos_pitch >= claim.min_cos_pitch) {
-    a.max_rotation_claim_ratio =
-        std::max(a.max_rotation_claim_ratio, rotation / claim.rotation_tolerance(truth.cos_pitch));
+  if (truth.cos_pitch >= claim.min_cos_pitch)
     a.max_jacobian_claim_ratio =
         std::max(a.max_jacobian_claim_ratio, block / claim.jacobian_tolerance(truth.cos_pitch));
-  }
 }
 
 template <class Key>
@@ -58,11 +55,17 @@ void measure_into(const props::Subject& subject, const OracleSample& sample, Key
   for (std::size_t i = 0; i < sample.poses.size(); ++i) {
     Jacobian J;
     const PoseResult r = subject.inverse(sample.poses[i], &J);
-    add(out[key(sample.truth[i])], subject.accuracy, sample.poses[i], sample.truth[i], r, J);
+    add(out[key(sample.truth[i])], subject, sample.poses[i], sample.truth[i], r, J);
   }
 }
 
 }  // namespace
+
+std::string decade_label(int decade) {
+  if (decade == -1) return ">= 1e-1";
+  if (decade == -400) return "0";
+  return "[1e" + std::to_string(decade) + ", 1e" + std::to_string(decade + 1) + ")";
+}
 
 OracleSample oracle_sample(const std::string& generator, std::size_t count, std::uint64_t seed) {
   OracleSample sample;

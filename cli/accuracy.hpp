@@ -37,6 +37,9 @@ struct Accuracy {
 // Keyed by decade: floor(log10(1 - |a_x|)), with everything >= 1e-1 under -1.
 using AccuracyByDecade = std::map<int, Accuracy, std::greater<>>;
 
+// A decade key as a row label: "[1e-5, 1e-4)", ">= 1e-1", "0" (exactly at lock).
+std::string decade_label(int decade);
+
 Accuracy measure(const props::Subject& subject, const OracleSample& sample);
 AccuracyByDecade measure_by_decade(const props::Subject& subject, const OracleSample& sample);
 

@@ -19,10 +19,6 @@ PoseResult library_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobia
   return compose(t1, t2, J1, J2);
 }
 
-Subject subject_of(const Implementation& impl) {
-  return {std::string(impl.name), impl.inverse, impl.accuracy, library_compose};
-}
-
 // A defect applied to a correct result.
 using Defect = std::function<void(const Pose& t, PoseResult& result, Jacobian* J)>;
 
@@ -48,6 +44,14 @@ Subject mutate_compose(const Subject& base, std::string name, int which, int row
   };
   return m;
 }
+
+}  // namespace
+
+Subject subject_of(const Implementation& impl) {
+  return {std::string(impl.name), impl.inverse, impl.accuracy, library_compose, impl.has_jacobian};
+}
+
+namespace {
 
 std::vector<Subject> make_reference_mutants() {
   const Subject reference = subject_of(*find_implementation("reference"));

@@ -45,7 +45,7 @@ void inverse_matches_oracle(const Subject& s) {
   RC_ASSERT(rotation <= s.accuracy.rotation_tolerance(cp));
   RC_ASSERT(translation <= kTranslationUlps * u);
   RC_ASSERT(std::abs(r.cos_pitch - cp) <= s.accuracy.rotation_tolerance(cp));
-  RC_ASSERT(jacobian <= s.accuracy.jacobian_tolerance(cp));
+  if (s.has_jacobian) RC_ASSERT(jacobian <= s.accuracy.jacobian_tolerance(cp));
 }
 
 // Design notes §2, everywhere (inside the claimed domain or not).
@@ -62,7 +62,7 @@ void singularity_contract(const Subject& s) {
   RC_ASSERT(r.pose[kYaw] > -pi && r.pose[kYaw] <= pi);
   RC_ASSERT(r.pose[kPitch] >= -pi / 2 && r.pose[kPitch] <= pi / 2);
   RC_ASSERT(std::isfinite(r.cos_pitch) && r.cos_pitch >= 0 && r.cos_pitch <= 1);
-  if (r.status == Status::ok) RC_ASSERT(J.allFinite());
+  if (r.status == Status::ok && s.has_jacobian) RC_ASSERT(J.allFinite());
   // Singular only where the implementation said its claims end.
   if (in_domain(s, c.truth.cos_pitch)) RC_ASSERT(r.status == Status::ok);
 }
@@ -186,7 +186,8 @@ void implementations_agree(const Subject& s) {
     const double jacobian = relative_jacobian_error(J, J_other, c.t.head<3>().norm());
     RC_LOG() << "vs " << other.name << ": rotation " << rotation << ", Jacobian " << jacobian << "\n";
     RC_ASSERT(rotation <= s.accuracy.rotation_tolerance(cp) + other.accuracy.rotation_tolerance(cp));
-    RC_ASSERT(jacobian <= s.accuracy.jacobian_tolerance(cp) + other.accuracy.jacobian_tolerance(cp));
+    if (s.has_jacobian)
+      RC_ASSERT(jacobian <= s.accuracy.jacobian_tolerance(cp) + other.accuracy.jacobian_tolerance(cp));
   }
 }
 
@@ -231,15 +232,18 @@ const std::vector<Property>& catalogue() {
       {"jacobian_of_inverse_is_involutive",
        "J(-)((-)t) J(-)(t) = I away from gimbal lock",
        jacobian_of_inverse_is_involutive,
-       {"seed_as_printed", "jacobian_entry_flipped"}},
+       {"seed_as_printed", "jacobian_entry_flipped"},
+       Judges::jacobian},
       {"compose_and_inverse_jacobians_cancel",
        "J1(+) + J2(+) J(-) = 0 at (t, (-)t)",
        compose_and_inverse_jacobians_cancel,
-       {"seed_as_printed", "jacobian_entry_flipped", "compose_J1_entry_flipped", "compose_J2_entry_flipped"}},
+       {"seed_as_printed", "jacobian_entry_flipped", "compose_J1_entry_flipped", "compose_J2_entry_flipped"},
+       Judges::jacobian},
       {"first_order_taylor",
        "J(-) delta = (-)(t + delta) - (-)t to first order, row by row",
        first_order_taylor,
-       {"seed_as_printed", "jacobian_entry_flipped"}},
+       {"seed_as_printed", "jacobian_entry_flipped"},
+       Judges::jacobian},
       {"implementations_agree",
        "agrees with every other registered implementation within both claims",
        implementations_agree,
@@ -247,7 +251,8 @@ const std::vector<Property>& catalogue() {
       {"compose_matches_oracle",
        "t1 (+) t2, J1(+) and J2(+) agree with the 113-bit oracle",
        compose_matches_oracle,
-       {"compose_J1_entry_flipped", "compose_J2_entry_flipped"}},
+       {"compose_J1_entry_flipped", "compose_J2_entry_flipped"},
+       Judges::compose},
   };
   return all;
 }

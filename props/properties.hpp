@@ -12,11 +12,19 @@
 
 namespace ominus::props {
 
+// What a property judges of its subject.  A subject without a Jacobian
+// (Subject::has_jacobian false: a value-only peer) gets the `inverse`
+// properties with their Jacobian assertions skipped, and none of the
+// `jacobian` ones; `compose` properties judge the library's (+), which every
+// subject shares, so they say nothing about a peer.
+enum class Judges { inverse, jacobian, compose };
+
 struct Property {
   std::string_view name;
   std::string_view claim;                     // the statement, for people
   void (*body)(const Subject&);               // draws with *gen, asserts with RC_ASSERT
   std::vector<std::string_view> must_reject;  // mutant names
+  Judges judges = Judges::inverse;
 };
 
 std::span<const Property> properties();

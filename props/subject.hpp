@@ -21,7 +21,11 @@ struct Subject {
   InverseFn inverse;
   AccuracyClaim accuracy;
   ComposeFn compose;
+  bool has_jacobian = true;  // Implementation::has_jacobian
 };
+
+// The subject of an implementation: its inverse and claim, the library's compose.
+Subject subject_of(const Implementation& impl);
 
 // One subject per registered implementation, in registry order.
 const std::vector<Subject>& registered_subjects();

@@ -38,6 +38,10 @@ struct Implementation {
   InverseFunction inverse;
   AccuracyClaim accuracy;
   InverseBatchFunction inverse_batch = nullptr;  // null: the scalar entry in a loop
+  // false: the implementation gives the value of (-)t only (a peer library
+  // without J(-), peers/); asked for J, it fills it with NaN, and the
+  // properties skip their Jacobian checks for it (props/properties.hpp).
+  bool has_jacobian = true;
 
   void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) const;
 };
