@@ -12,6 +12,7 @@ endif()
 
 option(OMINUS_BUILD_TESTS "Build the property suite (props/)" ON)
 option(OMINUS_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
+option(OMINUS_WITH_PEERS "Build the peers (peers/): every one whose library is found" ON)
 
 # Every dependency is a Debian package (scripts/setup installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -31,6 +32,9 @@ if(OMINUS_BUILD_TESTS)
 endif()
 add_subdirectory(lib)
 add_subdirectory(props)  # the property harness; its tests when OMINUS_BUILD_TESTS
+if(OMINUS_WITH_PEERS)
+  add_subdirectory(peers)  # defines ominus_peers when a peer library is found
+endif()
 add_subdirectory(cli)
 if(OMINUS_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,0 +1,35 @@
+// What every peer adapter shares: the claim it is held to, and the result of
+// a pose computed by another library, in our conventions.
+#pragma once
+
+#include <limits>
+
+#include "ominus/euler.hpp"
+#include "ominus/implementation.hpp"
+
+namespace ominus::peer {
+
+// The claim every peer is judged by: what we would demand of any
+// implementation of (-)t, namely that it does at least as well as the seed's
+// closed form (lib/impl/reference.cpp): rotation within 16 u / c', J within
+// 8 u / c'^2 by output block, for c' >= 1e-7.  Not the peer's own promise
+// (none of the libraries states one): the point is to judge it.
+inline constexpr AccuracyClaim kPeerClaim{
+    .rotation_ulps = 16, .rotation_lock_power = 1, .jacobian_ulps = 8, .jacobian_lock_power = 2, .min_cos_pitch = 1e-7};
+
+// The result of a peer's output pose.  The libraries report no status and no
+// distance to lock: the status is ok (a peer that hands out a non-finite J
+// says nothing about it, and the singularity contract judges that), and c' is
+// |(n'_x, n'_y)| of the rotation of the returned angles.  The pose is taken
+// as the library returns it, not made canonical.
+inline PoseResult peer_result(const Pose& inverse) {
+  const Matrix3<double> R = rotation_from_euler(inverse[kRoll], inverse[kPitch], inverse[kYaw]);
+  return {inverse, cos_pitch_of(R), Status::ok};
+}
+
+// A value-only peer asked for J: it has none to give (Implementation::has_jacobian).
+inline void no_jacobian(Jacobian* J_inv_t) {
+  if (J_inv_t != nullptr) J_inv_t->setConstant(std::numeric_limits<double>::quiet_NaN());
+}
+
+}  // namespace ominus::peer
