@@ -5,6 +5,9 @@
 #include "eval.hpp"
 #include "ominus/implementation.hpp"
 #include "report.hpp"
+#ifdef OMINUS_WITH_PEERS
+#include "peers_report.hpp"
+#endif
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
@@ -44,6 +47,10 @@ int main(int argc, char** argv) {
   auto* fresh = report->add_option("--fresh-seed", fresh_seed, "The second seed (default: drawn at random, printed)");
   report->add_option("--samples", report_options.accuracy_samples, "Poses in the accuracy sample")
       ->capture_default_str();
+
+#ifdef OMINUS_WITH_PEERS
+  ominus::cli::add_peers_command(app);  // `ominus peers`, when peers are built
+#endif
 
   CLI11_PARSE(app, argc, argv);
 

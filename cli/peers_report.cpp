@@ -1,0 +1,218 @@
+#include "peers_report.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+#include "accuracy.hpp"
+#include "check.hpp"
+#include "generators.hpp"
+#include "judging.hpp"
+#include "peer.hpp"
+#include "report_format.hpp"
+
+namespace ominus::cli {
+namespace {
+
+using props::CheckOutcome;
+using props::Property;
+using props::Subject;
+
+struct Verdict {
+  const Property* property;
+  const Subject* peer;
+  std::optional<std::string_view> not_applicable;
+  CheckOutcome outcome;
+};
+
+std::string verdict_cell(const Verdict& v) {
+  if (v.not_applicable) return "-";
+  return v.outcome.passed ? "pass (" + std::to_string(v.outcome.successes) + ")"
+                          : "**FAIL** after " + std::to_string(v.outcome.successes);
+}
+
+// One table: decades down, the subjects across, one number per cell.
+template <class Cell>
+void decade_table(std::ostringstream& md, const std::string& title, const std::string& note,
+                  const std::vector<const Subject*>& subjects, const std::vector<AccuracyByDecade>& results,
+                  Cell cell) {
+  AccuracyByDecade decades;
+  for (const AccuracyByDecade& r : results)
+    for (const auto& [decade, accuracy] : r) decades[decade].cases = accuracy.cases;
+  md << "### " << title << "\n\n" << note << "\n\n| 1 - \\|a_x\\| | cases |";
+  for (const Subject* s : subjects) md << " " << s->name << " |";
+  md << "\n|---|---|";
+  for (std::size_t i = 0; i < subjects.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& [decade, count] : decades) {
+    md << "| " << decade_label(decade) << " | " << count.cases << " |";
+    for (std::size_t i = 0; i < subjects.size(); ++i) {
+      const auto it = results[i].find(decade);
+      md << " " << (it == results[i].end() ? std::string("-") : cell(*subjects[i], it->second)) << " |";
+    }
+    md << "\n";
+  }
+  md << "\n";
+}
+
+// The same poses with every input angle reduced to [-pi, pi] (a new exact
+// input, its oracle recomputed): the errors that do not come from angles of
+// many turns.
+OracleSample with_reduced_angles(const OracleSample& sample) {
+  OracleSample reduced;
+  for (Pose t : sample.poses) {
+    for (int i = kRoll; i <= kYaw; ++i) t[i] = std::remainder(t[i], 2 * std::numbers::pi);
+    reduced.poses.push_back(t);
+    reduced.truth.push_back(oracle::inverse(t));
+  }
+  return reduced;
+}
+
+}  // namespace
+
+int peers_report(const PeersReportOptions& options) {
+  const std::vector<Subject>& peer_subjects = peer::peer_subjects();
+  std::cerr << "ominus peers: " << peer_subjects.size() << " peers, every property with seed " << options.seed << "\n";
+  std::vector<Verdict> verdicts;
+  for (const Property& p : props::properties())
+    for (const Subject& s : peer_subjects) {
+      Verdict v{&p, &s, peer::not_applicable(p, s), {}};
+      // A peer's failure is a finding reported here, not a failure to replay from RapidCheck's summary.
+      if (!v.not_applicable) v.outcome = props::run_property(p, s, {.seed = options.seed, .failure_is_expected = true});
+      verdicts.push_back(std::move(v));
+    }
+
+  std::cerr << "ominus peers: oracle on " << options.accuracy_samples << " generic and twice "
+            << options.accuracy_samples << " mixed poses\n";
+  const OracleSample generic = oracle_sample("generic", options.accuracy_samples, options.seed);
+  const OracleSample sample = oracle_sample("any", options.accuracy_samples, options.seed);
+  const OracleSample reduced = with_reduced_angles(sample);
+  std::vector<const Subject*> measured;
+  for (const Subject& s : props::registered_subjects())
+    if (s.name == "analytic") measured.push_back(&s);  // ours, for scale
+  for (const Subject& s : peer_subjects) measured.push_back(&s);
+  std::vector<AccuracyByDecade> results, reduced_results;
+  for (const Subject* s : measured) {
+    results.push_back(measure_by_decade(*s, sample));
+    reduced_results.push_back(measure_by_decade(*s, reduced));
+  }
+
+  const AccuracyClaim& claim = peer::kPeerClaim;
+  std::ostringstream md;
+  md << "# Peers: inverse compounding in other libraries\n\n"
+     << "Written by `ominus peers --seed " << options.seed << "` (a fixed seed: the same build writes the same "
+     << "file) on " << machine_description() << "; built against " << peer_libraries() << ".\n\n"
+     << "Each peer (peers/) sits behind the same interface as our implementations and goes through the same "
+     << "property catalogue, held to what we would demand of any implementation: the claim of the seed's closed "
+     << "form (lib/impl/reference.cpp), rotation within " << claim.rotation_ulps << " u / c', J within "
+     << claim.jacobian_ulps << " u / c'^" << claim.jacobian_lock_power
+     << " by output block, for c' >= " << claim.min_cos_pitch
+     << " (u = 2^-53). A failure is a finding about the peer, with RapidCheck's shrunk "
+     << "counterexample; it does not fail our tests. Peers that give the value only have their Jacobian "
+     << "checks skipped; properties of the library's own compose (which every subject shares) are not run.\n\n";
+
+  md << "## The peers\n\n| peer | what | Jacobian |\n|---|---|---|\n";
+  for (const Implementation* peer : peers())
+    md << "| " << peer->name << " | " << peer->summary << " | " << (peer->has_jacobian ? "yes" : "no (value only)")
+       << " |\n";
+
+  md << "\n## Verdicts\n\nCases that passed (RC_PARAMS sets the count), or how many passed before the failure; "
+     << "- where the property says nothing about the peer.\n\n| property |";
+  for (const Subject& s : peer_subjects) md << " " << s.name << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < peer_subjects.size(); ++i) md << "---|";
+  md << "\n";
+  for (std::size_t row = 0; row < verdicts.size(); row += peer_subjects.size()) {
+    md << "| `" << verdicts[row].property->name << "` |";
+    for (std::size_t i = 0; i < peer_subjects.size(); ++i) md << " " << verdict_cell(verdicts[row + i]) << " |";
+    md << "\n";
+  }
+
+  md << "\n## Findings\n\nEach failure with its claim and the shrunk counterexample as the harness prints it "
+     << "(the pose, then what the property logged on it).\n";
+  int findings = 0;
+  for (const Verdict& v : verdicts) {
+    if (v.not_applicable || v.outcome.passed) continue;
+    ++findings;
+    md << "\n### `" << v.peer->name << "` fails `" << v.property->name << "`\n\n"
+       << v.property->claim << ". Failed after " << v.outcome.successes << " passing cases.\n\n"
+       << code_block(v.outcome.counterexample.empty() ? v.outcome.message : v.outcome.counterexample);
+  }
+  if (findings == 0) md << "\nNone: every peer passes every property that applies to it.\n";
+
+  md << "\n## Size of the errors on generic poses\n\n"
+     << generic.poses.size() << " poses of the properties' generic generator (|pitch| <= " << props::kGenericMaxPitch
+     << " rad at input and output, angles in [-pi, pi], seed " << options.seed << "), against the oracle.\n\n"
+     << "| subject | rotation, max [u] | translation, max [u] | J Frobenius-relative, median | max | J by output "
+        "block, max | non-finite |\n|---|---|---|---|---|---|---|\n";
+  for (const Subject* s : measured) {
+    const Accuracy a = measure(*s, generic);
+    md << "| " << s->name << " | " << fixed(a.max_rotation_ulps) << " | " << fixed(a.max_translation_ulps) << " | ";
+    if (s->has_jacobian)
+      md << sci(median(a.jacobian_frobenius)) << " | " << sci(a.max_jacobian_frobenius) << " | "
+         << sci(a.max_jacobian_block);
+    else
+      md << "no J | no J | no J";
+    md << " | " << a.non_finite << " |\n";
+  }
+
+  md << "\n## Size of the errors by distance to lock\n\n"
+     << sample.poses.size() << " poses of the properties' mixed generator (`any_pose`, seed " << options.seed
+     << "), against the oracle, by decade of the output's distance to lock 1 - |a_x| (cli/accuracy.cpp); "
+     << "`analytic` is ours, for scale.\n\n";
+  auto finite = [](const Accuracy& a) { return a.cases > a.non_finite; };
+  decade_table(md, "Rotation of the returned pose, max [u]", "geodesic angle to the exact rotation, / u.", measured,
+               results,
+               [&](const Subject&, const Accuracy& a) { return finite(a) ? fixed(a.max_rotation_ulps) : "-"; });
+  decade_table(md, "Jacobian error by output block, max",
+               "translation rows and angle rows each against their own norm (props/error_model.hpp); "
+               "no J: a value-only peer.",
+               measured, results, [&](const Subject& s, const Accuracy& a) {
+                 if (!s.has_jacobian) return std::string("no J");
+                 return finite(a) ? sci(a.max_jacobian_block, 1) : "-";
+               });
+  md << "The same poses with every input angle reduced to [-pi, pi] by remainder(angle, 2 pi) before the call (a "
+     << "new exact input, its oracle recomputed): what is left without angles of many turns.\n\n";
+  decade_table(md, "Rotation, max [u], angles reduced", "as above.", measured, reduced_results,
+               [&](const Subject&, const Accuracy& a) { return finite(a) ? fixed(a.max_rotation_ulps) : "-"; });
+  decade_table(md, "Jacobian error by output block, max, angles reduced", "as above.", measured, reduced_results,
+               [&](const Subject& s, const Accuracy& a) {
+                 if (!s.has_jacobian) return std::string("no J");
+                 return finite(a) ? sci(a.max_jacobian_block, 1) : "-";
+               });
+  decade_table(md, "Non-finite results (of them flagged singular)",
+               "a NaN or infinite entry in the pose or (for peers with one) the Jacobian.", measured, results,
+               [](const Subject&, const Accuracy& a) {
+                 return std::to_string(a.non_finite) + " (" + std::to_string(a.singular) + ")";
+               });
+
+  std::filesystem::create_directories(options.directory);
+  const std::filesystem::path path = options.directory / "peers.md";
+  std::ofstream out(path);
+  out << md.str();
+  if (!out) {
+    std::cerr << "ominus peers: cannot write " << path.string() << "\n";
+    return 2;
+  }
+  std::cerr << "ominus peers: wrote " << path.string() << "; " << findings << " findings\n";
+  return 0;
+}
+
+void add_peers_command(CLI::App& app) {
+  auto options = std::make_shared<PeersReportOptions>();
+  auto* command = app.add_subcommand(
+      "peers",
+      "Judge every peer (implementations from other libraries, peers/) by the property catalogue, measure its\n"
+      "  errors against the oracle by decade of distance to lock, and write peers.md.  Peer failures are\n"
+      "  findings: the exit status is 0 once the report is written.");
+  command->add_option("--out", options->directory, "Directory for the report")->capture_default_str();
+  command->add_option("--seed", options->seed, "The seed of the properties and of the sample")->capture_default_str();
+  command->add_option("--samples", options->accuracy_samples, "Poses in the accuracy sample")->capture_default_str();
+  // CLI11_PARSE returns a RuntimeError's exit code silently: the command ends the program here.
+  command->callback([options] { throw CLI::RuntimeError(peers_report(*options)); });
+}
+
+}  // namespace ominus::cli
