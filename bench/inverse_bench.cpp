@@ -12,6 +12,9 @@
 
 #include "markdown_reporter.hpp"
 #include "ominus/implementation.hpp"
+#ifdef OMINUS_WITH_PEERS
+#include "peers.hpp"
+#endif
 
 namespace {
 
@@ -76,8 +79,13 @@ int main(int argc, char** argv) {
   int count = static_cast<int>(args.size());
 
   benchmark::RegisterBenchmark("floor/3_sincos_3_atan2", floor_3_sincos_3_atan2)->ThreadRange(1, 2)->UseRealTime();
-  for (const ominus::Implementation* impl : ominus::registry())
+  std::vector<const ominus::Implementation*> benchmarked(ominus::registry().begin(), ominus::registry().end());
+#ifdef OMINUS_WITH_PEERS
+  benchmarked.insert(benchmarked.end(), ominus::peers().begin(), ominus::peers().end());  // peers/, when built
+#endif
+  for (const ominus::Implementation* impl : benchmarked)
     for (bool with_jacobian : {false, true}) {
+      if (with_jacobian && !impl->has_jacobian) continue;
       const std::string name = "inverse/" + std::string(impl->name) + (with_jacobian ? "/pose+J" : "/pose");
       benchmark::RegisterBenchmark(name.c_str(), inverse_batch, impl, with_jacobian)->ThreadRange(1, 2)->UseRealTime();
     }
