@@ -49,8 +49,10 @@ if(mrpt-poses_FOUND)
   target_link_libraries(ominus_peers PRIVATE mrpt::poses)
 endif()
 if(Ceres_FOUND)
-  # Header-only use: take Ceres's include directories, not its static library and solvers.
+  # Header-only use: Ceres's include directories, not its static library and solvers; glog for
+  # the DCHECKs of ceres/rotation.h, which builds without NDEBUG (the sanitize preset) keep.
   target_include_directories(ominus_peers SYSTEM PRIVATE $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(ominus_peers PRIVATE glog::glog)
 endif()
 if(orocos_kdl_FOUND)
   target_include_directories(ominus_peers SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
@@ -78,6 +80,7 @@ endif()
 if(Ceres_FOUND)
   target_include_directories(ominus_peers_conventions_test SYSTEM PRIVATE
                              $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(ominus_peers_conventions_test PRIVATE glog::glog)
 endif()
 if(orocos_kdl_FOUND)
   target_include_directories(ominus_peers_conventions_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
