@@ -24,6 +24,9 @@ std::vector<Case> all_cases() {
   return cases;
 }
 
+// How GoogleTest lists a case (otherwise as bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.property->name << " on " << c.peer->name; }
+
 class PeerJudged : public testing::TestWithParam<Case> {};
 
 TEST_P(PeerJudged, ByProperty) {
