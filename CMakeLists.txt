@@ -13,6 +13,7 @@ endif()
 option(OMINUS_BUILD_TESTS "Build the property suite (props/)" ON)
 option(OMINUS_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
 option(OMINUS_TEST_BRING_YOUR_OWN "Test an out-of-tree implementation in a second build (examples/)" OFF)
+option(OMINUS_WITH_PEERS "Build the peers (peers/): every one whose library is found" ON)
 
 # Warnings on our own targets only.
 add_library(ominus_warnings INTERFACE)
@@ -40,6 +41,9 @@ if(OMINUS_BUILD_TESTS)
 endif()
 add_subdirectory(lib)
 add_subdirectory(props)  # the property harness; its tests when OMINUS_BUILD_TESTS
+if(OMINUS_WITH_PEERS)
+  add_subdirectory(peers)  # defines ominus_peers when a peer library is found
+endif()
 add_subdirectory(cli)
 if(OMINUS_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -24,3 +24,7 @@ if(OMINUS_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR}/reports/baseline/accuracy.csv ${CMAKE_CURRENT_BINARY_DIR}/gate-speed)
   set_tests_properties(gate.speed_catches_slowdown_not_noise PROPERTIES LABELS gate RUN_SERIAL TRUE)
 endif()
+if(TARGET ominus_peers)  # the peers, benchmarked like the registry
+  target_link_libraries(ominus_bench PRIVATE ominus_peers)
+  target_compile_definitions(ominus_bench PRIVATE OMINUS_WITH_PEERS)
+endif()

@@ -27,6 +27,9 @@
 #include "markdown_reporter.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/simd.hpp"
+#ifdef OMINUS_WITH_PEERS
+#include "peers.hpp"
+#endif
 
 namespace {
 
@@ -268,6 +271,14 @@ int main(int argc, char** argv) {
       add("inverse/" + suffix, inverse_batch, impl, with_jacobian);
       add("latency/" + suffix, latency, impl, with_jacobian);
     }
+#ifdef OMINUS_WITH_PEERS
+  for (const ominus::Implementation* impl : ominus::peers())  // peers/, when built: batches only
+    for (bool with_jacobian : {false, true}) {
+      if (with_jacobian && !impl->has_jacobian) continue;
+      add("inverse/" + std::string(impl->name) + (with_jacobian ? "/pose+J" : "/pose"), inverse_batch, impl,
+          with_jacobian);
+    }
+#endif
   // The gate's pairs: pose + J of every implementation against the reference,
   // on 1 thread.  (Against the scalar floor, or on 2 threads, the ratios move
   // by 15 % and more with what the other core runs: the codes do not slow down

@@ -29,3 +29,8 @@ if(OMINUS_BUILD_TESTS)
   set_tests_properties(cli.sweep_unknown_impl_message PROPERTIES
                        PASS_REGULAR_EXPRESSION "unknown implementation 'nosuch' \\(registered: reference" LABELS cli)
 endif()
+if(TARGET ominus_peers)  # `ominus peers`: only when a peer was built
+  target_sources(ominus PRIVATE peers_report.cpp)
+  target_link_libraries(ominus PRIVATE ominus_peers)
+  target_compile_definitions(ominus PRIVATE OMINUS_WITH_PEERS)
+endif()

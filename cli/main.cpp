@@ -7,6 +7,9 @@
 #include "ominus/implementation.hpp"
 #include "report.hpp"
 #include "sweep.hpp"
+#ifdef OMINUS_WITH_PEERS
+#include "peers_report.hpp"
+#endif
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
@@ -73,6 +76,10 @@ int main(int argc, char** argv) {
                    "implementation=mutant: check a mutant (props/mutants.cpp) in its place, to see the gate fail");
 
   ominus::cli::add_sweep_subcommand(app);  // runs within the parse
+#ifdef OMINUS_WITH_PEERS
+  ominus::cli::add_peers_command(app);  // `ominus peers`, when peers are built
+#endif
+
   CLI11_PARSE(app, argc, argv);
 
   if (gate->parsed()) {
