@@ -25,7 +25,7 @@ gate base --update-baseline
 for i in 1 2 3 4 5; do
   run_bench "rerun$i"
   if ! gate "rerun$i"; then
-    echo "unchanged rerun $i failed the gate:"; sed -n '/### Regressions/,$p' "$work/rerun$i/gate.md"; exit 1
+    echo "unchanged rerun $i failed the gate:"; cat "$work/rerun$i/gate.md"; exit 1
   fi
   grep 'paired/analytic/pose+J' "$work/rerun$i/gate.md" || true
 done
@@ -34,8 +34,9 @@ run_bench slowed --slow-down=analytic:1.2
 status=0
 gate slowed || status=$?
 if [[ $status != 1 ]]; then echo "the gate did not fail on a 20 % slowdown of analytic (exit $status)"; exit 1; fi
-if ! sed -n '/### Regressions/,/^$/p' "$work/slowed/gate.md" | grep -q 'paired/analytic/pose+J, 1 thread'; then
+regressions() { awk '/^### /{on = /Regressions/} on' "$1"; }
+if ! regressions "$work/slowed/gate.md" | grep -q '^| paired/analytic/pose+J, 1 thread'; then
   echo "the slowed benchmark is not among the regressions:"; cat "$work/slowed/gate.md"; exit 1
 fi
-sed -n '/### Regressions/,/^$/p' "$work/slowed/gate.md"
+regressions "$work/slowed/gate.md"
 echo "speed gate: 5 unchanged reruns pass, a 20 % slowdown of analytic fails"
