@@ -2,17 +2,21 @@
 // byte strings, and valid files with random corruptions.  It must never crash,
 // account for every line (a record, a bad line with its number and reason, or
 // blank), read every line left intact exactly as written, and reject every
-// corruption that makes a line invalid.  Plus one example per kind of bad
-// input, through `ominus eval`.
+// corruption that makes a line invalid.  A line's number is where it is in
+// the text the reader was given: corruptions that insert or delete a line end
+// move the lines after them.  Plus one example per kind of bad input, through
+// `ominus eval`.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "csv.hpp"
@@ -23,8 +27,11 @@ namespace ominus::csv {
 namespace {
 
 const std::vector<std::string> kPoseColumns = {"x", "y", "z", "psi", "theta", "phi"};
-// Small, so that the property reaches it; valid lines stay below 300 bytes.
+// Small, so that the property reaches it; valid lines stay below 500 bytes
+// (six numbers of at most 28 bytes, seven commas, two notes of at most
+// kNoteLength characters of at most 4 bytes, a CR).
 constexpr std::size_t kTestMaxLine = 512;
+constexpr int kNoteLength = 40;
 
 struct Outcome {
   bool is_record;
@@ -77,6 +84,20 @@ bool same_number(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
+// The lines of `text` as the reader numbers them (line 1 first): split at
+// every '\n' and nowhere else, without it; a last line without one counts.
+std::vector<std::string> physical_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  for (std::size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
+    lines.push_back(text.substr(start, end - start));
+  if (start < text.size()) lines.push_back(text.substr(start));
+  return lines;
+}
+
+// The reader skips a line silently when it is blank and not too long.
+bool is_skipped(const std::string& line, std::size_t max_line) { return line.size() <= max_line && is_blank(line); }
+
 // ---- a valid file ----
 
 rc::Gen<double> any_value() {
@@ -110,8 +131,12 @@ rc::Gen<std::string> blanks() { return rc::gen::container<std::string>(rc::gen::
 // ends (split trims them).
 rc::Gen<std::string> passthrough_text() {
   return rc::gen::map(
-      rc::gen::container<std::vector<std::string>>(rc::gen::element<std::string>(
-          "a", "Z", "0", "_", "-", " ", ".", "\xc3\xa9", "\xe2\x86\x92", "\xf0\x9d\x9c\x83", "\"", ";")),
+      rc::gen::withSize([](int size) {
+        return rc::gen::resize(
+            std::min(size, kNoteLength),
+            rc::gen::container<std::vector<std::string>>(rc::gen::element<std::string>(
+                "a", "Z", "0", "_", "-", " ", ".", "\xc3\xa9", "\xe2\x86\x92", "\xf0\x9d\x9c\x83", "\"", ";")));
+      }),
       [](const std::vector<std::string>& pieces) {
         std::string s;
         for (const auto& p : pieces) s += p;
@@ -123,6 +148,7 @@ rc::Gen<std::string> passthrough_text() {
 struct Line {
   std::string content, ending;
   std::vector<std::pair<std::size_t, std::size_t>> number_spans;  // [begin, end) of each pose field in content
+  std::vector<std::pair<std::size_t, std::size_t>> note_spans;    // and of each other field
   std::vector<double> numbers;                                    // in kPoseColumns order
   std::vector<std::string> passthrough;
   bool blank = false;
@@ -151,7 +177,9 @@ File draw_file() {
   const auto count = *rc::gen::inRange(0, 12);
   for (int i = 0; i < count; ++i) {
     Line line;
-    line.ending = *rc::gen::element<std::string>("\n", "\n", "\r\n");
+    // The last line may have no line end.
+    line.ending = i + 1 < count ? *rc::gen::element<std::string>("\n", "\n", "\r\n")
+                                : *rc::gen::element<std::string>("\n", "\r\n", "");
     if (*rc::gen::inRange(0, 8) == 0) {  // a blank line
       line.content = *blanks();
       line.blank = true;
@@ -166,6 +194,7 @@ File draw_file() {
       if (pose_column == kPoseColumns.end()) {
         line.passthrough.push_back(*passthrough_text());
         line.content += line.passthrough.back();
+        line.note_spans.emplace_back(begin, line.content.size());
         continue;
       }
       const double v = *any_value();
@@ -181,22 +210,32 @@ File draw_file() {
 
 // ---- corruptions ----
 
-enum class Verdict { rejected, unknown };
+// What the reader must make of a line: read it exactly as it was written,
+// reject it, or anything that accounts for it (a corruption that may leave a
+// valid line, or may make more than one line of it).
+enum class Verdict { read_exactly, rejected, unknown };
 
 struct Corruption {
   std::string name;
   Verdict verdict;
+  bool joins_the_next_line = false;  // its line end deleted
 };
 
 // Corrupts one non-blank line in place; says whether the line must now be bad.
 Corruption corrupt(Line& line) {
   std::string& s = line.content;
   const auto at = [&](std::size_t size) { return *rc::gen::inRange<std::size_t>(0, size); };
-  switch (*rc::gen::inRange(0, 9)) {
-    case 0:
-      s.insert(at(s.size() + 1), *rc::gen::element<std::string>("\xff", "\x80", "\xc0\xaf", "\xed\xa0\x80", "\xe2\x82",
-                                                                "\xf4\x90\x80\x80"));
+  switch (*rc::gen::inRange(0, line.ending.empty() ? 10 : 11)) {  // the last: deletes the line end
+    case 0: {  // half of the time into a note, where nothing but the UTF-8 check rejects it
+      std::size_t where = at(s.size() + 1);
+      if (!line.note_spans.empty() && *rc::gen::arbitrary<bool>()) {
+        const auto [begin, end] = line.note_spans[at(line.note_spans.size())];
+        where = begin + at(end - begin + 1);
+      }
+      s.insert(where, *rc::gen::element<std::string>("\xff", "\x80", "\xc0\xaf", "\xed\xa0\x80", "\xe2\x82",
+                                                     "\xf4\x90\x80\x80"));
       return {"not UTF-8", Verdict::rejected};
+    }
     case 1:  // before the end of the content: a CR there is not a line end
       s.insert(at(s.size()), std::string(1, *rc::gen::element('\0', '\x01', '\x1b', '\x7f', '\r', '\v')));
       return {"control character", Verdict::rejected};
@@ -226,50 +265,87 @@ Corruption corrupt(Line& line) {
     case 7:
       s[at(s.size())] = static_cast<char>(*rc::gen::arbitrary<unsigned char>());
       return {"byte replaced", Verdict::unknown};
-    default:
+    case 8:
       s.erase(at(s.size()), 1);
       return {"byte deleted", Verdict::unknown};
+    case 9:  // two lines, or a blank one and the line itself
+      s.insert(at(s.size() + 1), "\n");
+      return {"line end inserted", Verdict::unknown};
+    default:  // "\r\n" leaves its CR; the verdict depends on the next line
+      line.ending.pop_back();
+      return {"line end deleted", Verdict::unknown, true};
   }
+}
+
+// Where the reader must find each line of a corrupted file, and what.
+struct Expectation {
+  long line_number;             // where the line's content begins: corruptions add and remove line ends
+  bool inside_the_line_before;  // the line end before it was deleted
+  Verdict verdict;
+  std::string corruption;  // its name, empty when intact
+};
+
+std::vector<Expectation> expectations(const File& file, const std::vector<std::optional<Corruption>>& corruptions) {
+  std::vector<Expectation> expected;
+  long line_number = 2;  // after the header
+  for (std::size_t i = 0; i < file.lines.size(); ++i) {
+    const Line& line = file.lines[i];
+    const std::optional<Corruption>& c = corruptions[i];
+    Verdict verdict = c ? c->verdict : Verdict::read_exactly;
+    if (c && c->joins_the_next_line) {
+      const bool is_last = i + 1 == file.lines.size();
+      // The last line is still read without its line end.  A line joined
+      // with an intact record has 2n-1 fields for n columns, or a CR inside.
+      if (is_last)
+        verdict = Verdict::read_exactly;
+      else if (!corruptions[i + 1] && !file.lines[i + 1].blank)
+        verdict = Verdict::rejected;
+    }
+    const bool inside = i > 0 && !file.lines[i - 1].ending.ends_with('\n');
+    expected.push_back({line_number, inside, verdict, c ? c->name : std::string()});
+    line_number += std::count(line.content.begin(), line.content.end(), '\n') +
+                   std::count(line.ending.begin(), line.ending.end(), '\n');
+  }
+  return expected;
 }
 
 RC_GTEST_PROP(CsvReader, IntactLinesAreReadExactlyAndCorruptedOnesAreAccounted, ()) {
   File file = draw_file();
-  std::map<long, Corruption> corrupted;  // by line number
+  std::vector<std::optional<Corruption>> corruptions(file.lines.size());
   for (std::size_t i = 0; i < file.lines.size(); ++i) {
     if (file.lines[i].blank || *rc::gen::inRange(0, 3) != 0) continue;
-    const Corruption c = corrupt(file.lines[i]);
-    corrupted.emplace(static_cast<long>(i) + 2, c);
-    RC_TAG(c.name);
+    corruptions[i] = corrupt(file.lines[i]);
+    RC_TAG(corruptions[i]->name);
   }
-  const ReadResult result = read_all(file.text());
+  const std::string text = file.text();
+  const ReadResult result = read_all(text);
   RC_ASSERT(result.header_ok);
   RC_ASSERT(result.line_numbers_increase);
+  // Every line of the text is accounted for: one outcome for each line that
+  // is not skipped, none for the others, none beyond the text.
+  const std::vector<std::string> lines = physical_lines(text);
   for (const auto& [line_number, outcome] : result.by_line) {
-    RC_ASSERT(line_number >= 2 && line_number <= static_cast<long>(file.lines.size()) + 1);
+    RC_ASSERT(line_number >= 2 && line_number <= static_cast<long>(lines.size()));
     if (!outcome.is_record) RC_ASSERT(is_clear(outcome.reason));
   }
+  for (std::size_t k = 1; k < lines.size(); ++k)
+    RC_ASSERT(result.by_line.contains(static_cast<long>(k) + 1) != is_skipped(lines[k], kTestMaxLine));
+  // Each line of the file, where its content begins.
+  const std::vector<Expectation> expected = expectations(file, corruptions);
   for (std::size_t i = 0; i < file.lines.size(); ++i) {
     const Line& line = file.lines[i];
-    const long number = static_cast<long>(i) + 2;
-    const auto found = result.by_line.find(number);
-    const auto corruption = corrupted.find(number);
-    RC_LOG() << "line " << number << (corruption != corrupted.end() ? " (" + corruption->second.name + ")" : "") << ": "
+    const Expectation& e = expected[i];
+    const auto found = result.by_line.find(e.line_number);
+    RC_LOG() << "line " << e.line_number << (e.corruption.empty() ? "" : " (" + e.corruption + ")") << ": "
              << (found == result.by_line.end() ? "nothing"
                  : found->second.is_record     ? "record"
                                                : found->second.reason)
              << "\n";
-    if (line.blank) {
-      RC_ASSERT(found == result.by_line.end());
-      continue;
-    }
-    if (corruption != corrupted.end() && corruption->second.verdict == Verdict::unknown) {
-      // Still a line: whatever became of it, it is accounted for, unless it
-      // became blank.
-      RC_ASSERT(found != result.by_line.end() || is_blank(line.content));
-      continue;
-    }
+    // Blank lines are accounted for above; a line joined to the one before
+    // it is that line's.
+    if (line.blank || e.inside_the_line_before || e.verdict == Verdict::unknown) continue;
     RC_ASSERT(found != result.by_line.end());
-    if (corruption != corrupted.end()) {
+    if (e.verdict == Verdict::rejected) {
       RC_ASSERT(!found->second.is_record);
       continue;
     }
@@ -299,17 +375,12 @@ RC_GTEST_PROP(CsvReader, RandomBytesNeverLoseALine, ()) {
   }
   RC_ASSERT(result.line_numbers_increase);
   // Every line after the header that is not blank gives exactly one outcome.
-  std::vector<std::string> lines;
-  std::size_t start = 0;
-  for (std::size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
-    lines.push_back(text.substr(start, end - start));
-  if (start < text.size()) lines.push_back(text.substr(start));
+  const std::vector<std::string> lines = physical_lines(text);
   std::size_t header_index = 0;
   while (is_blank(lines[header_index])) ++header_index;
   for (std::size_t i = header_index + 1; i < lines.size(); ++i) {
     const auto found = result.by_line.find(static_cast<long>(i) + 1);
-    const bool blank = lines[i].size() <= 64 && is_blank(lines[i]);
-    RC_ASSERT((found == result.by_line.end()) == blank);
+    RC_ASSERT((found == result.by_line.end()) == is_skipped(lines[i], 64));
     if (found == result.by_line.end()) continue;
     if (found->second.is_record) {
       RC_ASSERT(found->second.record.numbers.size() == kPoseColumns.size());
