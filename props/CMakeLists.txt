@@ -86,12 +86,14 @@ gtest_discover_tests(ominus_gate_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gat
 
 # The whole gate against the committed baseline: green on unchanged code, red
 # on an injected sign error in one Jacobian entry (d psi' / d theta of analytic).
-set(gate_run $<TARGET_FILE:ominus> gate --baseline ${PROJECT_SOURCE_DIR}/reports/baseline --samples 2000 --no-mutation)
+# (500 poses and 30 cases a property: enough to see both, quick under the sanitizers.)
+set(gate_run $<TARGET_FILE:ominus> gate --baseline ${PROJECT_SOURCE_DIR}/reports/baseline --samples 500 --no-mutation)
 add_test(NAME gate.unchanged_passes COMMAND ${gate_run} --out gate-unchanged)
 add_test(NAME gate.catches_injected_sign_error
          COMMAND sh -c "! \"$0\" \"$@\" --out gate-injected --inject analytic=analytic_sign_J45 && grep -q 'analytic, .*Jacobian error' gate-injected/gate.md"
                  ${gate_run})
-set_tests_properties(gate.unchanged_passes gate.catches_injected_sign_error PROPERTIES LABELS gate)
+set_tests_properties(gate.unchanged_passes gate.catches_injected_sign_error PROPERTIES LABELS gate
+                     ENVIRONMENT "RC_PARAMS=max_success=30")
 
 # The SIMD implementation at every level the CPU supports; and the whole
 # catalogue on it once more at AVX2 (the best level runs in ominus_props_test).
