@@ -1,6 +1,7 @@
 #include "report.hpp"
 
 #include <algorithm>
+#include <set>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -114,6 +115,16 @@ std::string speed_markdown(const ReportRun& run, const std::filesystem::path& di
     md << "| " << s.name << " | " << ns(throughput, batch + "/pose", 1) << " | " << ns(throughput, batch + "/pose+J", 1)
        << " | " << ns(throughput, batch + "/pose+J", 2) << " | " << ns(throughput, "latency/" + s.name + "/pose+J", 1)
        << " |\n";
+  }
+  // Benchmarked but not checked here: the peers (peers/), judged in peers.md.
+  std::set<std::string> peers;
+  for (const auto& [key, items] : throughput)
+    if (key.name.starts_with("inverse/") && key.name.ends_with("/pose")) peers.insert(key.name.substr(8, key.name.size() - 13));
+  for (const props::Subject& s : run.subjects) peers.erase(s.name);
+  for (const std::string& peer : peers) {
+    const std::string batch = "inverse/" + peer;
+    md << "| " << peer << " (peer) | " << ns(throughput, batch + "/pose", 1) << " | "
+       << ns(throughput, batch + "/pose+J", 1) << " | " << ns(throughput, batch + "/pose+J", 2) << " | |\n";
   }
   if (throughput.count({"inverse_soa/simd/pose+J", 1}))
     md << "| simd, on its own SoA rows | " << ns(throughput, "inverse_soa/simd/pose", 1) << " | "
