@@ -74,11 +74,15 @@ std::string mutation_markdown(const std::vector<props::MutantVerdict>& verdicts,
 }
 
 // The sweep's plots (ominus sweep --out DIR/sweep), when the job ran it.
-std::string near_lock_markdown(const std::filesystem::path& directory) {
+std::string near_lock_markdown(const ReportRun& run, const std::filesystem::path& directory) {
   std::ostringstream md;
   md << "## Accuracy next to gimbal lock\n\n"
      << "By decade of the distance to lock 1 - |a_x|, every implementation: [accuracy.md](accuracy.md) (the mixed "
-        "sample above).\n";
+        "sample above). Its coverage, poses per decade:";
+  if (!run.accuracy_by_decade.empty())
+    for (const auto& [decade, a] : run.accuracy_by_decade.front().second)
+      md << " " << decade_label(decade) << ": " << a.cases << ";";
+  md << "\n\n";
   if (std::filesystem::exists(directory / "sweep" / "sweep-jacobian.png"))
     md << "Walked toward the lock along four families of approach, both poles, several directions "
           "(`ominus sweep`; numbers in [sweep/sweep.md](sweep/sweep.md), every point in [sweep/sweep.csv]"
@@ -217,7 +221,7 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
                              : "an analytic mutant SURVIVED")
      << ".\n\n"
      << extras.verdict_section << summary_markdown(run, extras.throughput)
-     << near_lock_markdown(options.directory) << speed_markdown(run, options.directory, extras.throughput)
+     << near_lock_markdown(run, options.directory) << speed_markdown(run, options.directory, extras.throughput)
      << "## Errata in the seed\n\n"
      << errata_summary() << peers_markdown(options.directory) << "\n# What was checked\n\n";
   md << "## Implementations and their claims\n\n"
