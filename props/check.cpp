@@ -24,7 +24,23 @@ CheckOutcome run_property(const Property& property, const Subject& subject, cons
   TestParams params = configuration().testParams;
   if (options.seed) params.seed = *options.seed;
   if (!options.shrink) params.disableShrinking = true;
-  const auto testable = [&] { property.body(subject); };
+  // After the first failure every evaluation is a shrink candidate; past the
+  // budget the candidates count as passing, which ends the shrink with the
+  // last case that really failed.
+  bool failed = false;
+  int shrink_evaluations = 0;
+  const auto testable = [&] {
+    if (failed && ++shrink_evaluations > options.shrink_evaluations) return;
+    try {
+      property.body(subject);
+    } catch (const CaseResult& r) {
+      failed = failed || r.type == CaseResult::Type::Failure;
+      throw;
+    } catch (...) {
+      failed = true;
+      throw;
+    }
+  };
   SilentListener silent;
   const TestResult result = options.failure_is_expected ? checkTestable(testable, metadata, params, silent)
                                                         : checkTestable(testable, metadata, params);

@@ -27,6 +27,10 @@ struct CheckOptions {
   // Shrinking makes a counterexample readable but can take many evaluations;
   // tests that only need to see a failure switch it off.
   bool shrink = true;
+  // Shrinking stops after this many evaluations (each may call the oracle at
+  // 332 bits): the counterexample is then the smallest failing case found so
+  // far.  Without a bound, a case next to lock can take many minutes to shrink.
+  int shrink_evaluations = 300;
 };
 
 // Case count and (unless given) seed come from RC_PARAMS.
