@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -42,6 +43,11 @@ std::map<BenchKey, double> read_median(const std::filesystem::path& json, const 
   }
   for (const auto& [key, items] : singles) medians.try_emplace(key, items);
   return medians;
+}
+
+double ns_per_item(const std::map<BenchKey, double>& throughput, const std::string& name, int threads) {
+  const auto it = throughput.find({name, threads});
+  return it == throughput.end() || it->second <= 0 ? std::numeric_limits<double>::quiet_NaN() : 1e9 / it->second;
 }
 
 }  // namespace ominus::cli

@@ -24,4 +24,7 @@ inline std::map<BenchKey, double> read_median_throughput(const std::filesystem::
   return read_median(json, "items_per_second");
 }
 
+// 1e9 / throughput of that benchmark on that many threads; NaN when it did not run.
+double ns_per_item(const std::map<BenchKey, double>& throughput, const std::string& name, int threads);
+
 }  // namespace ominus::cli

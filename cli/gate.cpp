@@ -11,13 +11,6 @@
 namespace ominus::cli {
 namespace {
 
-std::string cpu_model() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line);)
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown CPU";
-}
-
 // The registered subjects, with the injected mutants in place of the
 // implementations they name (keeping the implementation's name, so that the
 // baseline's rows apply to them).
@@ -76,7 +69,7 @@ int gate(const GateOptions& options) {
   ReportOptions report_options = options.report;
   AccuracyBaseline accuracy_baseline;
   SpeedBaseline speed_baseline;
-  std::map<BenchKey, double> speed;
+  std::map<BenchKey, double> speed, throughput;  // the paired ratios; medians for the report
   try {
     report_options.subjects = subjects_with(options.inject);
     if (!options.update_baseline) {
@@ -90,6 +83,7 @@ int gate(const GateOptions& options) {
     }
     if (options.bench_json) {
       speed = read_median(*options.bench_json, "time_ratio");
+      throughput = read_median_throughput(*options.bench_json);
       if (speed.empty())
         throw std::invalid_argument(options.bench_json->string() + ": no paired benchmark (paired/*, time_ratio)");
       if (!options.update_baseline) speed_baseline = read_speed_csv(options.baseline / "speed.csv");
@@ -111,8 +105,10 @@ int gate(const GateOptions& options) {
   }
 
   std::vector<Finding> findings = property_findings(run);
-  const std::vector<Finding> accuracy_findings = compare_accuracy(accuracy_baseline, accuracy);
-  if (!options.update_baseline) findings.insert(findings.end(), accuracy_findings.begin(), accuracy_findings.end());
+  if (!options.update_baseline) {
+    const std::vector<Finding> accuracy_findings = compare_accuracy(accuracy_baseline, accuracy);
+    findings.insert(findings.end(), accuracy_findings.begin(), accuracy_findings.end());
+  }
   const bool same_cpu = speed_baseline.cpu == cpu_model();
   if (options.bench_json && !options.update_baseline) {
     std::vector<Finding> speed_findings = compare_speed(speed_baseline, speed, options.speed_tolerance);
@@ -131,12 +127,7 @@ int gate(const GateOptions& options) {
      << "**Verdict: " << (pass ? "PASS" : "FAIL") << "** - " << regressions << " regression(s).\n\n"
      << "- Properties: " << props::properties().size() << " on each of " << run.subjects.size()
      << " implementations, seeds " << run.fixed_seed << " (fixed) and " << run.fresh_seed
-     << " (fresh); reference mutants rejected: " << run.mutant_runs.size() - static_cast<std::size_t>(std::count_if(
-                                                                                run.mutant_runs.begin(),
-                                                                                run.mutant_runs.end(),
-                                                                                [](const MutantRun& r) {
-                                                                                  return r.outcome.passed;
-                                                                                }))
+     << " (fresh); reference mutants rejected: " << run.mutants_rejected()
      << " of " << run.mutant_runs.size() << ".\n"
      << "- Accuracy: " << accuracy.size() << " (implementation, decade of 1 - |a_x|) cells from "
      << report_options.accuracy_samples << " mixed poses, seed " << run.fixed_seed << ", against "
@@ -166,9 +157,7 @@ int gate(const GateOptions& options) {
   std::ostringstream summary;
   summary << "**Regression gate: " << (pass ? "PASS" : "FAIL") << "** - " << regressions
           << " regression(s) against the baseline; details in [gate.md](gate.md).\n\n";
-  write_reports(run, report_options,
-                {summary.str(), options.bench_json ? read_median_throughput(*options.bench_json)
-                                                   : std::map<BenchKey, double>{}});
+  write_reports(run, report_options, {summary.str(), throughput});
   std::cerr << "ominus gate: " << regressions << " regression(s); wrote gate.md; verdict "
             << (pass && run.pass() ? "PASS" : "FAIL") << "\n";
   return pass && run.pass() ? 0 : 1;

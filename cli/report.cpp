@@ -1,6 +1,7 @@
 #include "report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <fstream>
 #include <iomanip>
@@ -94,8 +95,8 @@ std::string near_lock_markdown(const ReportRun& run, const std::filesystem::path
 }
 
 std::string ns(const std::map<BenchKey, double>& throughput, const std::string& name, int threads) {
-  const auto it = throughput.find({name, threads});
-  return it == throughput.end() || it->second <= 0 ? "-" : fixed(1e9 / it->second, 1);
+  const double v = ns_per_item(throughput, name, threads);
+  return std::isnan(v) ? "-" : fixed(v, 1);
 }
 
 std::string speed_markdown(const ReportRun& run, const std::filesystem::path& directory,
@@ -156,8 +157,9 @@ bool ReportRun::all_properties_hold() const {
                      [](const PropertyRun& r) { return r.fixed_seed.passed && r.fresh_seed.passed; });
 }
 
-bool ReportRun::all_mutants_rejected() const {
-  return std::none_of(mutant_runs.begin(), mutant_runs.end(), [](const MutantRun& r) { return r.outcome.passed; });
+int ReportRun::mutants_rejected() const {
+  return static_cast<int>(
+      std::count_if(mutant_runs.begin(), mutant_runs.end(), [](const MutantRun& r) { return !r.outcome.passed; }));
 }
 
 bool ReportRun::mutation_complete() const { return props::score(verdicts).survived == 0; }
@@ -248,8 +250,7 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
     for (const CheckOutcome* o : {&r.fixed_seed, &r.fresh_seed})
       if (!o->passed) md << "\n`" << o->id << "` failed:\n\n" << code_block(o->message);
 
-  int rejected = 0;
-  for (const MutantRun& r : mutant_runs) rejected += r.outcome.passed ? 0 : 1;
+  const int rejected = run.mutants_rejected();
   md << "\n## Each property fails on a wrong implementation\n\n"
      << "Mutants of the reference (props/mutants.cpp); each property must reject the ones it lists. "
      << "Rejected: " << rejected << " of " << mutant_runs.size() << " (seed " << options.fixed_seed << ").\n\n"

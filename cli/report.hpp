@@ -45,7 +45,8 @@ struct ReportRun {
   AccuracyBySubject accuracy_by_decade;  // on the mixed sample
 
   bool all_properties_hold() const;
-  bool all_mutants_rejected() const;
+  int mutants_rejected() const;  // of mutant_runs
+  bool all_mutants_rejected() const { return mutants_rejected() == static_cast<int>(mutant_runs.size()); }
   bool mutation_complete() const;  // no surviving analytic mutant
   bool pass() const { return all_properties_hold() && all_mutants_rejected() && mutation_complete(); }
 };

@@ -20,14 +20,15 @@ std::string now_utc() {
   return s.str();
 }
 
-std::string machine_description() {
-  std::string cpu = "unknown CPU";
+std::string cpu_model() {
   std::ifstream cpuinfo("/proc/cpuinfo");
   for (std::string line; std::getline(cpuinfo, line);)
-    if (line.rfind("model name", 0) == 0) {
-      cpu = line.substr(line.find(':') + 2);
-      break;
-    }
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown CPU";
+}
+
+std::string machine_description() {
+  const std::string cpu = cpu_model();
   utsname u{};
   uname(&u);
   std::ostringstream s;

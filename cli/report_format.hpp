@@ -7,6 +7,7 @@
 namespace ominus::cli {
 
 std::string now_utc();
+std::string cpu_model();            // "model name" of /proc/cpuinfo
 std::string machine_description();  // CPU, threads, kernel, compiler
 std::string sci(double v, int digits = 2);
 std::string fixed(double v, int digits = 1);

@@ -1,5 +1,6 @@
 #include "speed_plot.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -11,9 +12,9 @@ PlotOutcome draw_speed_plot(const std::map<BenchKey, double>& throughput, const 
   data << "# label ns_per_pose_1_thread ns_per_pose_2_threads\n";
   int rows = 0;
   auto row = [&](const std::string& label, const std::string& name) {
-    const auto one = throughput.find({name, 1}), two = throughput.find({name, 2});
-    if (one == throughput.end() || two == throughput.end()) return;
-    data << '"' << label << "\" " << 1e9 / one->second << ' ' << 1e9 / two->second << '\n';
+    const double one = ns_per_item(throughput, name, 1), two = ns_per_item(throughput, name, 2);
+    if (std::isnan(one) || std::isnan(two)) return;
+    data << '"' << label << "\" " << one << ' ' << two << '\n';
     ++rows;
   };
   row("floor (scalar)", "floor/3_sincos_3_atan2");

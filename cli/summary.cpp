@@ -22,11 +22,6 @@ struct Row {
   double ns_per_pose_with_J = NAN, ns_per_pose_with_J_2 = NAN, latency_with_J = NAN;
 };
 
-double ns_per_pose(const std::map<BenchKey, double>& throughput, const std::string& benchmark, int threads) {
-  const auto it = throughput.find({benchmark, threads});
-  return it == throughput.end() || it->second <= 0 ? NAN : 1e9 / it->second;
-}
-
 std::vector<Row> rows(const ReportRun& run, const std::map<BenchKey, double>& throughput) {
   std::vector<Row> out;
   for (const auto& [name, by_decade] : run.accuracy_by_decade) {
@@ -43,9 +38,9 @@ std::vector<Row> rows(const ReportRun& run, const std::map<BenchKey, double>& th
       const bool usable = a.non_finite == 0 && a.max_jacobian_block <= kUsable;
       if (!usable && row.first_unusable_decade == 0) row.first_unusable_decade = decade;
     }
-    row.ns_per_pose_with_J = ns_per_pose(throughput, "inverse/" + name + "/pose+J", 1);
-    row.ns_per_pose_with_J_2 = ns_per_pose(throughput, "inverse/" + name + "/pose+J", 2);
-    row.latency_with_J = ns_per_pose(throughput, "latency/" + name + "/pose+J", 1);
+    row.ns_per_pose_with_J = ns_per_item(throughput, "inverse/" + name + "/pose+J", 1);
+    row.ns_per_pose_with_J_2 = ns_per_item(throughput, "inverse/" + name + "/pose+J", 2);
+    row.latency_with_J = ns_per_item(throughput, "latency/" + name + "/pose+J", 1);
     out.push_back(row);
   }
   return out;
