@@ -17,8 +17,9 @@ namespace lanes = ::ominus::simd;
 constexpr std::size_t kBlock = 64;
 
 // One block of poses as rows, kStride apart: 64 + 8 doubles, so that the 49
-// rows of one pose do not fall into the same cache sets.
-struct Block {
+// rows of one pose do not fall into the same cache sets; each row starts on a
+// cache line (Rows::kAlignment).
+struct alignas(lanes::Rows::kAlignment) Block {
   static constexpr std::size_t kStride = kBlock + 8;
   double t[6][kStride];
   double pose[6][kStride];

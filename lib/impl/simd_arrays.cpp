@@ -1,4 +1,6 @@
 // Structure-of-arrays storage for the SIMD implementation.
+#include <algorithm>
+
 #include "ominus/simd.hpp"
 
 namespace ominus::simd {
@@ -8,7 +10,12 @@ namespace {
 std::size_t padded_stride(std::size_t count) { return (count + 7) / 8 * 8 + 8; }
 }  // namespace
 
-Rows::Rows(std::size_t rows, std::size_t count) : stride_(padded_stride(count)), data_(rows * stride_) {}
+Rows::Rows(std::size_t rows, std::size_t count) : stride_(padded_stride(count)) {
+  const std::size_t size = std::max<std::size_t>(rows * stride_, 1);
+  data_.reset(new (std::align_val_t{kAlignment}) double[size]());
+}
+
+void Rows::AlignedDelete::operator()(double* p) const { ::operator delete[](p, std::align_val_t{kAlignment}); }
 
 InverseArrays::InverseArrays(std::size_t count_, bool with_jacobian_)
     : count(count_),

@@ -8,6 +8,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <string_view>
 #include <vector>
 
@@ -48,17 +50,22 @@ void transcendental_floor_rows(const std::array<const double*, 3>& angles, doubl
 // Rows of `count` doubles that own their storage.  Rows that are an exact power
 // of two apart (4096 doubles, say) map the same index of every row to the same
 // cache set, and the 49 rows of one pose then evict each other: the stride is
-// padded by one vector so that they are never so.
+// padded by one vector so that they are never so.  Each row starts on a cache
+// line, so that a vector of 8 lanes is one line, not two.
 class Rows {
  public:
+  static constexpr std::size_t kAlignment = 64;  // bytes: a cache line, an AVX-512 vector
   Rows(std::size_t rows, std::size_t count);
-  double* operator[](std::size_t row) { return data_.data() + row * stride_; }
-  const double* operator[](std::size_t row) const { return data_.data() + row * stride_; }
+  double* operator[](std::size_t row) { return data_.get() + row * stride_; }
+  const double* operator[](std::size_t row) const { return data_.get() + row * stride_; }
   std::size_t stride() const { return stride_; }
 
  private:
+  struct AlignedDelete {
+    void operator()(double* p) const;
+  };
   std::size_t stride_;
-  std::vector<double> data_;
+  std::unique_ptr<double[], AlignedDelete> data_;
 };
 
 // Input and output rows for `count` poses, and the InverseRows that views them.
