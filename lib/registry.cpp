@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <new>
+#include <type_traits>
 
 #include "ominus/implementation.hpp"
 
@@ -43,7 +45,14 @@ void Implementation::inverse_many(std::span<const Pose> poses, std::span<PoseRes
     return;
   }
   const bool with_jacobian = !J_inv_t.empty();
-  for (std::size_t i = 0; i < poses.size(); ++i) out[i] = inverse(poses[i], with_jacobian ? &J_inv_t[i] : nullptr);
+  // Constructed in place from the returned value, so that the implementation
+  // writes its result straight into out[i].  An assignment would copy it from
+  // a temporary just written, double by double, with paired loads, which
+  // cannot be forwarded from those stores: a stall per pose, worth ~10% of
+  // analytic's time.  (PoseResult is trivially destructible.)
+  static_assert(std::is_trivially_destructible_v<PoseResult>);
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    ::new (static_cast<void*>(&out[i])) PoseResult(inverse(poses[i], with_jacobian ? &J_inv_t[i] : nullptr));
 }
 
 namespace {

@@ -2,8 +2,6 @@
 // with R's vanishing entries computed without cancellation next to the
 // output's gimbal lock (inverse_rotation.hpp), c'^2 = n_x^2 + o_x^2 instead of
 // 1 - a_x^2, one sine-cosine pair per angle and one division.
-#include <array>
-
 #include "ominus/implementation.hpp"
 #include "ominus/inverse_jacobian.hpp"
 #include "ominus/inverse_value.hpp"
@@ -16,13 +14,13 @@ PoseResult analytic_inverse(const Pose& t, Jacobian* J_inv_t) {
   if (!all_finite(t)) return invalid_input_result(J_inv_t);
   // Eq. 3: p' = -R^T p; the angles of R^T.
   const InverseValue v = evaluate_inverse(t);
-  const PoseResult result = pose_result(v);
-  if (J_inv_t == nullptr) return result;
-  // Eqs. 6-7 (inverse_jacobian.hpp).
-  const std::array<double, 36> J =
-      inverse_jacobian(v.R, v.roll, v.pitch, v.yaw, v.angles, t[kX], t[kY], t[kZ], v.pose[kY], v.pose[kZ]);
-  *J_inv_t = Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(J.data());
-  return result;
+  if (J_inv_t != nullptr) {
+    // Eqs. 6-7 (inverse_jacobian.hpp).
+    Jacobian& J = *J_inv_t;
+    inverse_jacobian(v.R, v.roll, v.pitch, v.yaw, v.angles, t[kX], t[kY], t[kZ], v.translation[1], v.translation[2],
+                     [&J](int row, int column, double value) { J(row, column) = value; });
+  }
+  return pose_result(v);
 }
 
 }  // namespace

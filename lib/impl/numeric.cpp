@@ -143,7 +143,8 @@ void translation_rows(const Pose& t, const InverseValue& v, int j, Jacobian& J) 
   const double minus = std::isfinite(angle.hi - step) ? angle.hi - step : angle.hi + 2 * step;
   const double s_plus = (plus - angle.hi) - angle.lo, s_minus = (minus - angle.hi) - angle.lo;
   auto translation_at = [&](double at) {
-    return Translation(inverse_translation(entries_with(t, v, j, at), t[kX], t[kY], t[kZ]) - v.pose.head<3>());
+    const Translation centre(v.translation[0], v.translation[1], v.translation[2]);
+    return Translation(inverse_translation(entries_with(t, v, j, at), t[kX], t[kY], t[kZ]) - centre);
   };
   const double w_plus = 2 * std::pow(std::sin(s_plus / 2), 2), w_minus = 2 * std::pow(std::sin(s_minus / 2), 2);
   J.block<3, 1>(0, j) = (translation_at(plus) * w_minus - translation_at(minus) * w_plus) /

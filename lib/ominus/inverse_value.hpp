@@ -28,22 +28,28 @@ struct InverseValue {
   SinCos roll, pitch, yaw;  // of t's angles
   RotationEntries R;        // R = [n o a] of t
   InverseAngles angles;     // psi', theta', phi' and c' = cos(theta')
-  Pose pose;                // (-)t
+  Vector3<double> translation;  // p' of (-)t
 };
 
 // (-)t from t and the sines and cosines of its angles (a caller that varies one
 // angle computes only that pair again).
+// (Each member is initialised once, from its value: a value-initialised
+// InverseValue filled in afterwards was zeroed first, a measurable cost.)
 inline InverseValue evaluate_inverse(const Pose& t, SinCos roll, SinCos pitch, SinCos yaw) {
-  InverseValue v{roll, pitch, yaw, rotation_entries(t[kRoll], t[kYaw], roll, pitch, yaw), {}, {}};
-  v.angles = inverse_angles(v.R);
-  v.pose << inverse_translation(v.R, t[kX], t[kY], t[kZ]), v.angles.roll, v.angles.pitch, v.angles.yaw;
-  return v;
+  const RotationEntries R = rotation_entries(t[kRoll], t[kYaw], roll, pitch, yaw);
+  return {roll, pitch, yaw, R, inverse_angles(R), inverse_translation_of(R, t[kX], t[kY], t[kZ])};
 }
 
 // The result an implementation returns for this value: singular exactly where
-// c' is 0 (there the angle rows of J(-) do not exist).
+// c' is 0 (there the angle rows of J(-) do not exist).  Written entry by entry
+// into the caller's result: a Pose assembled elsewhere and copied in was
+// stored as single doubles and reloaded in pairs, which stalls the load.
 inline PoseResult pose_result(const InverseValue& v) {
-  return {v.pose, v.angles.cos_pitch, v.angles.cos_pitch > 0 ? Status::ok : Status::singular};
+  PoseResult r;
+  r.pose << v.translation[0], v.translation[1], v.translation[2], v.angles.roll, v.angles.pitch, v.angles.yaw;
+  r.cos_pitch = v.angles.cos_pitch;
+  r.status = v.angles.cos_pitch > 0 ? Status::ok : Status::singular;
+  return r;
 }
 
 inline InverseValue evaluate_inverse(const Pose& t) {

@@ -61,8 +61,10 @@ namespace kernel_detail {
 
 // Poses i .. i+n-1 (n <= Lanes<V>::count): lanes past n are zeros in, and not
 // stored out, so one pose alone goes through the same arithmetic as in a batch.
+// Flattened: the formulas' small functions pass vectors by value, and each
+// call they are not inlined into costs a trip through the stack.
 template <class V>
-void inverse_lanes(const InverseRows& rows, std::size_t i, std::size_t n) {
+[[gnu::flatten]] void inverse_lanes(const InverseRows& rows, std::size_t i, std::size_t n) {
   using L = Lanes<V>;
   std::array<V, 6> t;
   for (std::size_t k = 0; k < 6; ++k) t[k] = L::load(rows.t[k] + i, n);
@@ -70,7 +72,11 @@ void inverse_lanes(const InverseRows& rows, std::size_t i, std::size_t n) {
   const V zero_if_finite = t[0] * 0.0 + t[1] * 0.0 + t[2] * 0.0 + t[3] * 0.0 + t[4] * 0.0 + t[5] * 0.0;
   const auto finite = zero_if_finite == 0.0;
   const V nan(std::numeric_limits<double>::quiet_NaN());
-  const auto store = [&](double* row, const V& value) { L::store(row + i, select(finite, value, nan), n); };
+  // (A select per stored row only where some lane needs one.)
+  const bool all_finite = all_lanes(finite);
+  const auto store = [&](double* row, const V& value) {
+    L::store(row + i, all_finite ? value : select(finite, value, nan), n);
+  };
 
   const SinCosOf<V> r = sin_cos(t[kRoll]), p = sin_cos(t[kPitch]), y = sin_cos(t[kYaw]);
   const RotationEntriesOf<V> e = rotation_entries(t[kRoll], t[kYaw], r, p, y);
@@ -86,8 +92,8 @@ void inverse_lanes(const InverseRows& rows, std::size_t i, std::size_t n) {
                          : ((regular_bits >> j) & 1) != 0 ? Status::ok
                                                           : Status::singular;
   if (rows.J[0] == nullptr) return;
-  const std::array<V, 36> J = inverse_jacobian(e, r, p, y, a, t[kX], t[kY], t[kZ], pose[kY], pose[kZ]);
-  for (std::size_t k = 0; k < 36; ++k) store(rows.J[k], J[k]);
+  inverse_jacobian(e, r, p, y, a, t[kX], t[kY], t[kZ], pose[kY], pose[kZ],
+                   [&](int row, int column, const V& value) { store(rows.J[6 * row + column], value); });
 }
 
 }  // namespace kernel_detail
