@@ -37,9 +37,13 @@ struct RotationEntriesOf {
 };
 using RotationEntries = RotationEntriesOf<double>;
 
-// |a_x| above which the cancellation-free form is used (c' < 0.44: the plain
-// products would lose more than a factor 2.3 there).
-inline constexpr double kNearLockAx = 0.9;
+// |a_x| above which the cancellation-free form is used: c' < 0.243, where the
+// plain products would lose more than a factor 4.  Below it the plain products
+// are as accurate as the other entries (the gate's accuracy by decade of
+// 1 - |a_x| did not move from 0.9 to 0.97; at 0.99 the J error of the decade
+// 1e-2 doubled).  3% of generic poses take the longer form, so 22% of 8-lane
+// vectors have a lane that does, instead of 11% and 60% at 0.9.
+inline constexpr double kNearLockAx = 0.97;
 
 namespace rotation_detail {
 // pi = kPi[0] + ... + kPi[4] to 149 bits (Cody-Waite).  The first four have 23
