@@ -64,6 +64,15 @@ struct Lanes<Vec> {
       _mm256_maskstore_pd(row, first(n), value.v);
   }
   static unsigned bits(Mask m) { return lane_bits(m); }
+  // rows[a] lane b -> rows[b] lane a: pairs within 128 bits, then the halves.
+  static void transpose(std::array<Vec, count>& rows) {
+    const __m256d t0 = _mm256_unpacklo_pd(rows[0].v, rows[1].v), t1 = _mm256_unpackhi_pd(rows[0].v, rows[1].v);
+    const __m256d t2 = _mm256_unpacklo_pd(rows[2].v, rows[3].v), t3 = _mm256_unpackhi_pd(rows[2].v, rows[3].v);
+    rows[0] = Vec(_mm256_permute2f128_pd(t0, t2, 0x20));
+    rows[1] = Vec(_mm256_permute2f128_pd(t1, t3, 0x20));
+    rows[2] = Vec(_mm256_permute2f128_pd(t0, t2, 0x31));
+    rows[3] = Vec(_mm256_permute2f128_pd(t1, t3, 0x31));
+  }
 };
 
 namespace {
@@ -78,6 +87,10 @@ SinCosOf<Vec> sin_cos(Vec a) {
 }  // namespace
 
 void inverse_rows_avx2(const InverseRows& rows, std::size_t count) { inverse_rows_with<Vec>(rows, count); }
+
+void inverse_poses_avx2(const Pose* poses, PoseResult* out, Jacobian* J, std::size_t count) {
+  inverse_poses_with<Vec>(poses, out, J, count);
+}
 
 void transcendental_floor_avx2(const std::array<const double*, 3>& angles, double* out, std::size_t count) {
   transcendental_floor_with<Vec>(angles, out, count);

@@ -68,6 +68,26 @@ struct Lanes<Vec> {
       _mm512_mask_storeu_pd(row, first(n), value.v);
   }
   static unsigned bits(Mask m) { return m.bits; }
+  // rows[a] lane b -> rows[b] lane a: pairs within 128 bits, then 128-bit
+  // lanes within 256, then the 256-bit halves.  (Zero-masked forms, as for
+  // sqrt: the plain ones start from an undefined register.)
+  static void transpose(std::array<Vec, count>& rows) {
+    __m512d t[8], u[8];
+    for (int k = 0; k < 4; ++k) {
+      t[2 * k] = _mm512_maskz_unpacklo_pd(0xFF, rows[2 * k].v, rows[2 * k + 1].v);
+      t[2 * k + 1] = _mm512_maskz_unpackhi_pd(0xFF, rows[2 * k].v, rows[2 * k + 1].v);
+    }
+    const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+    for (int h = 0; h < 2; ++h)
+      for (int k = 0; k < 2; ++k) {
+        u[4 * h + k] = _mm512_permutex2var_pd(t[4 * h + k], even, t[4 * h + k + 2]);
+        u[4 * h + k + 2] = _mm512_permutex2var_pd(t[4 * h + k], odd, t[4 * h + k + 2]);
+      }
+    for (int k = 0; k < 4; ++k) {
+      rows[k] = Vec(_mm512_maskz_shuffle_f64x2(0xFF, u[k], u[k + 4], 0x44));
+      rows[k + 4] = Vec(_mm512_maskz_shuffle_f64x2(0xFF, u[k], u[k + 4], 0xEE));
+    }
+  }
 };
 
 namespace {
@@ -82,6 +102,10 @@ SinCosOf<Vec> sin_cos(Vec a) {
 }  // namespace
 
 void inverse_rows_avx512(const InverseRows& rows, std::size_t count) { inverse_rows_with<Vec>(rows, count); }
+
+void inverse_poses_avx512(const Pose* poses, PoseResult* out, Jacobian* J, std::size_t count) {
+  inverse_poses_with<Vec>(poses, out, J, count);
+}
 
 void transcendental_floor_avx512(const std::array<const double*, 3>& angles, double* out, std::size_t count) {
   transcendental_floor_with<Vec>(angles, out, count);

@@ -42,6 +42,10 @@ struct InverseRows {
 // (-)t for poses 0 .. count-1 of the rows, at the active level.
 void inverse_rows(const InverseRows& rows, std::size_t count);
 
+// The same for arrays of Pose, PoseResult and Jacobian (J null: no Jacobian),
+// moved through the kernel a vector of poses at a time.
+void inverse_poses(const Pose* poses, PoseResult* out, Jacobian* J, std::size_t count);
+
 // What any (-)t costs at least, in the same vector math and at the same
 // level: sine and cosine of 3 input angles and 3 atan2 per pose, over rows of
 // angles (roll, pitch, yaw); out[i] sums the atan2s.  For the benchmarks.
