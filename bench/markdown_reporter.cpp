@@ -1,10 +1,13 @@
 #include "markdown_reporter.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 #include "ominus/implementation.hpp"
+#include "ominus/inverse_rotation.hpp"
 
 namespace ominus::bench {
 namespace {
@@ -48,6 +51,42 @@ double MarkdownReporter::ns_per_pose(const std::string& name, std::int64_t threa
   return t == it->second.end() ? 0.0 : t->second;
 }
 
+// The speed targets, each from this run's medians: wanted, measured, met.
+void MarkdownReporter::targets_markdown(std::ostream& md, double analytic_j, double scalar_floor, double reference,
+                                        double soa_j, double simd_target) const {
+  const auto row = [&](const std::string& what, const std::string& wanted, double measured, bool met) {
+    md << "| " << what << " | " << wanted << " | " << (measured > 0 ? number(measured, 2) + "x" : "-") << " | "
+       << (measured <= 0 ? "not measured" : met ? "met" : "**not met**") << " |\n";
+  };
+  const double ceres = ns_per_pose("inverse/ceres_jet_value/pose+J", 1);
+  // The worst scaling over our batches (the peers' are theirs), with and without J.
+  std::vector<std::string> batches{"inverse_soa/simd"};
+  for (const Implementation* impl : registry()) batches.push_back("inverse/" + std::string(impl->name));
+  double scaling = 0;
+  for (const std::string& batch : batches)
+    for (const char* part : {"/pose", "/pose+J"}) {
+      const double one = ns_per_pose(batch + part, 1), two = ns_per_pose(batch + part, 2);
+      if (one > 0 && two > 0) scaling = scaling == 0 ? one / two : std::min(scaling, one / two);
+    }
+  const auto quotient = [](double a, double b) { return a > 0 && b > 0 ? a / b : 0.0; };
+  const double to_floor = quotient(analytic_j, scalar_floor), over_reference = quotient(reference, analytic_j);
+  const double over_ceres = quotient(ceres, analytic_j), over_analytic = quotient(analytic_j, soa_j);
+  md << "## Targets\n\n"
+     << "Batch throughput with J on 1 thread, medians of this run.\n\n"
+     << "| target | wanted | measured | |\n|---|---|---|---|\n";
+  row("analytic's time / scalar floor", "<= 1.15x", to_floor, to_floor <= 1.15);
+  row("analytic faster than reference", ">= 1.4x", over_reference, over_reference >= 1.4);
+  row("analytic faster than Ceres Jet (ceres_jet_value)", ">= 1.7x", over_ceres, over_ceres >= 1.7);
+  row("simd (SoA) faster than analytic, at " + machine_.simd_level, ">= " + number(simd_target, 0) + "x",
+      over_analytic, over_analytic >= simd_target);
+  row("2 threads / 1 thread, worst batch", ">= 1.8x", scaling, scaling >= 1.8);
+  md << "\nThe scalar floor is 3 sincos + 3 atan2 of glibc and nothing else. analytic calls the same six functions "
+        "(and two more sincos for poses with |a_x| > "
+     << kNearLockAx
+     << "), so the floor leaves it only the rest: R's 9 entries, p', a square root, a division, J's 36 entries and 43 "
+        "stored doubles.\n\n";
+}
+
 void MarkdownReporter::Finalize() {
   ConsoleReporter::Finalize();
   const auto get = [&](const std::string& name, std::int64_t threads) { return ns_per_pose(name, threads); };
@@ -64,6 +103,11 @@ void MarkdownReporter::Finalize() {
         "both threads' poses over the wall time. Floors, 3 sincos + 3 atan2 per pose, in the same run: "
      << number(scalar_floor) << " ns per pose scalar (glibc, one pose at a time), " << number(vector_floor)
      << " ns vectorized (SLEEF at " << machine_.simd_level << ", structure of arrays), on 1 thread.\n\n";
+  const double analytic_p = get("inverse/analytic/pose", 1), analytic_j = get("inverse/analytic/pose+J", 1);
+  const double soa_p = get("inverse_soa/simd/pose", 1), soa_j = get("inverse_soa/simd/pose+J", 1);
+  const double soa_j2 = get("inverse_soa/simd/pose+J", 2);
+  const double target = machine_.simd_level == "avx512" ? 6 : machine_.simd_level == "avx2" ? 3 : 1;
+  targets_markdown(md, analytic_j, scalar_floor, reference, soa_j, target);
 
   md << "## Batch throughput\n\n"
      << "| implementation | layout | pose, 1 thread | pose, 2 threads | pose + J, 1 thread | pose + J, 2 threads | "
@@ -96,10 +140,6 @@ void MarkdownReporter::Finalize() {
        << " | " << ratio(j1, reference_latency) << " |\n";
   }
 
-  const double analytic_p = get("inverse/analytic/pose", 1), analytic_j = get("inverse/analytic/pose+J", 1);
-  const double soa_p = get("inverse_soa/simd/pose", 1), soa_j = get("inverse_soa/simd/pose+J", 1);
-  const double soa_j2 = get("inverse_soa/simd/pose+J", 2);
-  const double target = machine_.simd_level == "avx512" ? 6 : machine_.simd_level == "avx2" ? 3 : 1;
   const auto verdict = [](bool met) { return met ? "met" : "**not met**"; };
   md << "\n## simd against analytic\n\n"
      << "- Batch, 1 thread, simd (SoA) against analytic: " << ratio(analytic_p, soa_p) << "x faster for the pose, "

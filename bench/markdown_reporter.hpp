@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <map>
+#include <ostream>
 #include <string>
 
 namespace ominus::bench {
@@ -32,6 +33,8 @@ class MarkdownReporter : public benchmark::ConsoleReporter {
   // Median ns per pose of that benchmark ("inverse/analytic/pose+J") on that
   // many threads, 0 when it did not run.
   double ns_per_pose(const std::string& name, std::int64_t threads) const;
+  void targets_markdown(std::ostream& md, double analytic_j, double scalar_floor, double reference, double soa_j,
+                        double simd_target) const;
 
   std::string path_;
   Machine machine_;
