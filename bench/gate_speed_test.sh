@@ -9,7 +9,7 @@ ominus=$1 bench=$2 accuracy_baseline=$3 work=$4
 rm -rf "$work" && mkdir -p "$work/baseline"
 cp "$accuracy_baseline" "$work/baseline/accuracy.csv"
 
-# analytic and kinematic, each paired with the reference, on 1 thread, 5 repetitions interleaved.
+# analytic and kinematic, each paired with the scalar floor, on 1 thread, 5 repetitions interleaved.
 run_bench() {
   "$bench" --benchmark_filter='^paired/(analytic|kinematic)/pose\+J/real_time/threads:1$' \
     --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \

@@ -162,10 +162,9 @@ void floor_3_sincos_3_atan2(benchmark::State& state) {
   count_poses(state, kBatch);
 }
 
-// The regression gate's measure: a subject and a partner (the reference)
-// alternate batch by batch, each timed on
-// its own, so that whatever the machine does during the run (other jobs,
-// clock changes) hits both alike.  Counter time_ratio = subject's time /
+// The regression gate's measure: a subject and a partner (the scalar floor)
+// alternate batch by batch, each timed on its own, so that whatever the
+// machine does during the run (other jobs, clock changes) hits both alike.  Counter time_ratio = subject's time /
 // partner's; Google Benchmark's median over repetitions is the gate's number.
 template <class Subject, class Partner>
 void paired(benchmark::State& state, Subject subject, Partner partner) {
@@ -279,15 +278,18 @@ int main(int argc, char** argv) {
           with_jacobian);
     }
 #endif
-  // The gate's pairs: pose + J of every implementation against the reference,
-  // on 1 thread.  (Against the scalar floor, or on 2 threads, the ratios move
-  // by 15 % and more with what the other core runs: the codes do not slow down
-  // alike when they share a core's resources.)
+  // The gate's pairs: pose + J of every implementation but the reference
+  // against the scalar floor, on 1 thread.  The ratios still have two levels,
+  // as whatever shares the core comes and goes (measured over 8 runs each:
+  // analytic 1.28 / 1.34 of the floor, kinematic 1.57 / 1.67); against the
+  // reference, which is the one that changes most (1.48 / 1.71 of the floor),
+  // they moved twice as much (analytic 0.79 / 0.87).  The reference, the seed
+  // as printed, is not gated for speed.
   const ominus::Implementation* reference = ominus::find_implementation("reference");
   for (const ominus::Implementation* impl : ominus::registry())
     if (impl != reference)
-      add_on(1, 1, "paired/" + std::string(impl->name) + "/pose+J", paired<Batch, Batch>, Batch(impl, true),
-             Batch(reference, true));
+      add_on(1, 1, "paired/" + std::string(impl->name) + "/pose+J", paired<Batch, ScalarFloor>, Batch(impl, true),
+             ScalarFloor());
   for (bool with_jacobian : {false, true})
     add(std::string("inverse_soa/simd") + (with_jacobian ? "/pose+J" : "/pose"), inverse_soa, with_jacobian);
 

@@ -137,7 +137,7 @@ int gate(const GateOptions& options) {
      << "; a regression is an error above twice its baseline, or more non-finite or singular results.\n";
   if (options.bench_json)
     md << "- Speed: " << speed.size() << " benchmarks of " << options.bench_json->string()
-       << " (paired/*: each implementation's batches alternating with the reference's), each the median over repetitions of its time / its partner's; a regression is a "
+       << " (paired/*: each implementation's batches alternating with the scalar floor's), each the median over repetitions of its time / its partner's; a regression is a "
           "ratio more than "
        << fixed(100 * options.speed_tolerance, 0) << " % above " << (options.baseline / "speed.csv").string()
        << (same_cpu || options.update_baseline ? "" : " (measured on " + speed_baseline.cpu + ": not judged here)")

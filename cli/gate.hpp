@@ -2,9 +2,8 @@
 // (every property with a fixed and a fresh seed, the mutants, accuracy against
 // the oracle), compares accuracy per implementation and decade of distance to
 // gimbal lock with the committed baseline, compares speed -- time ratios of
-// paired benchmarks, each implementation against the reference in one run --
-// with the baseline's, and writes
-// gate.md beside the other reports.
+// paired benchmarks, each implementation against the scalar floor in one run --
+// with the baseline's, and writes gate.md beside the other reports.
 #pragma once
 
 #include <filesystem>
