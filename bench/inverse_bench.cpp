@@ -9,6 +9,10 @@
 //   floor/3_sincos_3_atan2                   what any (-)t costs at least: glibc,
 //                                            one pose at a time
 //   floor/3_sincos_3_atan2_vector            the same in simd's vector math, SoA
+//   paired/NAME/pose+J                       NAME's batches alternating with the
+//                                            scalar floor's (the gate's measure)
+//   versus_floor/...                         the same for the reference, simd's
+//                                            rows and Ceres (bench.md's targets)
 // Counters: poses/s and ns/pose (on 2 threads, both threads' poses over the
 // wall time).
 //   ominus_bench [--markdown=reports/bench.md] [Google Benchmark flags]
@@ -20,6 +24,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -103,16 +108,29 @@ void inverse_batch(benchmark::State& state, const ominus::Implementation* impl, 
 }
 
 // simd in its own layout: rows padded apart (ominus/simd.hpp), no conversion.
-void inverse_soa(benchmark::State& state, bool with_jacobian) {
-  const std::vector<ominus::Pose> poses = generic_poses();
-  ominus::simd::InverseArrays arrays(kBatch, with_jacobian);
-  for (std::size_t i = 0; i < kBatch; ++i) arrays.set_input(i, poses[i]);
-  const ominus::simd::InverseRows rows = arrays.rows();
-  for (auto _ : state) {
-    ominus::simd::inverse_rows(rows, kBatch);
-    benchmark::DoNotOptimize(arrays.pose[0]);
+// (The rows are shared by copies: benchmarks are registered by value.)
+class SoaBatch {
+ public:
+  explicit SoaBatch(bool with_jacobian)
+      : arrays_(std::make_shared<ominus::simd::InverseArrays>(kBatch, with_jacobian)) {
+    const std::vector<ominus::Pose> poses = generic_poses();
+    for (std::size_t i = 0; i < kBatch; ++i) arrays_->set_input(i, poses[i]);
+    rows_ = arrays_->rows();
+  }
+  void run() {
+    ominus::simd::inverse_rows(rows_, kBatch);
+    benchmark::DoNotOptimize(rows_.pose[0]);
     benchmark::ClobberMemory();
   }
+
+ private:
+  std::shared_ptr<ominus::simd::InverseArrays> arrays_;
+  ominus::simd::InverseRows rows_;
+};
+
+void inverse_soa(benchmark::State& state, bool with_jacobian) {
+  SoaBatch batch(with_jacobian);
+  for (auto _ : state) batch.run();
   count_poses(state, kBatch);
 }
 
@@ -292,6 +310,17 @@ int main(int argc, char** argv) {
              ScalarFloor());
   for (bool with_jacobian : {false, true})
     add(std::string("inverse_soa/simd") + (with_jacobian ? "/pose+J" : "/pose"), inverse_soa, with_jacobian);
+  // The same pairs for what the speed targets compare, not gated: the ratios
+  // between implementations that bench.md's targets take from these pairs
+  // survive the machine's changes of pace, which separate medians do not.
+  add_on(1, 1, "versus_floor/reference/pose+J", paired<Batch, ScalarFloor>, Batch(reference, true), ScalarFloor());
+  add_on(1, 1, "versus_floor/simd_soa/pose+J", paired<SoaBatch, ScalarFloor>, SoaBatch(true), ScalarFloor());
+#ifdef OMINUS_WITH_PEERS
+  for (const ominus::Implementation* impl : ominus::peers())
+    if (impl->name == "ceres_jet_value")
+      add_on(1, 1, "versus_floor/ceres_jet_value/pose+J", paired<Batch, ScalarFloor>, Batch(impl, true),
+             ScalarFloor());
+#endif
 
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;

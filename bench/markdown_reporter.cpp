@@ -37,6 +37,8 @@ void MarkdownReporter::ReportRuns(const std::vector<Run>& runs) {
     const bool is_median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
     const bool single = run.run_type == Run::RT_Iteration && run.repetitions <= 1;
     if (run.error_occurred || !(is_median || single)) continue;
+    const auto ratio = run.counters.find("time_ratio");
+    if (ratio != run.counters.end() && run.threads == 1) time_ratio_[run.run_name.function_name] = ratio->second.value;
     const auto items = run.counters.find("items_per_second");
     if (items == run.counters.end() || items->second.value <= 0) continue;
     ns_per_pose_[run.run_name.function_name][run.threads] = 1e9 / items->second.value;
@@ -51,14 +53,29 @@ double MarkdownReporter::ns_per_pose(const std::string& name, std::int64_t threa
   return t == it->second.end() ? 0.0 : t->second;
 }
 
-// The speed targets, each from this run's medians: wanted, measured, met.
+double MarkdownReporter::time_ratio(const std::string& name) const {
+  const auto it = time_ratio_.find(name);
+  return it == time_ratio_.end() ? 0.0 : it->second;
+}
+
+// The speed targets, each from this run: from the pairs with the scalar floor
+// (paired/*, versus_floor/*: each side timed alternately, so the ratio of two
+// pairs is a ratio of two codes in the same conditions), and from the separate
+// medians of the batches, which change of pace within the run moves.
 void MarkdownReporter::targets_markdown(std::ostream& md, double analytic_j, double scalar_floor, double reference,
                                         double soa_j, double simd_target) const {
-  const auto row = [&](const std::string& what, const std::string& wanted, double measured, bool met) {
-    md << "| " << what << " | " << wanted << " | " << (measured > 0 ? number(measured, 2) + "x" : "-") << " | "
-       << (measured <= 0 ? "not measured" : met ? "met" : "**not met**") << " |\n";
+  const auto quotient = [](double a, double b) { return a > 0 && b > 0 ? a / b : 0.0; };
+  const auto shown = [](double v) { return v > 0 ? number(v, 2) + "x" : std::string("-"); };
+  // Wanted: at most `bound` (a time ratio) or at least `bound` (a speed-up).
+  // The verdict is the pairs' where they ran, else the medians'.
+  enum class Want { at_most, at_least };
+  const auto row = [&](const std::string& what, Want want, double bound, double paired, double medians) {
+    const double judged = paired > 0 ? paired : medians;
+    const bool met = want == Want::at_most ? judged <= bound : judged >= bound;
+    md << "| " << what << " | " << (want == Want::at_most ? "<= " : ">= ") << number(bound, bound < 2 ? 2 : 0)
+       << "x | " << shown(paired) << " | " << shown(medians) << " | "
+       << (judged <= 0 ? "not measured" : met ? "met" : "**not met**") << " |\n";
   };
-  const double ceres = ns_per_pose("inverse/ceres_jet_value/pose+J", 1);
   // The median scaling over our batches (the peers' are theirs), with and
   // without J: the worst of 16 is mostly the noise of one of them.
   std::vector<std::string> batches{"inverse_soa/simd"};
@@ -71,20 +88,24 @@ void MarkdownReporter::targets_markdown(std::ostream& md, double analytic_j, dou
     }
   std::sort(scalings.begin(), scalings.end());
   const double scaling = scalings.empty() ? 0 : scalings[scalings.size() / 2];
-  const auto quotient = [](double a, double b) { return a > 0 && b > 0 ? a / b : 0.0; };
-  const double to_floor = quotient(analytic_j, scalar_floor), over_reference = quotient(reference, analytic_j);
-  const double over_ceres = quotient(ceres, analytic_j), over_analytic = quotient(analytic_j, soa_j);
+  const double analytic = time_ratio("paired/analytic/pose+J");  // analytic's time / the floor's
+  const double ceres = ns_per_pose("inverse/ceres_jet_value/pose+J", 1);
   md << "## Targets\n\n"
-     << "Batch throughput with J on 1 thread, medians of this run.\n\n"
-     << "| target | wanted | measured | |\n|---|---|---|---|\n";
-  row("analytic's time / scalar floor", "<= 1.15x", to_floor, to_floor <= 1.15);
-  row("analytic faster than reference", ">= 1.4x", over_reference, over_reference >= 1.4);
-  row("analytic faster than Ceres Jet (ceres_jet_value)", ">= 1.7x", over_ceres, over_ceres >= 1.7);
-  row("simd (SoA) faster than analytic, at " + machine_.simd_level, ">= " + number(simd_target, 0) + "x",
-      over_analytic, over_analytic >= simd_target);
+     << "Batch throughput with J on 1 thread. *Paired*: from the benchmarks that alternate a code's batches with the "
+        "scalar floor's (`paired/*`, `versus_floor/*`), so both sides of a ratio ran in the same conditions; "
+        "*medians*: from the separate benchmarks' medians, which the machine's changes of pace during the run can "
+        "move by 10 % and more. The verdict is the paired number's.\n\n"
+     << "| target | wanted | paired | medians | |\n|---|---|---|---|---|\n";
+  row("analytic's time / scalar floor", Want::at_most, 1.15, analytic, quotient(analytic_j, scalar_floor));
+  row("analytic faster than reference", Want::at_least, 1.4,
+      quotient(time_ratio("versus_floor/reference/pose+J"), analytic), quotient(reference, analytic_j));
+  row("analytic faster than Ceres Jet (ceres_jet_value)", Want::at_least, 1.7,
+      quotient(time_ratio("versus_floor/ceres_jet_value/pose+J"), analytic), quotient(ceres, analytic_j));
+  row("simd (SoA) faster than analytic, at " + machine_.simd_level, Want::at_least, simd_target,
+      quotient(analytic, time_ratio("versus_floor/simd_soa/pose+J")), quotient(analytic_j, soa_j));
   row("2 threads / 1 thread, median of our " + std::to_string(scalings.size()) + " batches" +
           (scalings.empty() ? "" : " (" + number(scalings.front(), 2) + " to " + number(scalings.back(), 2) + ")"),
-      ">= 1.8x", scaling, scaling >= 1.8);
+      Want::at_least, 1.8, 0, scaling);
   md << "\nThe scalar floor is 3 sincos + 3 atan2 of glibc and nothing else. analytic calls the same six functions "
         "(and two more sincos for poses with |a_x| > "
      << kNearLockAx

@@ -33,6 +33,8 @@ class MarkdownReporter : public benchmark::ConsoleReporter {
   // Median ns per pose of that benchmark ("inverse/analytic/pose+J") on that
   // many threads, 0 when it did not run.
   double ns_per_pose(const std::string& name, std::int64_t threads) const;
+  // Median time_ratio of that paired benchmark on 1 thread, 0 when it did not run.
+  double time_ratio(const std::string& name) const;
   void targets_markdown(std::ostream& md, double analytic_j, double scalar_floor, double reference, double soa_j,
                         double simd_target) const;
 
@@ -41,6 +43,7 @@ class MarkdownReporter : public benchmark::ConsoleReporter {
   std::string cpus_;
   std::int64_t repetitions_ = 1;
   std::map<std::string, std::map<std::int64_t, double>> ns_per_pose_;
+  std::map<std::string, double> time_ratio_;
 };
 
 }  // namespace ominus::bench
