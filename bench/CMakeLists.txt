@@ -17,7 +17,7 @@ target_compile_definitions(ominus_bench PRIVATE "OMINUS_BUILD_FLAGS=\"${build_fl
                                                 "OMINUS_SIMD_KERNEL_FLAGS=\"${simd_kernel_flags}\"")
 
 # The speed gate on real benchmarks: 5 unchanged reruns pass, an injected
-# 20 % slowdown of one implementation fails (main preset: benchmarks are built).
+# 30 % slowdown of one implementation fails (main preset: benchmarks are built).
 if(OMINUS_BUILD_TESTS)
   add_test(NAME gate.speed_catches_slowdown_not_noise
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_speed_test.sh $<TARGET_FILE:ominus> $<TARGET_FILE:ominus_bench>

@@ -10,9 +10,11 @@
 //                                            one pose at a time
 //   floor/3_sincos_3_atan2_vector            the same in simd's vector math, SoA
 //   paired/NAME/pose+J                       NAME's batches alternating with the
-//                                            scalar floor's (the gate's measure)
-//   versus_floor/...                         the same for the reference, simd's
-//                                            rows and Ceres (bench.md's targets)
+//                                            floor's, scalar or vector (the
+//                                            gate's measure)
+//   versus_floor/...                         the reference, simd's rows and Ceres
+//                                            against the scalar floor (bench.md's
+//                                            targets)
 // Counters: poses/s and ns/pose (on 2 threads, both threads' poses over the
 // wall time).
 //   ominus_bench [--markdown=reports/bench.md] [Google Benchmark flags]
@@ -210,17 +212,29 @@ void paired(benchmark::State& state, Subject subject, Partner partner) {
 }
 
 // The same in simd's vector math (SLEEF at the active level), over rows.
-void floor_3_sincos_3_atan2_vector(benchmark::State& state) {
-  const std::vector<ominus::Pose> poses = generic_poses();
-  ominus::simd::Rows angles(3, kBatch);
-  for (std::size_t i = 0; i < kBatch; ++i)
-    for (std::size_t k = 0; k < 3; ++k) angles[k][i] = poses[i][static_cast<Eigen::Index>(3 + k)];
-  std::vector<double> out(kBatch);
-  for (auto _ : state) {
-    ominus::simd::transcendental_floor_rows({angles[0], angles[1], angles[2]}, out.data(), kBatch);
-    benchmark::DoNotOptimize(out.data());
+// (The rows are shared by copies: benchmarks are registered by value.)
+class VectorFloor {
+ public:
+  VectorFloor() : angles_(std::make_shared<ominus::simd::Rows>(3, kBatch)), out_(kBatch) {
+    const std::vector<ominus::Pose> poses = generic_poses();
+    for (std::size_t i = 0; i < kBatch; ++i)
+      for (std::size_t k = 0; k < 3; ++k) (*angles_)[k][i] = poses[i][static_cast<Eigen::Index>(3 + k)];
+  }
+  void run() {
+    const ominus::simd::Rows& a = *angles_;
+    ominus::simd::transcendental_floor_rows({a[0], a[1], a[2]}, out_.data(), kBatch);
+    benchmark::DoNotOptimize(out_.data());
     benchmark::ClobberMemory();
   }
+
+ private:
+  std::shared_ptr<ominus::simd::Rows> angles_;
+  std::vector<double> out_;
+};
+
+void floor_3_sincos_3_atan2_vector(benchmark::State& state) {
+  VectorFloor floor;
+  for (auto _ : state) floor.run();
   count_poses(state, kBatch);
 }
 
@@ -297,17 +311,24 @@ int main(int argc, char** argv) {
     }
 #endif
   // The gate's pairs: pose + J of every implementation but the reference
-  // against the scalar floor, on 1 thread.  The ratios still have two levels,
-  // as whatever shares the core comes and goes (measured over 8 runs each:
-  // analytic 1.28 / 1.34 of the floor, kinematic 1.57 / 1.67); against the
-  // reference, which is the one that changes most (1.48 / 1.71 of the floor),
-  // they moved twice as much (analytic 0.79 / 0.87).  The reference, the seed
-  // as printed, is not gated for speed.
+  // against the floor in its own kind of math, on 1 thread: the scalar floor
+  // for those that loop over the scalar entry, the vector floor for those with
+  // a batch entry of their own (simd).  The ratios still have two levels, as
+  // whatever shares the core comes and goes (over 6-8 runs each: analytic 1.28
+  // or 1.34 of the scalar floor, kinematic 1.57 or 1.67, simd 2.01-2.06 of the
+  // vector floor).  Against the other partners they moved more: simd 0.27 or
+  // 0.33 of the scalar floor, analytic 0.79 or 0.87 of the reference, which is
+  // the code that changes most (1.48 or 1.71 of the scalar floor).  The
+  // reference, the seed as printed, is not gated for speed.
   const ominus::Implementation* reference = ominus::find_implementation("reference");
-  for (const ominus::Implementation* impl : ominus::registry())
-    if (impl != reference)
-      add_on(1, 1, "paired/" + std::string(impl->name) + "/pose+J", paired<Batch, ScalarFloor>, Batch(impl, true),
-             ScalarFloor());
+  for (const ominus::Implementation* impl : ominus::registry()) {
+    if (impl == reference) continue;
+    const std::string name = "paired/" + std::string(impl->name) + "/pose+J";
+    if (impl->inverse_batch != nullptr)
+      add_on(1, 1, name, paired<Batch, VectorFloor>, Batch(impl, true), VectorFloor());
+    else
+      add_on(1, 1, name, paired<Batch, ScalarFloor>, Batch(impl, true), ScalarFloor());
+  }
   for (bool with_jacobian : {false, true})
     add(std::string("inverse_soa/simd") + (with_jacobian ? "/pose+J" : "/pose"), inverse_soa, with_jacobian);
   // The same pairs for what the speed targets compare, not gated: the ratios

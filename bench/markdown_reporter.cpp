@@ -88,11 +88,11 @@ void MarkdownReporter::targets_markdown(std::ostream& md, double analytic_j, dou
     }
   std::sort(scalings.begin(), scalings.end());
   const double scaling = scalings.empty() ? 0 : scalings[scalings.size() / 2];
-  const double analytic = time_ratio("paired/analytic/pose+J");  // analytic's time / the floor's
+  const double analytic = time_ratio("paired/analytic/pose+J");  // analytic's time / the scalar floor's
   const double ceres = ns_per_pose("inverse/ceres_jet_value/pose+J", 1);
   md << "## Targets\n\n"
      << "Batch throughput with J on 1 thread. *Paired*: from the benchmarks that alternate a code's batches with the "
-        "scalar floor's (`paired/*`, `versus_floor/*`), so both sides of a ratio ran in the same conditions; "
+        "scalar floor's (`paired/analytic`, `versus_floor/*`), so both sides of a ratio ran in the same conditions; "
         "*medians*: from the separate benchmarks' medians, which the machine's changes of pace during the run can "
         "move by 10 % and more. The verdict is the paired number's.\n\n"
      << "| target | wanted | paired | medians | |\n|---|---|---|---|---|\n";

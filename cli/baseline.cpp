@@ -95,7 +95,7 @@ AccuracyBaseline read_accuracy_csv(const std::filesystem::path& file) {
 
 void write_speed_csv(const std::filesystem::path& file, const SpeedBaseline& speed) {
   std::ofstream out(file);
-  out << "# cpu=" << speed.cpu << "\nbenchmark,threads,time_ratio\n";
+  out << "# cpu=" << speed.cpu << "\n# runs=" << speed.runs << "\nbenchmark,threads,time_ratio\n";
   for (const auto& [key, ratio] : speed.ratios) {
     std::string line = key.name + "," + std::to_string(key.threads) + ",";
     csv::append_number(line, ratio);
@@ -107,6 +107,7 @@ SpeedBaseline read_speed_csv(const std::filesystem::path& file) {
   const CsvFile csv = read_csv(file, 3);
   SpeedBaseline s;
   s.cpu = csv.meta.count("cpu") ? csv.meta.at("cpu") : "";
+  s.runs = csv.meta.count("runs") ? static_cast<std::size_t>(number(csv.meta.at("runs"))) : 1;
   for (const auto& f : csv.rows) s.ratios[{f[0], static_cast<int>(number(f[1]))}] = number(f[2]);
   return s;
 }

@@ -37,6 +37,7 @@ AccuracyBaseline read_accuracy_csv(const std::filesystem::path& file);
 struct SpeedBaseline {
   std::string cpu;  // ratios are compared only on the CPU they were measured on
   std::map<BenchKey, double> ratios;
+  std::size_t runs = 1;  // each ratio the highest of this many runs
 };
 void write_speed_csv(const std::filesystem::path& file, const SpeedBaseline& speed);
 SpeedBaseline read_speed_csv(const std::filesystem::path& file);

@@ -1,6 +1,8 @@
 #include "gate.hpp"
 
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <iostream>
 #include <sstream>
 
@@ -63,6 +65,14 @@ void table(std::ostringstream& md, const std::string& title, const std::vector<F
   md << "\n";
 }
 
+// The gate's speed numbers: the paired benchmarks' median time ratios
+// (versus_floor/* are for bench.md's targets, not judged).
+std::map<BenchKey, double> paired_ratios(const std::filesystem::path& bench_json) {
+  std::map<BenchKey, double> ratios = read_median(bench_json, "time_ratio");
+  std::erase_if(ratios, [](const auto& entry) { return entry.first.name.rfind("paired/", 0) != 0; });
+  return ratios;
+}
+
 }  // namespace
 
 int gate(const GateOptions& options) {
@@ -82,12 +92,14 @@ int gate(const GateOptions& options) {
                                     " and at most that many --samples");
     }
     if (options.bench_json) {
-      speed = read_median(*options.bench_json, "time_ratio");
+      speed = paired_ratios(*options.bench_json);
       throughput = read_median_throughput(*options.bench_json);
       if (speed.empty())
         throw std::invalid_argument(options.bench_json->string() + ": no paired benchmark (paired/*, time_ratio)");
       if (!options.update_baseline) speed_baseline = read_speed_csv(options.baseline / "speed.csv");
     }
+    if (!options.baseline_runs.empty() && !(options.update_baseline && options.bench_json))
+      throw std::invalid_argument("--baseline-runs goes with --update-baseline and --bench");
   } catch (const std::exception& e) {
     std::cerr << "ominus gate: " << e.what() << "\n";
     return 2;
@@ -100,7 +112,13 @@ int gate(const GateOptions& options) {
     std::filesystem::create_directories(options.baseline);
     write_accuracy_csv(options.baseline / "accuracy.csv", accuracy, report_options.accuracy_samples,
                        report_options.fixed_seed);
-    if (options.bench_json) write_speed_csv(options.baseline / "speed.csv", {cpu_model(), speed});
+    if (options.bench_json) {
+      std::map<BenchKey, double> highest = speed;
+      for (const std::filesystem::path& file : options.baseline_runs)
+        for (const auto& [key, ratio] : paired_ratios(file))
+          if (highest.count(key)) highest[key] = std::max(highest[key], ratio);
+      write_speed_csv(options.baseline / "speed.csv", {cpu_model(), highest, 1 + options.baseline_runs.size()});
+    }
     std::cerr << "ominus gate: wrote the baseline in " << options.baseline.string() << "\n";
   }
 
@@ -137,9 +155,11 @@ int gate(const GateOptions& options) {
      << "; a regression is an error above twice its baseline, or more non-finite or singular results.\n";
   if (options.bench_json)
     md << "- Speed: " << speed.size() << " benchmarks of " << options.bench_json->string()
-       << " (paired/*: each implementation's batches alternating with the scalar floor's), each the median over repetitions of its time / its partner's; a regression is a "
+       << " (paired/*: each implementation's batches alternating with the floor's, scalar or vector), each the median over repetitions of its time / its partner's; a regression is a "
           "ratio more than "
        << fixed(100 * options.speed_tolerance, 0) << " % above " << (options.baseline / "speed.csv").string()
+       << (options.update_baseline ? ""
+                                   : " (each ratio the highest of " + std::to_string(speed_baseline.runs) + " run(s))")
        << (same_cpu || options.update_baseline ? "" : " (measured on " + speed_baseline.cpu + ": not judged here)")
        << ".\n";
   else

@@ -68,6 +68,8 @@ int main(int argc, char** argv) {
   gate->add_option("--baseline", gate_options.baseline, "Directory of accuracy.csv and speed.csv")
       ->capture_default_str();
   gate->add_option("--bench", gate_options.bench_json, "Google Benchmark JSON of this run (ominus_bench)");
+  gate->add_option("--baseline-runs", gate_options.baseline_runs,
+                   "With --update-baseline: more runs' JSON; each ratio's baseline is its highest over all runs");
   gate->add_option("--speed-tolerance", gate_options.speed_tolerance, "Allowed growth of a time ratio (0.1 = 10 %)")
       ->capture_default_str();
   gate->add_flag("--update-baseline", gate_options.update_baseline, "Record this run as the baseline");

@@ -85,6 +85,7 @@ SpeedBaseline speed_baseline() {
   s.cpu = "a CPU";
   s.ratios[{"paired/analytic/pose+J", 1}] = 1.02;
   s.ratios[{"paired/reference/pose+J", 1}] = 1.85;
+  s.runs = 6;
   return s;
 }
 
@@ -131,6 +132,7 @@ TEST(SpeedGate, BaselineRoundTripsThroughCsv) {
   const SpeedBaseline read = read_speed_csv(file);
   EXPECT_EQ(read.cpu, "a CPU");
   EXPECT_EQ(read.ratios, speed_baseline().ratios);
+  EXPECT_EQ(read.runs, 6u);
 }
 
 }  // namespace
