@@ -1,8 +1,9 @@
 // `simd`: analytic's formulas on vectors of poses (simd_kernel.hpp), at the
 // widest level the CPU supports (simd_dispatch.cpp).  The batch entry moves
 // each vector of poses into rows, runs the kernel, and moves the results back
-// (simd_kernel.hpp); the scalar entry is a batch of one, so that every
+// (J transposed in simd_kernel.hpp); the scalar entry is a batch of one, so that every
 // property, which calls the scalar entry, checks the vector code.
+#include <algorithm>
 #include <span>
 
 #include "ominus/implementation.hpp"
@@ -13,14 +14,55 @@ namespace {
 
 namespace lanes = ::ominus::simd;
 
+constexpr std::size_t kLanes = lanes::kMaxLanes;
+
+// Up to one vector of poses as rows (each a cache line at AVX-512); only the
+// first n lanes are ever read, so nothing is zeroed (for one pose, the scalar
+// entry, zeroing would double the time).
+struct alignas(64) Block {
+  double t[6][kLanes], pose[6][kLanes], cos_pitch[kLanes], J[36][kLanes];
+  Status status[kLanes];
+};
+
+// Poses through the kernel one vector at a time: into rows, the kernel, and
+// back; J by jacobians_from_rows.
+void inverse_in_vectors(const Pose* poses, PoseResult* out, Jacobian* J, std::size_t count) {
+  Block block;
+  lanes::InverseRows rows{};
+  for (std::size_t k = 0; k < 6; ++k) {
+    rows.t[k] = block.t[k];
+    rows.pose[k] = block.pose[k];
+  }
+  rows.cos_pitch = block.cos_pitch;
+  rows.status = block.status;
+  if (J != nullptr)
+    for (std::size_t k = 0; k < 36; ++k) rows.J[k] = block.J[k];
+  for (std::size_t start = 0; start < count; start += kLanes) {
+    const std::size_t n = std::min(kLanes, count - start);
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t k = 0; k < 6; ++k) block.t[k][j] = poses[start + j][static_cast<Eigen::Index>(k)];
+    lanes::inverse_rows(rows, n);
+    for (std::size_t j = 0; j < n; ++j) {
+      PoseResult& result = out[start + j];
+      for (std::size_t k = 0; k < 6; ++k) result.pose[static_cast<Eigen::Index>(k)] = block.pose[k][j];
+      result.cos_pitch = block.cos_pitch[j];
+      result.status = block.status[j];
+    }
+    if (J == nullptr) continue;
+    double* matrices[kLanes];
+    for (std::size_t j = 0; j < n; ++j) matrices[j] = J[start + j].data();
+    lanes::jacobians_from_rows(&block.J[0][0], matrices, n);
+  }
+}
+
 void simd_inverse_batch(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) {
-  lanes::inverse_poses(poses.data(), out.data(), J_inv_t.empty() ? nullptr : J_inv_t.data(), poses.size());
+  inverse_in_vectors(poses.data(), out.data(), J_inv_t.empty() ? nullptr : J_inv_t.data(), poses.size());
 }
 
 // One pose: the kernel's first lane, the others padding.
 PoseResult simd_inverse(const Pose& t, Jacobian* J_inv_t) {
   PoseResult result;
-  lanes::inverse_poses(&t, &result, J_inv_t, 1);
+  inverse_in_vectors(&t, &result, J_inv_t, 1);
   return result;
 }
 

@@ -103,8 +103,8 @@ SinCosOf<Vec> sin_cos(Vec a) {
 
 void inverse_rows_avx512(const InverseRows& rows, std::size_t count) { inverse_rows_with<Vec>(rows, count); }
 
-void inverse_poses_avx512(const Pose* poses, PoseResult* out, Jacobian* J, std::size_t count) {
-  inverse_poses_with<Vec>(poses, out, J, count);
+void jacobians_from_rows_avx512(const double* rows, double* const* out, std::size_t n) {
+  jacobians_from_rows_with<Vec>(rows, out, n);
 }
 
 void transcendental_floor_avx512(const std::array<const double*, 3>& angles, double* out, std::size_t count) {

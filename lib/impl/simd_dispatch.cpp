@@ -28,8 +28,8 @@ struct Lanes<double> {
 
 void inverse_rows_scalar(const InverseRows& rows, std::size_t count) { inverse_rows_with<double>(rows, count); }
 
-void inverse_poses_scalar(const Pose* poses, PoseResult* out, Jacobian* J, std::size_t count) {
-  inverse_poses_with<double>(poses, out, J, count);
+void jacobians_from_rows_scalar(const double* rows, double* const* out, std::size_t n) {
+  jacobians_from_rows_with<double>(rows, out, n);
 }
 
 void transcendental_floor_scalar(const std::array<const double*, 3>& angles, double* out, std::size_t count) {
@@ -41,20 +41,20 @@ namespace {
 // The kernels of one level.
 struct Kernels {
   void (*inverse)(const InverseRows& rows, std::size_t count);
-  void (*inverse_poses)(const Pose* poses, PoseResult* out, Jacobian* J, std::size_t count);
+  void (*jacobians_from_rows)(const double* rows, double* const* out, std::size_t n);
   void (*floor)(const std::array<const double*, 3>& angles, double* out, std::size_t count);
 };
 
 Kernels kernels_of(Level level) {
   switch (level) {
     case Level::avx512:
-      return {inverse_rows_avx512, inverse_poses_avx512, transcendental_floor_avx512};
+      return {inverse_rows_avx512, jacobians_from_rows_avx512, transcendental_floor_avx512};
     case Level::avx2:
-      return {inverse_rows_avx2, inverse_poses_avx2, transcendental_floor_avx2};
+      return {inverse_rows_avx2, jacobians_from_rows_avx2, transcendental_floor_avx2};
     case Level::scalar:
       break;
   }
-  return {inverse_rows_scalar, inverse_poses_scalar, transcendental_floor_scalar};
+  return {inverse_rows_scalar, jacobians_from_rows_scalar, transcendental_floor_scalar};
 }
 
 Level initial_level() {
@@ -113,8 +113,8 @@ bool use_level(Level level) {
 
 void inverse_rows(const InverseRows& rows, std::size_t count) { kernels_of(active_level()).inverse(rows, count); }
 
-void inverse_poses(const Pose* poses, PoseResult* out, Jacobian* J, std::size_t count) {
-  kernels_of(active_level()).inverse_poses(poses, out, J, count);
+void jacobians_from_rows(const double* rows, double* const* out, std::size_t n) {
+  kernels_of(active_level()).jacobians_from_rows(rows, out, n);
 }
 
 void transcendental_floor_rows(const std::array<const double*, 3>& angles, double* out, std::size_t count) {

@@ -42,9 +42,13 @@ struct InverseRows {
 // (-)t for poses 0 .. count-1 of the rows, at the active level.
 void inverse_rows(const InverseRows& rows, std::size_t count);
 
-// The same for arrays of Pose, PoseResult and Jacobian (J null: no Jacobian),
-// moved through the kernel a vector of poses at a time.
-void inverse_poses(const Pose* poses, PoseResult* out, Jacobian* J, std::size_t count);
+// The widest vector: rows of this many doubles hold one vector of poses at any level.
+inline constexpr std::size_t kMaxLanes = 8;
+
+// J of n <= kMaxLanes poses from rows to matrices: rows[kMaxLanes * (6 r + c) + j]
+// is entry (r, c) of pose j; out[j] gets pose j's 36 entries column-major (a
+// Jacobian's storage), transposed in registers at the active level.
+void jacobians_from_rows(const double* rows, double* const* out, std::size_t n);
 
 // What any (-)t costs at least, in the same vector math and at the same
 // level: sine and cosine of 3 input angles and 3 atan2 per pose, over rows of

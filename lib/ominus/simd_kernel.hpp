@@ -114,53 +114,31 @@ void inverse_rows_with(const InverseRows& rows, std::size_t count) {
   for_each_vector<V>(count, [&](std::size_t i, std::size_t n) { kernel_detail::inverse_lanes<V>(rows, i, n); });
 }
 
-// The registry's layout: each vector of poses is moved into rows of one
-// vector, through the kernel, and back.  J's 36 rows are transposed in
-// registers, a square of lanes at a time, into the Jacobians, whose storage is
-// column-major: entry m = 6 c + r of one holds entry (r, c), row 6 r + c.
+// jacobians_from_rows (simd.hpp) at this level: a square of lanes at a time
+// transposed in registers.  Only doubles here: the Eigen types' alignment
+// depends on the instruction set a file is compiled for, so the kernels never
+// touch a Jacobian or a Pose (simd.cpp, compiled for the baseline, does).
 template <class V>
-void inverse_poses_with(const Pose* poses, PoseResult* out, Jacobian* J, std::size_t count) {
+void jacobians_from_rows_with(const double* rows, double* const* out, std::size_t n) {
   using L = Lanes<V>;
   constexpr std::size_t lanes = L::count;
-  // Lanes past a short last vector are neither loaded nor stored (nor zeroed:
-  // a batch of one is the scalar entry, and zeroing would double its time).
-  alignas(64) double t[6][lanes], pose[6][lanes], cos_pitch[lanes], J_rows[36][lanes];
-  Status status[lanes];
-  InverseRows rows{};
-  for (std::size_t k = 0; k < 6; ++k) {
-    rows.t[k] = t[k];
-    rows.pose[k] = pose[k];
+  // Row 6 r + c holds entry (r, c); a column-major matrix holds it at m = 6 c + r.
+  const auto row_of = [](std::size_t m) { return kMaxLanes * (6 * (m % 6) + m / 6); };
+  if (n == 1) {  // the scalar entry: 36 moves cost less than the squares' shuffles
+    for (std::size_t m = 0; m < 36; ++m) out[0][m] = rows[row_of(m)];
+    return;
   }
-  rows.cos_pitch = cos_pitch;
-  rows.status = status;
-  if (J != nullptr)
-    for (std::size_t k = 0; k < 36; ++k) rows.J[k] = J_rows[k];
-  for_each_vector<V>(count, [&](std::size_t i, std::size_t n) {
-    for (std::size_t j = 0; j < n; ++j)
-      for (std::size_t k = 0; k < 6; ++k) t[k][j] = poses[i + j][static_cast<Eigen::Index>(k)];
-    kernel_detail::inverse_lanes<V>(rows, 0, n);
-    for (std::size_t j = 0; j < n; ++j) {
-      PoseResult& result = out[i + j];
-      for (std::size_t k = 0; k < 6; ++k) result.pose[static_cast<Eigen::Index>(k)] = pose[k][j];
-      result.cos_pitch = cos_pitch[j];
-      result.status = status[j];
-    }
-    if (J == nullptr) return;
-    if (n == 1) {  // the scalar entry: 36 moves cost less than the squares' shuffles
-      for (std::size_t m = 0; m < 36; ++m) J[i].data()[m] = J_rows[6 * (m % 6) + m / 6][0];
-      return;
-    }
+  for (std::size_t first_pose = 0; first_pose < n; first_pose += lanes) {
+    const std::size_t width = std::min(lanes, n - first_pose);
     for (std::size_t first = 0; first < 36; first += lanes) {
       std::array<V, lanes> square;  // square[q]: entry first + q of each pose
-      for (std::size_t q = 0; q < lanes; ++q) {
-        const std::size_t m = first + q;
-        square[q] = m < 36 ? L::load(J_rows[6 * (m % 6) + m / 6], n) : V(0.0);
-      }
-      L::transpose(square);  // now square[j]: entries first .. of pose j
+      for (std::size_t q = 0; q < lanes; ++q)
+        square[q] = first + q < 36 ? L::load(rows + row_of(first + q) + first_pose, width) : V(0.0);
+      L::transpose(square);  // now square[j]: entries first .. of pose first_pose + j
       const std::size_t entries = std::min(lanes, 36 - first);
-      for (std::size_t j = 0; j < n; ++j) L::store(J[i + j].data() + first, square[j], entries);
+      for (std::size_t j = 0; j < width; ++j) L::store(out[first_pose + j] + first, square[j], entries);
     }
-  });
+  }
 }
 
 // The floor: 3 sincos and 3 atan2 per pose in the kernel's own functions.
@@ -178,9 +156,9 @@ void transcendental_floor_with(const std::array<const double*, 3>& angles, doubl
 void inverse_rows_scalar(const InverseRows& rows, std::size_t count);
 void inverse_rows_avx2(const InverseRows& rows, std::size_t count);
 void inverse_rows_avx512(const InverseRows& rows, std::size_t count);
-void inverse_poses_scalar(const Pose* poses, PoseResult* out, Jacobian* J, std::size_t count);
-void inverse_poses_avx2(const Pose* poses, PoseResult* out, Jacobian* J, std::size_t count);
-void inverse_poses_avx512(const Pose* poses, PoseResult* out, Jacobian* J, std::size_t count);
+void jacobians_from_rows_scalar(const double* rows, double* const* out, std::size_t n);
+void jacobians_from_rows_avx2(const double* rows, double* const* out, std::size_t n);
+void jacobians_from_rows_avx512(const double* rows, double* const* out, std::size_t n);
 void transcendental_floor_scalar(const std::array<const double*, 3>& angles, double* out, std::size_t count);
 void transcendental_floor_avx2(const std::array<const double*, 3>& angles, double* out, std::size_t count);
 void transcendental_floor_avx512(const std::array<const double*, 3>& angles, double* out, std::size_t count);
