@@ -182,10 +182,11 @@ void floor_3_sincos_3_atan2(benchmark::State& state) {
   count_poses(state, kBatch);
 }
 
-// The regression gate's measure: a subject and a partner (the scalar floor)
-// alternate batch by batch, each timed on its own, so that whatever the
-// machine does during the run (other jobs, clock changes) hits both alike.  Counter time_ratio = subject's time /
-// partner's; Google Benchmark's median over repetitions is the gate's number.
+// The regression gate's measure: a subject and a partner (a floor) alternate
+// batch by batch, each timed on its own, so that whatever the machine does
+// during the run (other jobs, clock changes) hits both alike.  Counter
+// time_ratio = subject's time / partner's; Google Benchmark's median over
+// repetitions is the gate's number.
 template <class Subject, class Partner>
 void paired(benchmark::State& state, Subject subject, Partner partner) {
   using Clock = std::chrono::steady_clock;

@@ -166,17 +166,15 @@ void MarkdownReporter::Finalize() {
        << " | " << ratio(j1, reference_latency) << " |\n";
   }
 
-  const auto verdict = [](bool met) { return met ? "met" : "**not met**"; };
+  // (The targets' verdicts are the Targets table's, from the pairs.)
   md << "\n## simd against analytic\n\n"
-     << "- Batch, 1 thread, simd (SoA) against analytic: " << ratio(analytic_p, soa_p) << "x faster for the pose, "
-     << ratio(analytic_j, soa_j) << "x for pose + J (target at " << machine_.simd_level << ": " << number(target, 0)
-     << "x; " << verdict(soa_j > 0 && analytic_j / soa_j >= target)
-     << "). simd through the registry's AoS spans: " << ratio(analytic_j, get("inverse/simd/pose+J", 1))
+     << "- Batch, 1 thread, simd (SoA) against analytic (separate medians): " << ratio(analytic_p, soa_p)
+     << "x faster for the pose, " << ratio(analytic_j, soa_j)
+     << "x for pose + J. simd through the registry's AoS spans: " << ratio(analytic_j, get("inverse/simd/pose+J", 1))
      << "x for pose + J.\n"
      << "- simd (SoA) pose + J is " << ratio(soa_j, vector_floor) << "x its vector floor and "
      << ratio(soa_j, scalar_floor) << "x the scalar floor.\n"
-     << "- 2 threads / 1 thread, simd (SoA) pose + J: " << ratio(soa_j, soa_j2) << " (target 1.8; "
-     << verdict(soa_j2 > 0 && soa_j / soa_j2 >= 1.8) << ").\n"
+     << "- 2 threads / 1 thread, simd (SoA) pose + J: " << ratio(soa_j, soa_j2) << ".\n"
      << "- Latency of the scalar entry (a batch of one), pose + J: simd " << number(get("latency/simd/pose+J", 1))
      << " ns, analytic " << number(get("latency/analytic/pose+J", 1)) << " ns.\n\n"
      << "All times in ns per pose; the machine is shared, so absolute times move from run to run more than the "
