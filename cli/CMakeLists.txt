@@ -1,36 +1,57 @@
-find_package(nlohmann_json 3.10 REQUIRED)  # reads Google Benchmark's JSON for the gate
+# ominus::cli: the command line of the tool, as a library, so that a
+# consumer's tool (ominus_add_tool) is the same command line with the
+# consumer's implementations registered.  It holds no logic beyond the
+# options: the work is ominus::verify's.
+find_package(CLI11 2.1 REQUIRED)  # header-only: a build dependency, not on a consumer's line
 
-add_library(ominus_cli_lib csv.cpp csv_reader.cpp eval.cpp report.cpp report_format.cpp accuracy.cpp errata.cpp
-  gate.cpp baseline.cpp bench_results.cpp summary.cpp speed_plot.cpp
-  sweep.cpp approaches.cpp plot.cpp progress.cpp)
-target_include_directories(ominus_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ominus_cli_lib PUBLIC ominus_core ominus_oracle ominus_props
-                      PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 ominus_warnings)
+add_library(ominus_cli STATIC command_line.cpp)
+add_library(ominus::cli ALIAS ominus_cli)
+set_target_properties(ominus_cli PROPERTIES EXPORT_NAME cli)
+target_include_directories(ominus_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(ominus_cli PUBLIC ominus_verify PRIVATE $<BUILD_INTERFACE:CLI11::CLI11> ominus_warnings)
 
 add_executable(ominus main.cpp)
-target_link_libraries(ominus PRIVATE ominus_cli_lib CLI11::CLI11 ominus_warnings)
-
-if(OMINUS_BUILD_TESTS)
-  find_package(GTest REQUIRED)
-  include(GoogleTest)
-  add_executable(ominus_sweep_test sweep_test.cpp)
-  target_link_libraries(ominus_sweep_test PRIVATE ominus_cli_lib GTest::gtest GTest::gtest_main ominus_warnings)
-  gtest_discover_tests(ominus_sweep_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
-
-  # The tool end to end: a small sweep, and an unknown implementation refused by name.
-  add_test(NAME cli.sweep_small
-           COMMAND ominus sweep --impl analytic,reference --approach input_lock --from 1e-2 --to 1e-6 --no-plots
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-small)
-  set_tests_properties(cli.sweep_small PROPERTIES PASS_REGULAR_EXPRESSION "rows in .*sweep.csv" LABELS cli)
-  add_test(NAME cli.sweep_unknown_impl COMMAND ominus sweep --impl nosuch --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-bad)
-  set_tests_properties(cli.sweep_unknown_impl PROPERTIES WILL_FAIL TRUE LABELS cli)
-  add_test(NAME cli.sweep_unknown_impl_message
-           COMMAND sh -c "$<TARGET_FILE:ominus> sweep --impl nosuch --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-bad 2>&1")
-  set_tests_properties(cli.sweep_unknown_impl_message PROPERTIES
-                       PASS_REGULAR_EXPRESSION "unknown implementation 'nosuch' \\(registered: reference" LABELS cli)
-endif()
+set_target_properties(ominus PROPERTIES EXPORT_NAME tool INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+target_link_libraries(ominus PRIVATE ominus_cli ominus_warnings)
 if(TARGET ominus_peers)  # `ominus peers`: only when a peer was built
   target_sources(ominus PRIVATE peers_report.cpp)
-  target_link_libraries(ominus PRIVATE ominus_peers)
+  target_link_libraries(ominus PRIVATE ominus_peers CLI11::CLI11)
   target_compile_definitions(ominus PRIVATE OMINUS_WITH_PEERS)
 endif()
+
+if(NOT OMINUS_BUILD_TESTS)
+  return()
+endif()
+
+# The tool end to end.
+add_test(NAME cli.list COMMAND ominus list)
+set_tests_properties(cli.list PROPERTIES PASS_REGULAR_EXPRESSION "^reference\n" LABELS cli)
+add_test(NAME cli.eval_bad_line_exit_status
+         COMMAND sh -c "printf 'x,y,z,psi,theta,phi\\n1,2,3,0,0,0\\nbad\\n' | $<TARGET_FILE:ominus> eval --impl reference")
+set_tests_properties(cli.eval_bad_line_exit_status PROPERTIES WILL_FAIL TRUE LABELS cli)
+add_test(NAME cli.help COMMAND ominus eval --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--jacobian" LABELS cli)
+
+# A small sweep, and an unknown implementation refused by name.
+add_test(NAME cli.sweep_small
+         COMMAND ominus sweep --impl analytic,reference --approach input_lock --from 1e-2 --to 1e-6 --no-plots
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-small)
+set_tests_properties(cli.sweep_small PROPERTIES PASS_REGULAR_EXPRESSION "rows in .*sweep.csv" LABELS cli)
+add_test(NAME cli.sweep_unknown_impl COMMAND ominus sweep --impl nosuch --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-bad)
+set_tests_properties(cli.sweep_unknown_impl PROPERTIES WILL_FAIL TRUE LABELS cli)
+add_test(NAME cli.sweep_unknown_impl_message
+         COMMAND sh -c "$<TARGET_FILE:ominus> sweep --impl nosuch --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-bad 2>&1")
+set_tests_properties(cli.sweep_unknown_impl_message PROPERTIES
+                     PASS_REGULAR_EXPRESSION "unknown implementation 'nosuch' \\(registered: reference" LABELS cli)
+
+# The whole gate against the committed baseline: green on unchanged code, red
+# on an injected sign error in one Jacobian entry (d psi' / d theta of
+# analytic), with JUnit XML that names the failing property and a replay line
+# that reproduces it.  (500 poses and 30 cases a property: enough to see
+# both, quick under the sanitizers.)
+set(gate_run $<TARGET_FILE:ominus> gate --baseline ${PROJECT_SOURCE_DIR}/reports/baseline --samples 500 --no-mutation)
+add_test(NAME gate.unchanged_passes COMMAND ${gate_run} --out gate-unchanged)
+add_test(NAME gate.catches_injected_sign_error
+         COMMAND sh -c "! \"$0\" \"$@\" --out gate-injected --inject analytic=analytic_sign_J45 && grep -q 'analytic, .*Jacobian error' gate-injected/gate.md" ${gate_run})
+set_tests_properties(gate.unchanged_passes gate.catches_injected_sign_error PROPERTIES LABELS gate
+                     ENVIRONMENT "RC_PARAMS=max_success=30")

@@ -7,14 +7,15 @@
 #include <numbers>
 #include <sstream>
 
-#include "accuracy.hpp"
+#include "report/accuracy.hpp"
 #include "check.hpp"
 #include "generators.hpp"
 #include "judging.hpp"
 #include "peer.hpp"
-#include "report_format.hpp"
+#include "report/report_format.hpp"
 
 namespace ominus::cli {
+using namespace ominus::verify;  // the report and accuracy logic
 namespace {
 
 using props::CheckOutcome;

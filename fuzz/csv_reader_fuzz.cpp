@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "csv_reader.hpp"
+#include "io/csv_reader.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "ominus/oracle.hpp"
+#include "ominus/oracle_jet.hpp"
 
 namespace ominus::oracle {
 namespace {

@@ -2,7 +2,10 @@
 #include <array>
 #include <cmath>
 #include <new>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
+#include <vector>
 
 #include "ominus/implementation.hpp"
 
@@ -27,15 +30,28 @@ constexpr std::size_t kInTree = std::size({
 #include "implementations.list"
 #undef OMINUS_IMPLEMENTATION
 });
+
+// The compiled-in ones, then those registered at run time.
+std::vector<const Implementation*>& all() {
+  static std::vector<const Implementation*> list(kRegistry.begin(), kRegistry.end());
+  return list;
+}
 }  // namespace
 
-std::span<const Implementation* const> registry() { return kRegistry; }
+std::span<const Implementation* const> registry() { return all(); }
 std::span<const Implementation* const> in_tree_registry() { return std::span(kRegistry).first(kInTree); }
 
 const Implementation* find_implementation(std::string_view name) {
-  const auto it =
-      std::find_if(kRegistry.begin(), kRegistry.end(), [&](const Implementation* i) { return i->name == name; });
-  return it == kRegistry.end() ? nullptr : *it;
+  const auto it = std::find_if(all().begin(), all().end(), [&](const Implementation* i) { return i->name == name; });
+  return it == all().end() ? nullptr : *it;
+}
+
+void register_implementation(const Implementation& implementation) {
+  if (implementation.name.empty()) throw std::invalid_argument("ominus: an implementation needs a name");
+  if (find_implementation(implementation.name) != nullptr)
+    throw std::invalid_argument("ominus: an implementation named '" + std::string(implementation.name) +
+                                "' is already registered");
+  all().push_back(&implementation);
 }
 
 void Implementation::inverse_many(std::span<const Pose> poses, std::span<PoseResult> out,

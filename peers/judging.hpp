@@ -22,11 +22,7 @@ inline const std::vector<props::Subject>& peer_subjects() {
   return subjects;
 }
 
-// Why the property says nothing about the subject, or nullopt when it does.
-inline std::optional<std::string_view> not_applicable(const props::Property& property, const props::Subject& subject) {
-  if (property.judges == props::Judges::compose) return "judges the library's compose, which every subject shares";
-  if (property.judges == props::Judges::jacobian && !subject.has_jacobian) return "value only: no Jacobian to judge";
-  return std::nullopt;
-}
+// Which properties a peer gets is the catalogue's one rule.
+using props::not_applicable;
 
 }  // namespace ominus::peer

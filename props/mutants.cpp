@@ -48,7 +48,9 @@ Subject mutate_compose(const Subject& base, std::string name, int which, int row
 }  // namespace
 
 Subject subject_of(const Implementation& impl) {
-  return {std::string(impl.name), impl.inverse, impl.accuracy, library_compose, impl.has_jacobian};
+  const auto in_tree = in_tree_registry();
+  return {std::string(impl.name), impl.inverse, impl.accuracy, library_compose, impl.has_jacobian,
+          std::find(in_tree.begin(), in_tree.end(), &impl) != in_tree.end()};
 }
 
 namespace {

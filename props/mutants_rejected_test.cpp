@@ -7,35 +7,24 @@
 namespace ominus::props {
 namespace {
 
-struct Case {
-  const Property* property;
-  const Subject* mutant;
+// One test per property and mutant it must reject, registered by name
+// (a parameterised test would put a dump of pointers into the test's name).
+class PropertyRejects : public testing::Test {
+ public:
+  PropertyRejects(const Property& property, const Subject* mutant) : property_(property), mutant_(mutant) {}
+  void TestBody() override {
+    ASSERT_NE(mutant_, nullptr) << "a property lists a mutant that does not exist";
+    const CheckOutcome outcome =
+        run_property(property_, *mutant_, {.seed = std::nullopt, .failure_is_expected = true, .shrink = false});
+    EXPECT_FALSE(outcome.passed) << property_.name << " did not reject " << mutant_->name << ":\n" << outcome.message;
+    if (!outcome.passed)
+      std::cout << "rejected after " << outcome.successes << " passing cases, at\n" << outcome.counterexample << "\n";
+  }
+
+ private:
+  const Property& property_;
+  const Subject* mutant_;
 };
-
-std::vector<Case> all_cases() {
-  std::vector<Case> cases;
-  for (const Property& p : properties())
-    for (std::string_view name : p.must_reject) cases.push_back({&p, find_mutant(name)});
-  return cases;
-}
-
-class PropertyRejects : public testing::TestWithParam<Case> {};
-
-TEST_P(PropertyRejects, Mutant) {
-  const Case& c = GetParam();
-  ASSERT_NE(c.mutant, nullptr) << "a property lists a mutant that does not exist";
-  const CheckOutcome outcome =
-      run_property(*c.property, *c.mutant, {.seed = std::nullopt, .failure_is_expected = true, .shrink = false});
-  EXPECT_FALSE(outcome.passed) << c.property->name << " did not reject " << c.mutant->name << ":\n" << outcome.message;
-  if (!outcome.passed)
-    std::cout << "rejected after " << outcome.successes << " passing cases, at\n" << outcome.counterexample << "\n";
-}
-
-INSTANTIATE_TEST_SUITE_P(Catalogue, PropertyRejects, testing::ValuesIn(all_cases()),
-                         [](const testing::TestParamInfo<Case>& param_info) {
-                           return std::string(param_info.param.property->name) + "__" +
-                                  std::string(param_info.param.mutant->name);
-                         });
 
 TEST(Mutants, EachIsListedByAtLeastOneProperty) {
   for (const Subject& m : reference_mutants()) {
@@ -52,3 +41,15 @@ TEST(Catalogue, EveryPropertyMustRejectSomeMutant) {
 
 }  // namespace
 }  // namespace ominus::props
+
+int main(int argc, char** argv) {
+  using namespace ominus::props;
+  testing::InitGoogleTest(&argc, argv);
+  for (const Property& p : properties())
+    for (std::string_view name : p.must_reject) {
+      const Subject* mutant = find_mutant(name);
+      testing::RegisterTest("Rejects", (std::string(p.name) + "__" + std::string(name)).c_str(), nullptr, nullptr,
+                            __FILE__, __LINE__, [&p, mutant]() -> testing::Test* { return new PropertyRejects(p, mutant); });
+    }
+  return RUN_ALL_TESTS();
+}

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "ominus/oracle.hpp"
+#include "ominus/oracle_jet.hpp"
 
 namespace ominus::oracle {
 namespace {

@@ -266,4 +266,11 @@ const std::vector<Property>& catalogue() {
 
 std::span<const Property> properties() { return catalogue(); }
 
+std::optional<std::string_view> not_applicable(const Property& property, const Subject& subject) {
+  if (property.judges == Judges::compose && !subject.in_tree)
+    return "judges the library's compose, which every subject shares";
+  if (property.judges == Judges::jacobian && !subject.has_jacobian) return "value only: no Jacobian to judge";
+  return std::nullopt;
+}
+
 }  // namespace ominus::props

@@ -4,6 +4,7 @@
 // it lists.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -13,10 +14,11 @@
 namespace ominus::props {
 
 // What a property judges of its subject.  A subject without a Jacobian
-// (Subject::has_jacobian false: a value-only peer) gets the `inverse`
+// (Subject::has_jacobian false: value-only code) gets the `inverse`
 // properties with their Jacobian assertions skipped, and none of the
 // `jacobian` ones; `compose` properties judge the library's (+), which every
-// subject shares, so they say nothing about a peer.
+// subject shares: they run on the in-tree implementations only, never on a
+// consumer's code or a peer.  applies() is that rule, for every runner.
 enum class Judges { inverse, jacobian, compose };
 
 struct Property {
@@ -28,5 +30,11 @@ struct Property {
 };
 
 std::span<const Property> properties();
+
+// Why the property says nothing about the subject, or nullopt when it does:
+// the one rule of which properties a subject gets (ctest, `ominus report`,
+// `ominus gate`, `ominus peers`, a consumer's checks).
+std::optional<std::string_view> not_applicable(const Property& property, const Subject& subject);
+inline bool applies(const Property& property, const Subject& subject) { return !not_applicable(property, subject); }
 
 }  // namespace ominus::props

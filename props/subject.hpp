@@ -22,6 +22,9 @@ struct Subject {
   AccuracyClaim accuracy;
   ComposeFn compose;
   bool has_jacobian = true;  // Implementation::has_jacobian
+  // One of lib/implementations.list (or a mutant of one): the library's
+  // compose is judged with these, not charged to a consumer's code or a peer.
+  bool in_tree = false;
 };
 
 // The subject of an implementation: its inverse and claim, the library's compose.

@@ -17,40 +17,19 @@
 #include "ominus/euler.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/nonfinite.hpp"
+#include "ominus/quaternion_math.hpp"
 
 namespace ominus::impl {
 namespace {
-
-// w + x i + y j + z k.
-struct Quaternion {
-  double w, x, y, z;
-};
+using namespace quaternion_math;
 
 using QuaternionJacobian = Eigen::Matrix<double, 4, 3>;  // d(w, x, y, z) / d(psi, theta, phi)
 using Gradient = Eigen::Matrix<double, 1, 4>;            // d(scalar) / d(w, x, y, z)
-
-Quaternion conjugate(const Quaternion& q) { return {q.w, -q.x, -q.y, -q.z}; }
-
-// The products of half-angle sines and cosines leave |q| = 1 only to a few
-// ulps; R(q) below assumes |q| = 1, so the scale error would reach p'.
-Quaternion normalized(const Quaternion& q) {
-  const double norm = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-  return {q.w / norm, q.x / norm, q.y / norm, q.z / norm};
-}
 
 // The same map on derivatives: d(q*) = (dq)*.
 QuaternionJacobian conjugate(QuaternionJacobian dq) {
   dq.bottomRows<3>() *= -1;
   return dq;
-}
-
-SinCos half_angle(double angle) { return {std::sin(angle / 2), std::cos(angle / 2)}; }
-
-// q = qz(phi) qy(theta) qx(psi) from the half-angle sines and cosines
-// (r of psi / 2, p of theta / 2, y of phi / 2).
-Quaternion from_euler(SinCos r, SinCos p, SinCos y) {
-  return {y.c * p.c * r.c + y.s * p.s * r.s, y.c * p.c * r.s - y.s * p.s * r.c, y.c * p.s * r.c + y.s * p.c * r.s,
-          y.s * p.c * r.c - y.c * p.s * r.s};
 }
 
 // dq/d(psi, theta, phi): q i / 2, qz (d qy / d theta) qx, k q / 2.
@@ -63,16 +42,6 @@ QuaternionJacobian euler_derivative(const Quaternion& q, SinCos r, SinCos p, Sin
   return d / 2;
 }
 
-// The rotation matrix of a unit quaternion: R(q) v = q v q*.
-Rotation matrix_of(const Quaternion& q) {
-  const double w = q.w, x = q.x, y = q.y, z = q.z;
-  Rotation R;
-  R << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
-      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),   //
-      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
-  return R;
-}
-
 // d(q v q*)/dq for fixed v, columns w, x, y, z: the derivative of
 // (w^2 - |u|^2) v + 2 (u.v) u + 2 w u x v; along the unit sphere it is that
 // of the rotation.
@@ -83,30 +52,6 @@ Eigen::Matrix<double, 3, 4> rotate_derivative(const Quaternion& q, const Eigen::
   d.rightCols<3>() = u.dot(v) * Eigen::Matrix3d::Identity() + u * v.transpose() - v * u.transpose() - q.w * skew(v);
   return 2 * d;
 }
-
-// The atan2 arguments of psi' and phi' in factored form: with
-//   A = (W - Y) + i (X + Z),  B = (W + Y) + i (Z - X)
-// (|A| = cos(theta'/2) - sin(theta'/2), |B| = cos(theta'/2) + sin(theta'/2)),
-//   R'_00 + i R'_10 = A B,   R'_22 + i R'_21 = A conj(B),
-// so phi' = arg A + arg B and psi' = arg A - arg B.  Next to theta' = +pi/2
-// A is small and only its absolute error is small, but that error moves psi'
-// and phi' together, which is the combination the rotation does not see
-// there (and likewise B next to -pi/2): the rotation stays accurate.
-struct Complex {
-  double re, im;
-};
-
-Complex multiply(Complex a, Complex b) { return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re}; }
-
-Complex conjugate(Complex a) { return {a.re, -a.im}; }
-
-double arg(Complex a) { return std::atan2(a.im, a.re); }
-
-struct HalfAngleFactors {
-  Complex A, B;
-};
-
-HalfAngleFactors half_angle_factors(const Quaternion& Q) { return {{Q.w - Q.y, Q.x + Q.z}, {Q.w + Q.y, Q.z - Q.x}}; }
 
 // d(arg a)/dQ for a = re + i im with gradients d_re, d_im.
 Gradient arg_gradient(Complex a, const Gradient& d_re, const Gradient& d_im) {
@@ -121,26 +66,14 @@ PoseResult quaternion_inverse(const Pose& t, Jacobian* J_inv_t) {
   const Quaternion qi = conjugate(q);  // the inverse rotation
   const Rotation Ri = matrix_of(qi);   // R' = R^T
   const HalfAngleFactors f = half_angle_factors(qi);
-  const Complex yaw_args = multiply(f.A, f.B);              // R'_00 + i R'_10
-  const Complex roll_args = multiply(f.A, conjugate(f.B));  // R'_22 + i R'_21
   const Eigen::Vector3d position = t.head<3>();
-
-  // c' = |(R'_00, R'_10)| can exceed 1 by an ulp; s = sin(theta') = 2 (W Y - Z X).
-  const double cos_pitch = std::min(1.0, std::hypot(yaw_args.re, yaw_args.im));
-  const double s = 2 * (qi.w * qi.y - qi.z * qi.x);
+  const QuaternionAngles angles = angles_of(qi, f, Ri);
+  const double cos_pitch = angles.cos_pitch;
   PoseResult result;
   result.pose.head<3>() = -(Ri * position);
-  result.pose[kPitch] = std::atan2(s, cos_pitch);
-  if (cos_pitch == 0) {
-    // At lock only psi' -+ phi' is determined: take phi' = 0; then
-    // R' = Ry(+-pi/2) Rx(psi') has R'_11 = cos(psi'), R'_12 = -sin(psi'),
-    // both O(1) there.
-    result.pose[kRoll] = canonical_angle(std::atan2(-Ri(1, 2), Ri(1, 1)));
-    result.pose[kYaw] = 0;
-  } else {
-    result.pose[kRoll] = canonical_angle(arg(roll_args));
-    result.pose[kYaw] = canonical_angle(arg(yaw_args));
-  }
+  result.pose[kRoll] = angles.roll;
+  result.pose[kPitch] = angles.pitch;
+  result.pose[kYaw] = angles.yaw;
   result.cos_pitch = cos_pitch;
   result.status = cos_pitch > 0 ? Status::ok : Status::singular;
   if (J_inv_t == nullptr) return result;

@@ -1,0 +1,72 @@
+// The one interface every implementation of (-)t sits behind, and the
+// registry that lists them: what the properties, benchmarks, reports and the
+// gate iterate over.  A consumer's implementation is one Implementation object
+// (see ominus/conventions.hpp to adapt code in other conventions).
+#pragma once
+
+#include <span>
+#include <string_view>
+
+#include "ominus/pose.hpp"
+
+namespace ominus {
+
+// Scalar entry: the inverse of t; when J_inv_t is not null, also the 6x6
+// Jacobian d((-)t)/dt there.  A caller who does not ask for J pays nothing.
+using InverseFunction = PoseResult (*)(const Pose& t, Jacobian* J_inv_t);
+
+// Batch entry: out[i] = inverse(poses[i]); J_inv_t is empty or as long as poses.
+using InverseBatchFunction = void (*)(std::span<const Pose> poses, std::span<PoseResult> out,
+                                      std::span<Jacobian> J_inv_t);
+
+// What an implementation claims about its accuracy against the exact result
+// (design notes §2), as bounds in units of u = 2^-53 that may grow toward
+// gimbal lock as (1/c')^power, c' = cos(theta') of the output.  The properties
+// hold each implementation to its own claim, inside its own domain; the
+// reports show where each claim is loose or where the domain ends.
+struct AccuracyClaim {
+  double rotation_ulps;  // geodesic angle between returned and exact rotation
+  int rotation_lock_power;
+  double jacobian_ulps;  // J, translation rows and angle rows each against their own norm
+  int jacobian_lock_power;
+  double min_cos_pitch;  // the claims hold where c' >= this (0: everywhere)
+
+  double rotation_tolerance(double cos_pitch) const;
+  double jacobian_tolerance(double cos_pitch) const;
+};
+
+struct Implementation {
+  std::string_view name;
+  std::string_view summary;  // one line: what the implementation is
+  InverseFunction inverse;
+  AccuracyClaim accuracy;
+  InverseBatchFunction inverse_batch = nullptr;  // null: the scalar entry in a loop
+  // false: the implementation gives the value of (-)t only (a peer library
+  // without J(-), peers/); asked for J, it fills it with NaN, and the
+  // properties skip their Jacobian checks for it (props/properties.hpp).
+  bool has_jacobian = true;
+
+  void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) const;
+};
+
+// Every registered implementation: those of lib/implementations.list, then
+// those compiled in from outside the tree (OMINUS_EXTRA_IMPLEMENTATIONS), then
+// those registered at run time.  A later registration invalidates the span.
+std::span<const Implementation* const> registry();
+
+// Adds a consumer's implementation to registry(), after the others; call it
+// before the registry is used (the checks of ominus::verify, `ominus_add_checks`
+// and `ominus_add_tool` do, from their generated main).  The object must
+// outlive every use.  Throws std::invalid_argument when the name is empty or
+// already registered.
+void register_implementation(const Implementation& implementation);
+
+// Only those of lib/implementations.list: what other implementations are
+// cross-checked against, so that a wrong one brought from outside fails its
+// own checks and not ours.
+std::span<const Implementation* const> in_tree_registry();
+
+// The registered implementation of that name, or null.
+const Implementation* find_implementation(std::string_view name);
+
+}  // namespace ominus

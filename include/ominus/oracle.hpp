@@ -1,0 +1,26 @@
+// The oracle (target ominus::oracle): (-)t, J(-), t1 (+) t2, J1(+), J2(+)
+// evaluated in 113-bit floating point, again in 332 bits next to gimbal lock,
+// and rounded once to double.  It shares no hand-derived Jacobian with any
+// implementation: its only inputs are the definitions of the conventions and
+// the chain rule (the jets are in lib/ominus/oracle_jet.hpp, not installed).
+#pragma once
+
+#include "ominus/pose.hpp"
+
+namespace ominus::oracle {
+
+struct Inverse {
+  Pose pose;
+  Jacobian J_inv_t;
+  double cos_pitch;
+};
+struct Compose {
+  Pose pose;
+  Jacobian J_compose_t1, J_compose_t2;
+  double cos_pitch;
+};
+
+Inverse inverse(const Pose& t);
+Compose compose(const Pose& t1, const Pose& t2);
+
+}  // namespace ominus::oracle

@@ -1,0 +1,1 @@
+# The consumer's view, typed as the README tells a user to type it.

@@ -1,0 +1,63 @@
+// The committed baseline the gate compares a run with (reports/baseline/):
+// accuracy per implementation and decade of distance to gimbal lock, and speed
+// as the time ratios of the paired benchmarks.  Both are plain CSV so that a change to them reads
+// as a diff in review.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "report/accuracy.hpp"
+#include "gate/bench_results.hpp"
+
+namespace ominus::verify {
+
+// What the gate keeps of one implementation's accuracy in one decade.
+struct AccuracyRecord {
+  int cases = 0;
+  double rotation_ulps = 0;   // max geodesic rotation error of the pose, in u
+  double jacobian_block = 0;  // max Jacobian error by output block (relative)
+  int non_finite = 0;
+  int singular = 0;
+};
+using AccuracyTable = std::map<std::pair<std::string, int>, AccuracyRecord>;  // (implementation, decade)
+
+AccuracyTable accuracy_table(const std::vector<std::pair<std::string, AccuracyByDecade>>& measured);
+void write_accuracy_csv(const std::filesystem::path& file, const AccuracyTable& table, std::size_t samples,
+                        std::uint64_t seed);
+struct AccuracyBaseline {
+  std::size_t samples = 0;
+  std::uint64_t seed = 0;
+  AccuracyTable table;
+};
+AccuracyBaseline read_accuracy_csv(const std::filesystem::path& file);
+
+struct SpeedBaseline {
+  std::string cpu;  // ratios are compared only on the CPU they were measured on
+  std::map<BenchKey, double> ratios;
+  std::size_t runs = 1;  // each ratio the highest of this many runs
+};
+void write_speed_csv(const std::filesystem::path& file, const SpeedBaseline& speed);
+SpeedBaseline read_speed_csv(const std::filesystem::path& file);
+
+// One line of the gate's verdict.
+struct Finding {
+  enum class Kind { regression, improvement, unbaselined } kind;
+  std::string subject;  // implementation and decade, or benchmark and threads
+  std::string what;     // the quantity and both values
+};
+
+// Accuracy: a regression when an error exceeds twice its baseline (and the
+// baseline by more than a few u), or when more results are non-finite or
+// singular.  `current` must come from a sample no larger than the baseline's,
+// drawn with the same seed (samples are prefixes of one another).
+std::vector<Finding> compare_accuracy(const AccuracyBaseline& baseline, const AccuracyTable& current);
+
+// Speed: a regression when a time ratio grew by more than `tolerance`
+// (0.10 = 10 %) over its baseline.
+std::vector<Finding> compare_speed(const SpeedBaseline& baseline, const std::map<BenchKey, double>& current,
+                                   double tolerance);
+
+}  // namespace ominus::verify

@@ -1,0 +1,186 @@
+#include "gate/gate.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <iostream>
+#include <sstream>
+
+#include "gate/baseline.hpp"
+#include "gate/bench_results.hpp"
+#include "report/report_format.hpp"
+
+namespace ominus::verify {
+namespace {
+
+// The registered subjects, with the injected mutants in place of the
+// implementations they name (keeping the implementation's name, so that the
+// baseline's rows apply to them).
+std::vector<props::Subject> subjects_with(const std::vector<std::string>& inject) {
+  std::vector<props::Subject> subjects = props::registered_subjects();
+  for (const std::string& spec : inject) {
+    const auto eq = spec.find('=');
+    const props::Subject* mutant = eq == std::string::npos ? nullptr : props::find_mutant(spec.substr(eq + 1));
+    if (mutant == nullptr) throw std::invalid_argument("--inject " + spec + ": expected implementation=mutant");
+    bool found = false;
+    for (props::Subject& s : subjects)
+      if (s.name == spec.substr(0, eq)) {
+        s = *mutant;
+        s.name = spec.substr(0, eq);
+        found = true;
+      }
+    if (!found) throw std::invalid_argument("--inject " + spec + ": no such implementation");
+  }
+  return subjects;
+}
+
+std::vector<Finding> property_findings(const ReportRun& run) {
+  std::vector<Finding> findings;
+  for (const PropertyRun& r : run.property_runs)
+    for (const auto& [outcome, seed] : {std::pair{&r.fixed_seed, run.fixed_seed}, {&r.fresh_seed, run.fresh_seed}})
+      if (!outcome->passed)
+        findings.push_back({Finding::Kind::regression, outcome->id,
+                            "property fails with seed " + std::to_string(seed) + " after " +
+                                std::to_string(outcome->successes) + " cases; replay: `RC_PARAMS=\"seed=" +
+                                std::to_string(seed) + "\" ctest --test-dir build/test -R '" + std::string(r.property->name) +
+                                "__" + r.subject + "'`"});
+  for (const MutantRun& r : run.mutant_runs)
+    if (r.outcome.passed)
+      findings.push_back({Finding::Kind::regression, r.outcome.id, "a mutant the property must reject survived"});
+  if (props::score(run.verdicts).survived > 0)
+    findings.push_back({Finding::Kind::regression, "analytic mutation set", "a mutant survived (mutation.md)"});
+  return findings;
+}
+
+int count(const std::vector<Finding>& findings, Finding::Kind kind) {
+  return static_cast<int>(std::count_if(findings.begin(), findings.end(), [&](const Finding& f) { return f.kind == kind; }));
+}
+
+void table(std::ostringstream& md, const std::string& title, const std::vector<Finding>& findings,
+           Finding::Kind kind) {
+  if (count(findings, kind) == 0) return;
+  md << "### " << title << "\n\n| where | what |\n|---|---|\n";
+  for (const Finding& f : findings)
+    if (f.kind == kind) md << "| " << f.subject << " | " << f.what << " |\n";
+  md << "\n";
+}
+
+// The gate's speed numbers: the paired benchmarks' median time ratios
+// (versus_floor/* are for bench.md's targets, not judged).
+std::map<BenchKey, double> paired_ratios(const std::filesystem::path& bench_json) {
+  std::map<BenchKey, double> ratios = read_median(bench_json, "time_ratio");
+  std::erase_if(ratios, [](const auto& entry) { return entry.first.name.rfind("paired/", 0) != 0; });
+  return ratios;
+}
+
+}  // namespace
+
+int gate(const GateOptions& options) {
+  ReportOptions report_options = options.report;
+  AccuracyBaseline accuracy_baseline;
+  SpeedBaseline speed_baseline;
+  std::map<BenchKey, double> speed, throughput;  // the paired ratios; medians for the report
+  try {
+    report_options.subjects = subjects_with(options.inject);
+    if (!options.update_baseline) {
+      accuracy_baseline = read_accuracy_csv(options.baseline / "accuracy.csv");
+      if (accuracy_baseline.seed != report_options.fixed_seed ||
+          report_options.accuracy_samples > accuracy_baseline.samples)
+        throw std::invalid_argument("the accuracy baseline holds " + std::to_string(accuracy_baseline.samples) +
+                                    " poses of seed " + std::to_string(accuracy_baseline.seed) +
+                                    ": run with --seed " + std::to_string(accuracy_baseline.seed) +
+                                    " and at most that many --samples");
+    }
+    if (options.bench_json) {
+      speed = paired_ratios(*options.bench_json);
+      throughput = read_median_throughput(*options.bench_json);
+      if (speed.empty())
+        throw std::invalid_argument(options.bench_json->string() + ": no paired benchmark (paired/*, time_ratio)");
+      if (!options.update_baseline) speed_baseline = read_speed_csv(options.baseline / "speed.csv");
+    }
+    if (!options.baseline_runs.empty() && !(options.update_baseline && options.bench_json))
+      throw std::invalid_argument("--baseline-runs goes with --update-baseline and --bench");
+  } catch (const std::exception& e) {
+    std::cerr << "ominus gate: " << e.what() << "\n";
+    return 2;
+  }
+
+  const ReportRun run = run_checks(report_options);
+  const AccuracyTable accuracy = accuracy_table(run.accuracy_by_decade);
+
+  if (options.update_baseline) {
+    std::filesystem::create_directories(options.baseline);
+    write_accuracy_csv(options.baseline / "accuracy.csv", accuracy, report_options.accuracy_samples,
+                       report_options.fixed_seed);
+    if (options.bench_json) {
+      std::map<BenchKey, double> highest = speed;
+      for (const std::filesystem::path& file : options.baseline_runs)
+        for (const auto& [key, ratio] : paired_ratios(file))
+          if (highest.count(key)) highest[key] = std::max(highest[key], ratio);
+      write_speed_csv(options.baseline / "speed.csv", {cpu_model(), highest, 1 + options.baseline_runs.size()});
+    }
+    std::cerr << "ominus gate: wrote the baseline in " << options.baseline.string() << "\n";
+  }
+
+  std::vector<Finding> findings = property_findings(run);
+  if (!options.update_baseline) {
+    const std::vector<Finding> accuracy_findings = compare_accuracy(accuracy_baseline, accuracy);
+    findings.insert(findings.end(), accuracy_findings.begin(), accuracy_findings.end());
+  }
+  const bool same_cpu = speed_baseline.cpu == cpu_model();
+  if (options.bench_json && !options.update_baseline) {
+    std::vector<Finding> speed_findings = compare_speed(speed_baseline, speed, options.speed_tolerance);
+    // Ratios between implementations depend on the CPU: on another one they are shown, not judged.
+    if (!same_cpu)
+      for (Finding& f : speed_findings)
+        if (f.kind == Finding::Kind::regression) f.kind = Finding::Kind::improvement, f.what += " (other CPU: not judged)";
+    findings.insert(findings.end(), speed_findings.begin(), speed_findings.end());
+  }
+
+  const int regressions = count(findings, Finding::Kind::regression);
+  const bool pass = regressions == 0;
+  std::ostringstream md;
+  md << "# Regression gate\n\n"
+     << "Generated " << now_utc() << " by `ominus gate` on " << machine_description() << ".\n\n"
+     << "**Verdict: " << (pass ? "PASS" : "FAIL") << "** - " << regressions << " regression(s).\n\n"
+     << "- Properties: " << props::properties().size() << " on each of " << run.subjects.size()
+     << " implementations, seeds " << run.fixed_seed << " (fixed) and " << run.fresh_seed
+     << " (fresh); reference mutants rejected: " << run.mutants_rejected()
+     << " of " << run.mutant_runs.size() << ".\n"
+     << "- Accuracy: " << accuracy.size() << " (implementation, decade of 1 - |a_x|) cells from "
+     << report_options.accuracy_samples << " mixed poses, seed " << run.fixed_seed << ", against "
+     << (options.update_baseline ? std::string("nothing (this run is the new baseline)")
+                                 : (options.baseline / "accuracy.csv").string() + " (" +
+                                       std::to_string(accuracy_baseline.samples) + " poses)")
+     << "; a regression is an error above twice its baseline, or more non-finite or singular results.\n";
+  if (options.bench_json)
+    md << "- Speed: " << speed.size() << " benchmarks of " << options.bench_json->string()
+       << " (paired/*: each implementation's batches alternating with the floor's, scalar or vector), each the median over repetitions of its time / its partner's; a regression is a "
+          "ratio more than "
+       << fixed(100 * options.speed_tolerance, 0) << " % above " << (options.baseline / "speed.csv").string()
+       << (options.update_baseline ? ""
+                                   : " (each ratio the highest of " + std::to_string(speed_baseline.runs) + " run(s))")
+       << (same_cpu || options.update_baseline ? "" : " (measured on " + speed_baseline.cpu + ": not judged here)")
+       << ".\n";
+  else
+    md << "- Speed: not checked (no benchmark results given).\n";
+  for (const std::string& spec : options.inject) md << "- Injected on purpose: `" << spec << "`.\n";
+  md << "\n";
+  table(md, "Regressions", findings, Finding::Kind::regression);
+  table(md, "Improvements (update the baseline to keep them)", findings, Finding::Kind::improvement);
+  if (const int n = count(findings, Finding::Kind::unbaselined); n > 0)
+    md << n << " measurement(s) have no baseline yet (new implementations, decades or benchmarks): "
+       << "`ominus gate --update-baseline` records them.\n";
+
+  std::filesystem::create_directories(report_options.directory);
+  std::ofstream(report_options.directory / "gate.md") << md.str();
+  std::ostringstream summary;
+  summary << "**Regression gate: " << (pass ? "PASS" : "FAIL") << "** - " << regressions
+          << " regression(s) against the baseline; details in [gate.md](gate.md).\n\n";
+  write_reports(run, report_options, {summary.str(), throughput});
+  std::cerr << "ominus gate: " << regressions << " regression(s); wrote gate.md; verdict "
+            << (pass && run.pass() ? "PASS" : "FAIL") << "\n";
+  return pass && run.pass() ? 0 : 1;
+}
+
+}  // namespace ominus::verify

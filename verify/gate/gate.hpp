@@ -1,0 +1,37 @@
+// `ominus gate`: the regression gate.  Runs the checks of `ominus report`
+// (every property with a fixed and a fresh seed, the mutants, accuracy against
+// the oracle), compares accuracy per implementation and decade of distance to
+// gimbal lock with the committed baseline, compares speed -- time ratios of
+// paired benchmarks, each implementation against a floor in one run --
+// with the baseline's, and writes gate.md beside the other reports.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/report.hpp"
+
+namespace ominus::verify {
+
+struct GateOptions {
+  ReportOptions report;
+  std::filesystem::path baseline = "reports/baseline";
+  std::optional<std::filesystem::path> bench_json;  // Google Benchmark JSON of this run; no speed check without
+  // With update_baseline: more runs of the paired benchmarks.  Each ratio's
+  // baseline is its highest over bench_json and these: on a machine whose
+  // ratios have levels (what shares the core comes and goes), the upper level.
+  std::vector<std::filesystem::path> baseline_runs;
+  double speed_tolerance = 0.10;                     // a ratio may grow by this much
+  bool update_baseline = false;                      // write this run as the new baseline instead of comparing
+  // "implementation=mutant": run the checks on a mutant (props/mutants.cpp) in
+  // place of the implementation, to show that the gate catches it.
+  std::vector<std::string> inject;
+};
+
+// 0: no regression and every check passes; 1: a regression or a failed
+// check; 2: the gate could not run (bad baseline, bad option).
+int gate(const GateOptions& options);
+
+}  // namespace ominus::verify

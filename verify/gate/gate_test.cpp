@@ -1,0 +1,139 @@
+// The gate's comparisons on made-up numbers: what counts as a regression of
+// accuracy or speed, and what is noise.  (ctest's gate.* tests run the whole
+// gate on an injected mutant and on unchanged code.)
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "gate/baseline.hpp"
+#include "gate/bench_results.hpp"
+
+namespace ominus::verify {
+namespace {
+
+constexpr double u = 0x1p-53;
+
+AccuracyBaseline accuracy_baseline() {
+  AccuracyBaseline b;
+  b.samples = 1000;
+  b.seed = 1;
+  b.table[{"analytic", -5}] = {100, 6, 5 * u, 0, 0};
+  b.table[{"reference", -5}] = {100, 3e4, 1e-10, 0, 2};
+  return b;
+}
+
+int regressions(const std::vector<Finding>& findings) {
+  return static_cast<int>(std::count_if(findings.begin(), findings.end(),
+                                        [](const Finding& f) { return f.kind == Finding::Kind::regression; }));
+}
+
+TEST(AccuracyGate, SameNumbersPass) {
+  const AccuracyBaseline b = accuracy_baseline();
+  EXPECT_EQ(regressions(compare_accuracy(b, b.table)), 0);
+}
+
+TEST(AccuracyGate, AFewUlpsMoreIsNoise) {
+  AccuracyBaseline b = accuracy_baseline();
+  AccuracyTable now = b.table;
+  now[{"analytic", -5}].rotation_ulps = 9;         // +3 u
+  now[{"analytic", -5}].jacobian_block = 11 * u;   // +6 u
+  now[{"reference", -5}].jacobian_block = 1.9e-10; // < 2x
+  EXPECT_EQ(regressions(compare_accuracy(b, now)), 0);
+}
+
+TEST(AccuracyGate, AWrongJacobianEntryIsARegression) {
+  AccuracyBaseline b = accuracy_baseline();
+  AccuracyTable now = b.table;
+  now[{"analytic", -5}].jacobian_block = 1.4;  // what a flipped sign gives
+  const auto findings = compare_accuracy(b, now);
+  ASSERT_EQ(regressions(findings), 1);
+  EXPECT_NE(findings[0].subject.find("analytic"), std::string::npos);
+}
+
+TEST(AccuracyGate, MoreNonFiniteOrSingularResultsAreRegressions) {
+  AccuracyBaseline b = accuracy_baseline();
+  AccuracyTable now = b.table;
+  now[{"analytic", -5}].non_finite = 1;
+  now[{"reference", -5}].singular = 3;
+  EXPECT_EQ(regressions(compare_accuracy(b, now)), 2);
+}
+
+TEST(AccuracyGate, NewRowsAreNotRegressions) {
+  AccuracyBaseline b = accuracy_baseline();
+  AccuracyTable now = b.table;
+  now[{"simd", -5}] = {100, 1, 1e-3, 5, 5};
+  const auto findings = compare_accuracy(b, now);
+  EXPECT_EQ(regressions(findings), 0);
+  EXPECT_EQ(findings.size(), 1u);
+}
+
+TEST(AccuracyGate, BaselineRoundTripsThroughCsv) {
+  const auto file = std::filesystem::temp_directory_path() / "ominus_gate_test_accuracy.csv";
+  const AccuracyBaseline b = accuracy_baseline();
+  write_accuracy_csv(file, b.table, b.samples, b.seed);
+  const AccuracyBaseline read = read_accuracy_csv(file);
+  EXPECT_EQ(read.samples, b.samples);
+  EXPECT_EQ(read.seed, b.seed);
+  ASSERT_EQ(read.table.size(), b.table.size());
+  EXPECT_EQ(read.table.at({"reference", -5}).jacobian_block, 1e-10);
+  EXPECT_EQ(read.table.at({"reference", -5}).singular, 2);
+}
+
+SpeedBaseline speed_baseline() {
+  SpeedBaseline s;
+  s.cpu = "a CPU";
+  s.ratios[{"paired/analytic/pose+J", 1}] = 1.02;
+  s.ratios[{"paired/reference/pose+J", 1}] = 1.85;
+  s.runs = 6;
+  return s;
+}
+
+TEST(SpeedGate, TwentyPercentSlowerIsARegression) {
+  const SpeedBaseline b = speed_baseline();
+  auto now = b.ratios;
+  now[{"paired/analytic/pose+J", 1}] *= 1.2;
+  const auto findings = compare_speed(b, now, 0.10);
+  ASSERT_EQ(regressions(findings), 1);
+  EXPECT_EQ(findings[0].subject, "paired/analytic/pose+J, 1 thread(s)");
+}
+
+TEST(SpeedGate, FivePercentIsNoise) {
+  const SpeedBaseline b = speed_baseline();
+  auto now = b.ratios;
+  now[{"paired/analytic/pose+J", 1}] *= 1.05;
+  now[{"paired/reference/pose+J", 1}] *= 0.95;
+  EXPECT_TRUE(compare_speed(b, now, 0.10).empty());
+}
+
+TEST(SpeedGate, RatiosAreTheMediansOfThePairedBenchmarks) {
+  const auto file = std::filesystem::temp_directory_path() / "ominus_gate_test_bench.json";
+  std::ofstream(file) << R"({"context": {}, "benchmarks": [
+    {"name": "paired/a/pose+J/real_time/threads:1_median", "run_name": "paired/a/pose+J/real_time/threads:1",
+     "run_type": "aggregate", "aggregate_name": "median", "threads": 1, "time_ratio": 1.25},
+    {"name": "paired/a/pose+J/real_time/threads:1_mean", "run_name": "paired/a/pose+J/real_time/threads:1",
+     "run_type": "aggregate", "aggregate_name": "mean", "threads": 1, "time_ratio": 3.0},
+    {"name": "paired/a/pose+J/min_time:0.200/real_time/threads:2",
+     "run_name": "paired/a/pose+J/min_time:0.200/real_time/threads:2",
+     "run_type": "iteration", "threads": 2, "time_ratio": 1.5},
+    {"name": "inverse/a/pose/real_time/threads:1_median", "run_name": "inverse/a/pose/real_time/threads:1",
+     "run_type": "aggregate", "aggregate_name": "median", "threads": 1, "items_per_second": 5.0e6}
+  ]})";
+  const auto ratios = read_median(file, "time_ratio");
+  ASSERT_EQ(ratios.size(), 2u);  // inverse/a has no time_ratio
+  EXPECT_DOUBLE_EQ(ratios.at({"paired/a/pose+J", 1}), 1.25);
+  EXPECT_DOUBLE_EQ(ratios.at({"paired/a/pose+J", 2}), 1.5);
+  EXPECT_DOUBLE_EQ(read_median_throughput(file).at({"inverse/a/pose", 1}), 5.0e6);
+}
+
+TEST(SpeedGate, BaselineRoundTripsThroughCsv) {
+  const auto file = std::filesystem::temp_directory_path() / "ominus_gate_test_speed.csv";
+  write_speed_csv(file, speed_baseline());
+  const SpeedBaseline read = read_speed_csv(file);
+  EXPECT_EQ(read.cpu, "a CPU");
+  EXPECT_EQ(read.ratios, speed_baseline().ratios);
+  EXPECT_EQ(read.runs, 6u);
+}
+
+}  // namespace
+}  // namespace ominus::verify

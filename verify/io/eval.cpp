@@ -1,0 +1,182 @@
+#include "io/eval.hpp"
+
+#include <array>
+#include <functional>
+#include <istream>
+#include <ostream>
+#include <string_view>
+#include <vector>
+
+#include "io/csv.hpp"
+#include "io/csv_reader.hpp"
+#include "ominus/compose.hpp"
+#include "ominus/implementation.hpp"
+#include "ominus/nonfinite.hpp"
+#include "ominus/oracle.hpp"
+
+namespace ominus::verify {
+namespace {
+
+using InverseFn = std::function<PoseResult(const Pose&, Jacobian*)>;
+using ComposeFn = std::function<PoseResult(const Pose&, const Pose&, Jacobian*, Jacobian*)>;
+
+Status oracle_status(double cos_pitch) { return cos_pitch > 0 ? Status::ok : Status::singular; }
+
+PoseResult oracle_inverse(const Pose& t, Jacobian* J) {
+  if (!all_finite(t)) return invalid_input_result(J);
+  const oracle::Inverse o = oracle::inverse(t);
+  if (J != nullptr) *J = o.J_inv_t;
+  return {o.pose, o.cos_pitch, oracle_status(o.cos_pitch)};
+}
+
+PoseResult oracle_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
+  if (!all_finite(t1) || !all_finite(t2)) {
+    invalid_input_result(J2);
+    return invalid_input_result(J1);
+  }
+  const oracle::Compose o = oracle::compose(t1, t2);
+  *J1 = o.J_compose_t1;
+  *J2 = o.J_compose_t2;
+  return {o.pose, o.cos_pitch, oracle_status(o.cos_pitch)};
+}
+
+const std::array<std::string_view, 6> kPoseColumns = {"x", "y", "z", "psi", "theta", "phi"};
+
+std::vector<std::string> pose_columns(std::string_view suffix) {
+  std::vector<std::string> names;
+  for (auto c : kPoseColumns) names.push_back(std::string(c) + std::string(suffix));
+  return names;
+}
+
+void append_jacobian_header(std::string& out, std::string_view prefix) {
+  for (int i = 1; i <= 6; ++i)
+    for (int j = 1; j <= 6; ++j) {
+      out += ',';
+      out += prefix;
+      out += std::to_string(i);
+      out += std::to_string(j);
+    }
+}
+
+void append_pose(std::string& out, const Pose& t) {
+  for (int i = 0; i < 6; ++i) {
+    out += ',';
+    csv::append_number(out, t[i]);
+  }
+}
+
+void append_jacobian(std::string& out, const Jacobian& J) {
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      out += ',';
+      csv::append_number(out, J(i, j));
+    }
+}
+
+}  // namespace
+
+int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOptions& options) {
+  const bool compose_op = options.operation == Operation::compose;
+  InverseFn inverse_fn;
+  ComposeFn compose_fn;
+  if (options.implementation == "oracle") {
+    inverse_fn = oracle_inverse;
+    compose_fn = oracle_compose;
+  } else if (const Implementation* impl = find_implementation(options.implementation)) {
+    inverse_fn = impl->inverse;
+    if (options.implementation == "reference")
+      compose_fn = [](const Pose& a, const Pose& b, Jacobian* J1, Jacobian* J2) { return compose(a, b, J1, J2); };
+  } else {
+    errors << "ominus eval: unknown implementation '" << options.implementation
+           << "' (see `ominus list`; `oracle` is also accepted)\n";
+    return 2;
+  }
+  if (compose_op && !compose_fn) {
+    errors << "ominus eval: --op compose is provided by `reference` and `oracle` only\n";
+    return 2;
+  }
+
+  std::vector<std::string> wanted;
+  if (compose_op) {
+    wanted = pose_columns("1");
+    for (auto& c : pose_columns("2")) wanted.push_back(c);
+  } else {
+    wanted = pose_columns("");
+  }
+
+  csv::Reader reader(in, wanted);
+  csv::Problem problem;
+  if (!reader.read_header(problem)) {
+    if (problem.line_number == 0)
+      errors << "ominus eval: empty input: expected a header line naming the columns "
+             << (compose_op ? "x1..phi1,x2..phi2" : "x,y,z,psi,theta,phi") << "\n";
+    else
+      errors << "ominus eval: line " << problem.line_number << ": " << problem.reason << "\n";
+    return 2;
+  }
+
+  std::string text;  // the output, written in large blocks
+  for (std::string_view name : reader.passthrough_columns()) {
+    text += name;
+    text += ',';
+  }
+  for (std::size_t w = 0; w < wanted.size(); ++w) text += (w ? "," : "") + wanted[w];
+  for (auto& c : pose_columns(compose_op ? "3" : "_inv")) text += "," + c;
+  if (compose_op) {
+    append_jacobian_header(text, "J1_");
+    append_jacobian_header(text, "J2_");
+    text += ",status\n";
+  } else {
+    if (options.jacobian) append_jacobian_header(text, "J");
+    text += ",status,cos_pitch\n";
+  }
+
+  int bad_lines = 0;
+  csv::Record record;
+  for (csv::Reader::Outcome outcome; (outcome = reader.next(record, problem)) != csv::Reader::Outcome::end;) {
+    if (outcome == csv::Reader::Outcome::bad_line) {
+      ++bad_lines;
+      errors << "ominus eval: line " << problem.line_number << ": " << problem.reason << "\n";
+      continue;
+    }
+    const std::vector<double>& numbers = record.numbers;
+    for (std::string_view field : record.passthrough) {
+      text += field;
+      text += ',';
+    }
+    for (std::size_t w = 0; w < wanted.size(); ++w) {
+      if (w) text += ',';
+      csv::append_number(text, numbers[w]);
+    }
+    const Pose t1 = Eigen::Map<const Pose>(numbers.data());
+    if (compose_op) {
+      const Pose t2 = Eigen::Map<const Pose>(numbers.data() + 6);
+      Jacobian J1, J2;
+      const PoseResult r = compose_fn(t1, t2, &J1, &J2);
+      append_pose(text, r.pose);
+      append_jacobian(text, J1);
+      append_jacobian(text, J2);
+      text += ',';
+      text += to_string(r.status);
+    } else {
+      Jacobian J;
+      const PoseResult r = inverse_fn(t1, options.jacobian ? &J : nullptr);
+      append_pose(text, r.pose);
+      if (options.jacobian) append_jacobian(text, J);
+      text += ',';
+      text += to_string(r.status);
+      text += ',';
+      csv::append_number(text, r.cos_pitch);
+    }
+    text += '\n';
+    if (text.size() > (1u << 16)) {
+      out << text;
+      text.clear();
+    }
+  }
+  out << text;
+  out.flush();
+  return bad_lines == 0 ? 0 : 1;
+}
+
+}  // namespace ominus::verify

@@ -1,0 +1,22 @@
+// `ominus eval`: CSV of poses on a stream in, CSV of results out.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+namespace ominus::verify {
+
+enum class Operation { inverse, compose };
+
+struct EvalOptions {
+  std::string implementation = "reference";  // a registered name, or "oracle"
+  Operation operation = Operation::inverse;
+  bool jacobian = false;  // inverse only: add J11..J66 (compose always has J1, J2)
+};
+
+// Returns 0 when every line was good, 1 when some line was bad (reported on
+// `errors` with its line number; the others are still written), 2 when
+// nothing could be processed (unknown implementation, bad header).
+int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOptions& options);
+
+}  // namespace ominus::verify

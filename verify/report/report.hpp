@@ -1,0 +1,68 @@
+// `ominus report`: runs the property catalogue and measures accuracy, then
+// writes reports/report.md, errata.md, mutation.md and accuracy.md.  Every
+// number in them comes from the run that wrote them.  `ominus gate` runs the
+// same checks and compares them with a baseline (gate.hpp).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/accuracy.hpp"
+#include "gate/bench_results.hpp"
+#include "check.hpp"
+#include "report/errata.hpp"
+#include "mutation.hpp"
+#include "subject.hpp"
+
+namespace ominus::verify {
+
+struct ReportOptions {
+  std::filesystem::path directory = "reports";
+  std::uint64_t fixed_seed = 1;             // the reproducible run
+  std::optional<std::uint64_t> fresh_seed;  // the exploratory run; drawn when absent
+  std::size_t accuracy_samples = 20000;
+  bool mutation_analysis = true;           // the analytic mutation set (the longest step)
+  std::vector<props::Subject> subjects;    // empty: every registered implementation
+};
+
+struct PropertyRun {
+  const props::Property* property;
+  std::string subject;
+  props::CheckOutcome fixed_seed, fresh_seed;
+};
+
+// What the checks found, before anything is written.
+struct ReportRun {
+  std::uint64_t fixed_seed = 0, fresh_seed = 0;
+  std::vector<props::Subject> subjects;
+  std::vector<PropertyRun> property_runs;
+  std::vector<MutantRun> mutant_runs;
+  std::vector<props::MutantVerdict> verdicts;  // empty when the mutation analysis was skipped
+  OracleSample generic, mixed;
+  AccuracyBySubject accuracy_by_decade;  // on the mixed sample
+
+  bool all_properties_hold() const;
+  int mutants_rejected() const;  // of mutant_runs
+  bool all_mutants_rejected() const { return mutants_rejected() == static_cast<int>(mutant_runs.size()); }
+  bool mutation_complete() const;  // no surviving analytic mutant
+  bool pass() const { return all_properties_hold() && all_mutants_rejected() && mutation_complete(); }
+};
+
+ReportRun run_checks(const ReportOptions& options);
+
+// What the report shows beside the checks, when the caller has it.
+struct ReportExtras {
+  std::string verdict_section;              // Markdown after the verdict line, e.g. the gate's summary
+  std::map<BenchKey, double> throughput;    // median items/s of this job's benchmark run
+};
+
+void write_reports(const ReportRun& run, const ReportOptions& options, const ReportExtras& extras = {});
+
+// run_checks + write_reports: 0 when every property holds on every
+// implementation and every listed mutant is rejected, 1 otherwise.
+int report(const ReportOptions& options);
+
+}  // namespace ominus::verify

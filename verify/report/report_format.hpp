@@ -1,0 +1,17 @@
+// Small formatting helpers shared by the report writers.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ominus::verify {
+
+std::string now_utc();
+std::string cpu_model();            // "model name" of /proc/cpuinfo
+std::string machine_description();  // CPU, threads, kernel, compiler
+std::string sci(double v, int digits = 2);
+std::string fixed(double v, int digits = 1);
+std::string code_block(const std::string& text);
+double median(std::vector<double> v);
+
+}  // namespace ominus::verify

@@ -1,0 +1,121 @@
+#include "report/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "report/report_format.hpp"
+
+namespace ominus::verify {
+namespace {
+
+// "Usable" Jacobian: relative error below this (far below any EKF's noise).
+constexpr double kUsable = 1e-8;
+
+struct Row {
+  std::string name;
+  bool properties_hold = true;
+  double worst_jacobian = 0, worst_rotation_ulps = 0;  // over every decade with finite results
+  int non_finite = 0, unflagged_non_finite = 0;
+  int first_unusable_decade = 0;  // 0: usable in every decade sampled
+  double ns_per_pose_with_J = NAN, ns_per_pose_with_J_2 = NAN, latency_with_J = NAN;
+};
+
+std::vector<Row> rows(const ReportRun& run, const std::map<BenchKey, double>& throughput) {
+  std::vector<Row> out;
+  for (const auto& [name, by_decade] : run.accuracy_by_decade) {
+    Row row{name};
+    for (const PropertyRun& p : run.property_runs)
+      if (p.subject == name) row.properties_hold = row.properties_hold && p.fixed_seed.passed && p.fresh_seed.passed;
+    for (const auto& [decade, a] : by_decade) {  // from far to near
+      row.non_finite += a.non_finite;
+      row.unflagged_non_finite += a.non_finite - std::min(a.non_finite, a.singular);
+      if (a.cases > a.non_finite) {
+        row.worst_jacobian = std::max(row.worst_jacobian, a.max_jacobian_block);
+        row.worst_rotation_ulps = std::max(row.worst_rotation_ulps, a.max_rotation_ulps);
+      }
+      const bool usable = a.non_finite == 0 && a.max_jacobian_block <= kUsable;
+      if (!usable && row.first_unusable_decade == 0) row.first_unusable_decade = decade;
+    }
+    row.ns_per_pose_with_J = ns_per_item(throughput, "inverse/" + name + "/pose+J", 1);
+    row.ns_per_pose_with_J_2 = ns_per_item(throughput, "inverse/" + name + "/pose+J", 2);
+    row.latency_with_J = ns_per_item(throughput, "latency/" + name + "/pose+J", 1);
+    out.push_back(row);
+  }
+  return out;
+}
+
+std::string usable_text(const Row& r) {
+  if (r.first_unusable_decade == 0) return "everywhere sampled";
+  if (r.first_unusable_decade == -1) return "not even far from lock";
+  return "down to 1 - \\|a_x\\| ~ 1e" + std::to_string(r.first_unusable_decade + 1);
+}
+
+// The decade nearest to lock that the sample reaches short of exact lock.
+int nearest_decade(const ReportRun& run) {
+  int nearest = 0;
+  for (const auto& [name, by_decade] : run.accuracy_by_decade)
+    for (const auto& [decade, a] : by_decade)
+      if (decade > -400) nearest = std::min(nearest, decade);
+  return nearest;
+}
+
+}  // namespace
+
+// The one to use: every property holds and J is usable at every distance to
+// lock sampled; of those the fastest by `time` (NaN: not measured, then the
+// most accurate).
+const Row* best_by(const std::vector<Row>& all, double Row::*time) {
+  const Row* best = nullptr;
+  for (const Row& r : all) {
+    if (!r.properties_hold || r.first_unusable_decade != 0) continue;
+    const auto key = [&](const Row& x) { return std::isnan(x.*time) ? x.worst_jacobian : x.*time; };
+    if (best == nullptr || key(r) < key(*best)) best = &r;
+  }
+  return best;
+}
+
+std::string summary_markdown(const ReportRun& run, const std::map<BenchKey, double>& throughput) {
+  const std::vector<Row> all = rows(run, throughput);
+  const Row* batch = best_by(all, &Row::ns_per_pose_with_J);
+  const Row* single = best_by(all, &Row::latency_with_J);
+
+  std::ostringstream md;
+  md << "## Which implementation to use\n\n";
+  if (batch == nullptr) {
+    md << "**None**: no implementation passes every property with a usable Jacobian (relative error <= "
+       << sci(kUsable, 0) << ") at every distance to lock sampled.\n\n";
+  } else {
+    auto accuracy = [&](const Row& r) {
+      return "its Jacobian stays within " + sci(r.worst_jacobian) + " of the oracle (by output block) and its pose within " +
+             fixed(r.worst_rotation_ulps, 1) + " u in rotation at every distance to gimbal lock sampled, down to 1 - |a_x| ~ 1e" +
+             std::to_string(nearest_decade(run));
+    };
+    md << "- **Batches: `" << batch->name << "`**. Every property holds on it, and " << accuracy(*batch) << ".";
+    if (!std::isnan(batch->ns_per_pose_with_J))
+      md << " " << fixed(batch->ns_per_pose_with_J, 0) << " ns per pose with J on 1 thread.";
+    md << "\n";
+    if (single != nullptr && single != batch && !std::isnan(single->latency_with_J))
+      md << "- **One pose at a time: `" << single->name << "`**, " << fixed(single->latency_with_J, 0)
+         << " ns per call with J (latency; `" << batch->name << "`: " << fixed(batch->latency_with_J, 0)
+         << " ns). Every property holds on it, and " << accuracy(*single) << ".\n";
+    md << "\n";
+  }
+  md << "| implementation | properties | worst J error | worst rotation [u] | J usable (error <= " << sci(kUsable, 0)
+     << ") | non-finite results (not flagged) | ns/pose with J, 1 thread | 2 threads | latency with J |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  auto ns = [](double v) { return std::isnan(v) ? std::string("-") : fixed(v, 0); };
+  for (const Row& r : all)
+    md << "| " << r.name << " | " << (r.properties_hold ? "all hold" : "**FAIL**") << " | " << sci(r.worst_jacobian)
+       << " | " << fixed(r.worst_rotation_ulps, 1) << " | " << usable_text(r) << " | " << r.non_finite << " ("
+       << r.unflagged_non_finite << ") | " << ns(r.ns_per_pose_with_J) << " | " << ns(r.ns_per_pose_with_J_2) << " | "
+       << ns(r.latency_with_J) << " |\n";
+  md << "\nErrors against the oracle on " << run.mixed.poses.size()
+     << " poses of the mixed generator (seed " << run.fixed_seed
+     << "), worst over every decade of distance to lock; J by output block (translation rows and angle rows each "
+        "against their own norm); u = 2^-53. Speed: median of the benchmark run of the same job (bench.md).\n\n";
+  return md.str();
+}
+
+}  // namespace ominus::verify

@@ -1,0 +1,115 @@
+#include "sweep/approaches.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "ominus/euler.hpp"
+
+namespace ominus::verify {
+namespace {
+
+constexpr double half_pi = std::numbers::pi / 2;  // fl(pi/2): 6.1e-17 below pi/2
+
+// Every pose of the sweep has this translation: ordinary, all components non-zero.
+const Translation kTranslation(0.9, -1.7, 2.3);
+
+Pose make_pose(double roll, double pitch, double yaw) {
+  Pose t;
+  t << kTranslation, roll, pitch, yaw;
+  return t;
+}
+
+std::string angle_text(double a) {
+  std::ostringstream s;
+  s << a;
+  return s.str();
+}
+
+std::vector<Approach> make_approaches() {
+  std::vector<Approach> approaches;
+
+  // The output at theta' = s (pi/2 - delta), its roll and yaw fixed; the input is the angles of R'^T.
+  Approach output{{"output_lock",
+                   "the output's pitch theta' -> +-pi/2 with its roll and yaw fixed (4 pairs), input = angles of R'^T"},
+                  false,
+                  {}};
+  const std::pair<double, double> output_roll_yaw[] = {{0.3, -1.1}, {2.5, 0.9}, {-1.7, -2.8}, {0.0, 0.0}};
+  for (double s : {1.0, -1.0})
+    for (const auto& [roll, yaw] : output_roll_yaw)
+      output.directions.push_back(
+          {"psi'=" + angle_text(roll) + " phi'=" + angle_text(yaw), [s, roll, yaw](double delta) {
+             const EulerAngles<double> in =
+                 euler_from_rotation(transpose(rotation_from_euler(roll, s * (half_pi - delta), yaw)));
+             return make_pose(in.roll, in.pitch, in.yaw);
+           }});
+  approaches.push_back(std::move(output));
+
+  // Input theta = s pi/2 and phi = s psi put the output at lock (generators.hpp); leave by yaw, pitch or both.
+  Approach pitch_family{
+      {"pitch_family",
+       "inputs theta = +-pi/2, phi = +-psi (psi = 0.8) pushed off by delta in yaw, in pitch (input at lock too), "
+       "or both"},
+      false,
+      {}};
+  constexpr double roll = 0.8;
+  for (double s : {1.0, -1.0}) {
+    pitch_family.directions.push_back(
+        {"yaw", [s](double delta) { return make_pose(roll, s * half_pi, s * roll + delta); }});
+    pitch_family.directions.push_back(
+        {"pitch", [s](double delta) { return make_pose(roll, s * (half_pi - delta), s * roll); }});
+    pitch_family.directions.push_back({"pitch+yaw", [s](double delta) {
+                                         const double d = delta / std::numbers::sqrt2;
+                                         return make_pose(roll, s * (half_pi - d), s * roll + d);
+                                       }});
+  }
+  approaches.push_back(std::move(pitch_family));
+
+  // Input psi = s1 pi/2, phi = pi/2 (a_x = s1): leave by roll, yaw or both; theta fixed per direction.
+  Approach roll_yaw{
+      {"roll_yaw_family", "inputs psi = +-pi/2, phi = pi/2 (any theta) pushed off by delta in roll, in yaw, or both"},
+      false,
+      {}};
+  for (double s : {1.0, -1.0}) {
+    roll_yaw.directions.push_back(
+        {"roll theta=0.6", [s](double delta) { return make_pose(s * half_pi + delta, 0.6, half_pi); }});
+    roll_yaw.directions.push_back(
+        {"yaw theta=-1.1", [s](double delta) { return make_pose(s * half_pi, -1.1, half_pi - delta); }});
+    roll_yaw.directions.push_back({"roll+yaw theta=0.3", [s](double delta) {
+                                     const double d = delta / std::numbers::sqrt2;
+                                     return make_pose(s * half_pi - d, 0.3, half_pi + d);
+                                   }});
+  }
+  approaches.push_back(std::move(roll_yaw));
+
+  // The input's own lock, theta -> s pi/2, with roll and yaw that keep the output away from lock.
+  Approach input{
+      {"input_lock", "the input's pitch theta -> +-pi/2 (roll, yaw fixed: 3 pairs); the output stays away from lock"},
+      true,
+      {}};
+  const std::pair<double, double> input_roll_yaw[] = {{0.4, -1.3}, {2.2, 2.9}, {-0.6, 0.2}};
+  for (double s : {1.0, -1.0})
+    for (const auto& [r, y] : input_roll_yaw)
+      input.directions.push_back({"psi=" + angle_text(r) + " phi=" + angle_text(y),
+                                  [s, r, y](double delta) { return make_pose(r, s * (half_pi - delta), y); }});
+  approaches.push_back(std::move(input));
+  return approaches;
+}
+
+}  // namespace
+
+const std::vector<Approach>& lock_approaches() {
+  static const std::vector<Approach> approaches = make_approaches();
+  return approaches;
+}
+
+const Approach* find_approach(std::string_view name) {
+  const auto& all = lock_approaches();
+  const auto it = std::find_if(all.begin(), all.end(), [&](const Approach& a) { return a.info.name == name; });
+  return it == all.end() ? nullptr : &*it;
+}
+
+double angle_for_distance(double d) { return 2 * std::asin(std::sqrt(d / 2)); }
+
+}  // namespace ominus::verify

@@ -1,0 +1,43 @@
+// The families of approach to gimbal lock that `ominus sweep` walks, each in
+// several directions and at both poles.  A direction maps an angle offset
+// delta to a pose at distance ~ 1 - cos(delta) from its lock (exactly, up to
+// the rounding of the angles to doubles: the sweep takes the distance from
+// the oracle).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ominus/pose.hpp"
+
+namespace ominus::verify {
+
+struct ApproachInfo {
+  std::string_view name;
+  std::string_view description;
+};
+
+// One direction of approach: the pose at angle offset delta from the lock.
+struct Direction {
+  std::string label;  // no commas: it is a CSV field
+  std::function<Pose(double delta)> pose_at;
+};
+
+struct Approach {
+  ApproachInfo info;
+  bool input_lock;  // the lock is the input's own (its pitch), not the output's
+  std::vector<Direction> directions;
+};
+
+// output_lock, pitch_family, roll_yaw_family, input_lock, in that order.
+const std::vector<Approach>& lock_approaches();
+
+// The approach of that name, or null.
+const Approach* find_approach(std::string_view name);
+
+// The angle delta off pi/2 at which 1 - |sin(pi/2 - delta)| = 1 - cos(delta) is d.
+double angle_for_distance(double d);
+
+}  // namespace ominus::verify

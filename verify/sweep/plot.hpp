@@ -1,0 +1,54 @@
+// Log-log line plots as PNG, drawn by gnuplot: a figure of one or more panels,
+// each a set of curves read from a data file.  The gnuplot script is written
+// next to the PNG (so a plot can be redrawn or restyled by hand), then gnuplot
+// runs on it.  gnuplot is optional: without it the caller keeps its data and
+// says the plots were skipped.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ominus::verify {
+
+struct Curve {
+  std::string title;   // the legend entry
+  int data_index = 0;  // gnuplot `index` in the figure's data file (blocks separated by two blank lines)
+  int x_column = 1;    // 1-based columns of that block
+  int y_column = 2;
+  std::string style;  // gnuplot style, e.g. "lines lw 2 lc rgb '#1b9e77'"
+};
+
+struct Panel {
+  std::string title;
+  std::vector<Curve> curves;
+};
+
+struct Figure {
+  std::string title;
+  std::string x_label, y_label;
+  std::filesystem::path data_file;  // every curve reads from it (a name relative to the PNG's directory)
+  std::vector<Panel> panels;        // laid out `columns` wide, row by row
+  int columns = 2;
+  double x_left = 0, x_right = 0;  // the x range, left to right (x_left > x_right draws toward 0 to the right)
+  double y_min = 0;                // the bottom of every panel's y range (0: gnuplot's choice)
+  // When set, a top axis labelled with c' = cos(theta') for an x that is 1 - |a_x| (c' = sqrt(x (2 - x))).
+  bool cos_pitch_top_axis = false;
+};
+
+// The gnuplot script that draws `figure` into `png` (pngcairo terminal).
+std::string gnuplot_script(const Figure& figure, const std::filesystem::path& png);
+
+struct PlotOutcome {
+  bool drawn = false;
+  std::string message;  // why not, when not drawn
+};
+
+// Writes the script as PNG-name.gp next to `png` and runs `gnuplot_program` on it, in the PNG's directory.
+PlotOutcome draw(const Figure& figure, const std::filesystem::path& png, const std::string& gnuplot_program);
+
+// The same for a script of the caller's (any other kind of plot).
+PlotOutcome draw_script(const std::string& script, const std::filesystem::path& png,
+                        const std::string& gnuplot_program);
+
+}  // namespace ominus::verify

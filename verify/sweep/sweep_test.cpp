@@ -1,0 +1,240 @@
+// `ominus sweep`: the CSV it writes, the numbers in it, its options, its plots.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "io/csv.hpp"
+#include "ominus/implementation.hpp"
+#include "sweep/sweep.hpp"
+
+namespace ominus::verify {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+
+  double number(std::size_t row, const std::string& column) const {
+    double v = 0;
+    std::string reason;
+    EXPECT_TRUE(csv::parse_number(rows.at(row).at(column), v, reason)) << column << ": " << reason;
+    return v;
+  }
+};
+
+Table read_csv(const fs::path& path) {
+  std::ifstream in(path);
+  Table t;
+  std::string line;
+  if (!std::getline(in, line)) return t;
+  for (std::string_view f : csv::split(line)) t.header.emplace_back(f);
+  while (std::getline(in, line)) {
+    const auto fields = csv::split(line);
+    EXPECT_EQ(fields.size(), t.header.size()) << line;
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < fields.size() && i < t.header.size(); ++i) row[t.header[i]] = std::string(fields[i]);
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+struct SweepRun {
+  int status;
+  std::string out, err;
+};
+
+fs::path fresh_directory(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("ominus-sweep-test-" + name + "-" + std::to_string(getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+SweepRun run(const SweepOptions& options) {
+  std::ostringstream out, err;
+  const int status = sweep(options, out, err);
+  return {status, out.str(), err.str()};
+}
+
+SweepOptions small_in(const fs::path& directory) {
+  SweepOptions o;
+  o.implementations = {"analytic", "reference"};
+  o.approaches = {"output_lock"};
+  o.from = 1e-2;
+  o.to = 1e-20;
+  o.points_per_decade = 1;
+  o.directory = directory;
+  o.plots = false;
+  return o;
+}
+
+// A sweep of analytic and reference from output_lock, 1e-2 .. 1e-20, one point a decade, no plots; its
+// directory is removed after the test.
+class Sweep : public ::testing::Test {
+ protected:
+  SweepOptions small(const std::string& name) {
+    directories_.push_back(fresh_directory(name));
+    return small_in(directories_.back());
+  }
+  void TearDown() override {
+    for (const fs::path& d : directories_) fs::remove_all(d);
+  }
+
+ private:
+  std::vector<fs::path> directories_;
+};
+
+TEST_F(Sweep, WritesOneRowPerPointAndImplementationUnderTheDocumentedHeader) {
+  const SweepOptions o = small("rows");
+  const SweepRun r = run(o);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Table t = read_csv(o.directory / "sweep.csv");
+  std::vector<std::string> expected;
+  for (const auto& [name, what] : sweep_columns()) expected.emplace_back(name);
+  EXPECT_EQ(t.header, expected);
+  for (const char* column : {"approach", "distance", "cos_pitch", "impl", "status", "jacobian_error", "condition",
+                             "oracle_jacobian_norm", "jacobian_norm", "rotation_error_ulps"})
+    EXPECT_NE(std::find(t.header.begin(), t.header.end(), column), t.header.end()) << column;
+  // output_lock: 4 roll-yaw pairs at 2 poles; 19 grid points 1e-2 .. 1e-20; 2 implementations.
+  EXPECT_EQ(t.rows.size(), 8u * 19 * 2);
+  std::map<std::string, int> per_pole;
+  for (const auto& row : t.rows) ++per_pole[row.at("pole")];
+  EXPECT_EQ(per_pole["+1"], per_pole["-1"]);
+  EXPECT_TRUE(fs::exists(o.directory / "sweep.md"));
+  EXPECT_NE(r.out.find("304 rows"), std::string::npos) << r.out;
+}
+
+TEST_F(Sweep, DistancesAreTheOraclesAndFollowTheGrid) {
+  const SweepOptions o = small("grid");
+  ASSERT_EQ(run(o).status, 0);
+  const Table t = read_csv(o.directory / "sweep.csv");
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const double target = t.number(i, "target"), distance = t.number(i, "distance"), c = t.number(i, "cos_pitch");
+    // Rounding the angles to doubles moves the distance a little; far more only where doubles run out.
+    if (target >= 1e-28) {
+      EXPECT_NEAR(std::log10(distance), std::log10(target), 0.05) << i;
+    }
+    EXPECT_NEAR(distance, c * c / (1 + std::sqrt(1 - c * c)), 1e-5 * distance) << i;  // 1 - |a_x| from c'
+  }
+}
+
+TEST_F(Sweep, AnalyticStaysAccurateWhileTheReferenceDegradesTowardLock) {
+  const SweepOptions o = small("accuracy");
+  ASSERT_EQ(run(o).status, 0);
+  const Table t = read_csv(o.directory / "sweep.csv");
+  double reference_far = 0, reference_near = 0;  // worst J error at 1 - |a_x| >= 1e-3, and in [1e-13, 1e-11]
+  int reference_singular = 0, analytic_rows = 0;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& row = t.rows[i];
+    const double distance = t.number(i, "distance"), error = t.number(i, "jacobian_error");
+    if (row.at("impl") == "analytic") {
+      ++analytic_rows;
+      EXPECT_EQ(row.at("status"), "ok") << i;
+      EXPECT_LT(error, 32 * 0x1p-53) << "at 1 - |a_x| = " << distance;
+      EXPECT_LT(t.number(i, "rotation_error_ulps"), 16) << "at 1 - |a_x| = " << distance;
+      continue;
+    }
+    if (row.at("status") == "singular") {
+      ++reference_singular;
+      EXPECT_EQ(row.at("finite"), "0");
+      EXPECT_EQ(row.at("jacobian_error"), "nan");  // written as such, not as a number
+      EXPECT_LT(distance, 1e-15);                  // 1 - a_x^2 rounds to 0 only there
+      continue;
+    }
+    if (distance >= 1e-3) reference_far = std::max(reference_far, error);
+    if (distance >= 1e-13 && distance <= 1e-11) reference_near = std::max(reference_near, error);
+  }
+  EXPECT_EQ(analytic_rows, 8 * 19);
+  EXPECT_LT(reference_far, 1e-12);  // ~ u / c'^2 = u / 2e-3
+  EXPECT_GT(reference_near, 1e-7);  // ~ u / c'^2 = u / (2e-12)
+  EXPECT_GT(reference_singular, 0);
+}
+
+TEST_F(Sweep, CountsNonFiniteResultsInTheSummary) {
+  const SweepOptions o = small("count");
+  const SweepRun r = run(o);
+  ASSERT_EQ(r.status, 0);
+  const Table t = read_csv(o.directory / "sweep.csv");
+  int non_finite = 0;
+  for (const auto& row : t.rows) non_finite += row.at("impl") == "reference" && row.at("finite") == "0";
+  ASSERT_GT(non_finite, 0);
+  EXPECT_NE(r.out.find("reference: "), std::string::npos);
+  EXPECT_NE(r.out.find(", " + std::to_string(non_finite) + " non-finite"), std::string::npos) << r.out;
+}
+
+TEST_F(Sweep, RejectsAnUnknownImplementationNamingTheKnownOnes) {
+  SweepOptions o = small("unknown");
+  o.implementations = {"analytic", "no_such_thing"};
+  const SweepRun r = run(o);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown implementation 'no_such_thing'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("analytic"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(o.directory / "sweep.csv"));
+}
+
+TEST_F(Sweep, RejectsAnUnknownApproachAndAnEmptyGrid) {
+  SweepOptions o = small("bad");
+  o.approaches = {"sideways"};
+  SweepRun r = run(o);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown approach 'sideways'"), std::string::npos) << r.err;
+  o = small("bad");
+  o.to = 0;
+  r = run(o);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--from"), std::string::npos) << r.err;
+}
+
+TEST_F(Sweep, ShowsProgressWhenAsked) {
+  SweepOptions o = small("progress");
+  o.progress = true;
+  const SweepRun r = run(o);
+  ASSERT_EQ(r.status, 0);
+  EXPECT_NE(r.err.find("ominus sweep: done, 152 in"), std::string::npos) << r.err;
+  o.progress = false;
+  EXPECT_EQ(run(o).err, "");  // not a terminal: quiet
+}
+
+TEST_F(Sweep, WithoutGnuplotWritesTheCsvAndSaysThePlotsWereSkipped) {
+  SweepOptions o = small("no-gnuplot");
+  o.plots = true;
+  o.gnuplot = "/nonexistent/gnuplot";
+  const SweepRun r = run(o);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(o.directory / "sweep.csv"));
+  EXPECT_NE(r.out.find("plot skipped: '/nonexistent/gnuplot' not found (install gnuplot-nox"), std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(o.directory / "sweep-jacobian.png"));
+}
+
+bool gnuplot_on_path() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
+
+TEST_F(Sweep, DrawsThreePngPlotsWithGnuplot) {
+  if (!gnuplot_on_path()) GTEST_SKIP() << "gnuplot is not installed (scripts/setup main installs gnuplot-nox)";
+  SweepOptions o = small("plots");
+  o.approaches = {"output_lock", "input_lock"};
+  o.plots = true;
+  const SweepRun r = run(o);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"sweep-jacobian.png", "sweep-norm.png", "sweep-rotation.png"}) {
+    const fs::path png = o.directory / name;
+    ASSERT_TRUE(fs::exists(png)) << r.out;
+    std::ifstream in(png, std::ios::binary);
+    char magic[8] = {};
+    in.read(magic, sizeof magic);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG") << name;
+    EXPECT_GT(fs::file_size(png), 10000u) << name;  // drawn, not an empty canvas
+    EXPECT_TRUE(fs::exists(o.directory / (std::string(name) + ".gp"))) << name;
+    EXPECT_FALSE(fs::exists(o.directory / (std::string(name) + ".log"))) << "gnuplot complained";
+  }
+  EXPECT_NE(r.out.find("plot: "), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ominus::verify
