@@ -52,6 +52,6 @@ set_tests_properties(cli.sweep_unknown_impl_message PROPERTIES
 set(gate_run $<TARGET_FILE:ominus> gate --baseline ${PROJECT_SOURCE_DIR}/reports/baseline --samples 500 --no-mutation)
 add_test(NAME gate.unchanged_passes COMMAND ${gate_run} --out gate-unchanged)
 add_test(NAME gate.catches_injected_sign_error
-         COMMAND sh -c "! \"$0\" \"$@\" --out gate-injected --inject analytic=analytic_sign_J45 && grep -q 'analytic, .*Jacobian error' gate-injected/gate.md" ${gate_run})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_injected_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd ${gate_run})
 set_tests_properties(gate.unchanged_passes gate.catches_injected_sign_error PROPERTIES LABELS gate
                      ENVIRONMENT "RC_PARAMS=max_success=30")

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "gate/gate.hpp"
+#include "gate/replay.hpp"
 #include "io/eval.hpp"
 #include "ominus/implementation.hpp"
 #include "report/report.hpp"
@@ -95,8 +96,9 @@ int run(int argc, char** argv, const std::function<void(CLI::App&)>& add_command
       "gate",
       "The regression gate: the checks of `report`, then accuracy per implementation and decade of distance\n"
       "  to lock against the committed baseline, and speed (time ratios of the paired benchmarks, paired/*)\n"
-      "  against the baseline's ratios.  Writes gate.md and the reports.  Exit 1 on a regression or a failed\n"
-      "  check, 2 when it cannot compare.");
+      "  against the baseline's ratios.  Writes gate.md and the reports (and JUnit XML with --junit).\n"
+      "  Exit status: 0 pass; 1 a regression or a failed check; 2 it could not run (bad or missing\n"
+      "  baseline, unknown implementation, bad option).");
   verify::GateOptions gate_options;
   std::uint64_t gate_fresh_seed = 0;
   gate->add_option("--out", gate_options.report.directory, "Directory for the reports")->capture_default_str();
@@ -117,11 +119,28 @@ int run(int argc, char** argv, const std::function<void(CLI::App&)>& add_command
   gate->add_flag("!--no-mutation", gate_options.report.mutation_analysis, "Skip the analytic mutation analysis");
   gate->add_option("--inject", gate_options.inject,
                    "implementation=mutant: check a mutant (props/mutants.cpp) in its place, to see the gate fail");
+  gate->add_option("--impl", gate_options.implementations,
+                   "Only these implementations (repeat, or a comma list; default: all registered)")
+      ->delimiter(',');
+  gate->add_option("--junit", gate_options.junit, "Also write every check as JUnit XML to this file");
+  gate_options.program = argc > 0 ? argv[0] : "ominus";
+
+  auto* check = app.add_subcommand(
+      "check",
+      "Run one property on one implementation with one seed and print the result (the shrunk counterexample\n"
+      "  on failure): the replay command that `gate` prints for each failure.  Exit 0 holds, 1 fails, 2 bad option.");
+  verify::ReplayOptions replay_options;
+  check->add_option("--property", replay_options.property, "Property name (see report.md)")->required();
+  check->add_option("--impl", replay_options.implementation, "Implementation")->required();
+  check->add_option("--seed", replay_options.seed, "RapidCheck seed")->capture_default_str();
+  check->add_option("--inject", replay_options.inject, "implementation=mutant, as for gate");
 
   add_sweep_subcommand(app);  // runs within the parse
   if (add_commands) add_commands(app);
 
   CLI11_PARSE(app, argc, argv);
+
+  if (check->parsed()) return verify::replay(replay_options, std::cout, std::cerr);
 
   if (gate->parsed()) {
     if (gate_fresh->count() > 0) gate_options.report.fresh_seed = gate_fresh_seed;

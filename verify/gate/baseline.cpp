@@ -51,15 +51,16 @@ double number(const std::string& field) {
   return v;
 }
 
-std::string decade_name(const std::string& implementation, int decade) {
-  return implementation + ", 1 - \\|a_x\\| decade 1e" + std::to_string(decade);
-}
 
 std::string both(const std::string& what, double baseline, double current) {
   return what + " " + sci(baseline) + " -> " + sci(current);
 }
 
 }  // namespace
+
+std::string decade_name(const std::string& implementation, int decade) {
+  return implementation + ", 1 - \\|a_x\\| decade 1e" + std::to_string(decade);
+}
 
 AccuracyTable accuracy_table(const std::vector<std::pair<std::string, AccuracyByDecade>>& measured) {
   AccuracyTable table;

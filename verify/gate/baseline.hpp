@@ -49,6 +49,9 @@ struct Finding {
   std::string what;     // the quantity and both values
 };
 
+// The name of an accuracy cell in findings (Markdown: the bars escaped).
+std::string decade_name(const std::string& implementation, int decade);
+
 // Accuracy: a regression when an error exceeds twice its baseline (and the
 // baseline by more than a few u), or when more results are non-finite or
 // singular.  `current` must come from a sample no larger than the baseline's,

@@ -8,48 +8,78 @@
 
 #include "gate/baseline.hpp"
 #include "gate/bench_results.hpp"
+#include "gate/junit.hpp"
+#include "gate/replay.hpp"
 #include "report/report_format.hpp"
 
 namespace ominus::verify {
 namespace {
 
-// The registered subjects, with the injected mutants in place of the
-// implementations they name (keeping the implementation's name, so that the
-// baseline's rows apply to them).
-std::vector<props::Subject> subjects_with(const std::vector<std::string>& inject) {
-  std::vector<props::Subject> subjects = props::registered_subjects();
-  for (const std::string& spec : inject) {
-    const auto eq = spec.find('=');
-    const props::Subject* mutant = eq == std::string::npos ? nullptr : props::find_mutant(spec.substr(eq + 1));
-    if (mutant == nullptr) throw std::invalid_argument("--inject " + spec + ": expected implementation=mutant");
-    bool found = false;
-    for (props::Subject& s : subjects)
-      if (s.name == spec.substr(0, eq)) {
-        s = *mutant;
-        s.name = spec.substr(0, eq);
-        found = true;
-      }
-    if (!found) throw std::invalid_argument("--inject " + spec + ": no such implementation");
-  }
-  return subjects;
+std::string replay_line(const GateOptions& options, const PropertyRun& r, std::uint64_t seed) {
+  return replay_command(options.program, std::string(r.property->name), r.subject, options.inject, seed);
 }
 
-std::vector<Finding> property_findings(const ReportRun& run) {
+std::vector<Finding> property_findings(const ReportRun& run, const GateOptions& options) {
   std::vector<Finding> findings;
   for (const PropertyRun& r : run.property_runs)
     for (const auto& [outcome, seed] : {std::pair{&r.fixed_seed, run.fixed_seed}, {&r.fresh_seed, run.fresh_seed}})
       if (!outcome->passed)
         findings.push_back({Finding::Kind::regression, outcome->id,
                             "property fails with seed " + std::to_string(seed) + " after " +
-                                std::to_string(outcome->successes) + " cases; replay: `RC_PARAMS=\"seed=" +
-                                std::to_string(seed) + "\" ctest --test-dir build/test -R '" + std::string(r.property->name) +
-                                "__" + r.subject + "'`"});
+                                std::to_string(outcome->successes) + " cases; replay: `" +
+                                replay_line(options, r, seed) + "`"});
   for (const MutantRun& r : run.mutant_runs)
     if (r.outcome.passed)
       findings.push_back({Finding::Kind::regression, r.outcome.id, "a mutant the property must reject survived"});
   if (props::score(run.verdicts).survived > 0)
     findings.push_back({Finding::Kind::regression, "analytic mutation set", "a mutant survived (mutation.md)"});
   return findings;
+}
+
+// Every check as a JUnit test case: each property on each implementation and
+// seed, each mutant a property must reject, each accuracy cell, each paired
+// benchmark; the failures are the gate's regressions.
+std::vector<JunitSuite> junit_suites(const ReportRun& run, const GateOptions& options, const AccuracyTable& accuracy,
+                                     const std::map<BenchKey, double>& speed, const std::vector<Finding>& findings) {
+  const auto failure_of = [&](const std::string& subject) -> std::optional<JunitFailure> {
+    std::optional<JunitFailure> failure;
+    for (const Finding& f : findings)
+      if (f.kind == Finding::Kind::regression && f.subject == subject) {
+        if (!failure) failure = JunitFailure{f.what, ""};
+        failure->details += f.what + "\n";
+      }
+    return failure;
+  };
+  JunitSuite properties{"properties", {}}, mutants{"mutants", {}}, cells{"accuracy", {}}, benchmarks{"speed", {}};
+  for (const PropertyRun& r : run.property_runs)
+    for (const auto& [outcome, seed] : {std::pair{&r.fixed_seed, run.fixed_seed}, {&r.fresh_seed, run.fresh_seed}}) {
+      JunitCase c{std::string(r.property->name) + "__" + r.subject + " (seed " + std::to_string(seed) + ")", {}};
+      if (!outcome->passed)
+        c.failure = JunitFailure{std::string(r.property->claim) + ": fails after " +
+                                     std::to_string(outcome->successes) + " cases",
+                                 outcome->message + "\nReplay: " + replay_line(options, r, seed) + "\n"};
+      properties.cases.push_back(std::move(c));
+    }
+  for (const MutantRun& r : run.mutant_runs) {
+    JunitCase c{std::string(r.property->name) + " rejects " + r.mutant->name, {}};
+    if (r.outcome.passed) c.failure = JunitFailure{"a mutant the property must reject survived", r.outcome.message};
+    mutants.cases.push_back(std::move(c));
+  }
+  for (const auto& [key, record] : accuracy) {
+    const std::string subject = decade_name(key.first, key.second);
+    std::string name = subject;
+    std::erase(name, '\\');
+    cells.cases.push_back({name, failure_of(subject)});
+  }
+  for (const auto& [key, ratio] : speed) {
+    const std::string subject = key.name + ", " + std::to_string(key.threads) + " thread(s)";
+    benchmarks.cases.push_back({subject, failure_of(subject)});
+  }
+  std::vector<JunitSuite> suites = {properties, mutants, cells};
+  if (!speed.empty()) suites.push_back(benchmarks);
+  if (props::score(run.verdicts).survived > 0 || !run.verdicts.empty())
+    suites.push_back({"mutation", {{"analytic mutation set", failure_of("analytic mutation set")}}});
+  return suites;
 }
 
 int count(const std::vector<Finding>& findings, Finding::Kind kind) {
@@ -81,7 +111,7 @@ int gate(const GateOptions& options) {
   SpeedBaseline speed_baseline;
   std::map<BenchKey, double> speed, throughput;  // the paired ratios; medians for the report
   try {
-    report_options.subjects = subjects_with(options.inject);
+    report_options.subjects = select_subjects(options.implementations, options.inject);
     if (!options.update_baseline) {
       accuracy_baseline = read_accuracy_csv(options.baseline / "accuracy.csv");
       if (accuracy_baseline.seed != report_options.fixed_seed ||
@@ -122,7 +152,7 @@ int gate(const GateOptions& options) {
     std::cerr << "ominus gate: wrote the baseline in " << options.baseline.string() << "\n";
   }
 
-  std::vector<Finding> findings = property_findings(run);
+  std::vector<Finding> findings = property_findings(run, options);
   if (!options.update_baseline) {
     const std::vector<Finding> accuracy_findings = compare_accuracy(accuracy_baseline, accuracy);
     findings.insert(findings.end(), accuracy_findings.begin(), accuracy_findings.end());
@@ -178,6 +208,10 @@ int gate(const GateOptions& options) {
   summary << "**Regression gate: " << (pass ? "PASS" : "FAIL") << "** - " << regressions
           << " regression(s) against the baseline; details in [gate.md](gate.md).\n\n";
   write_reports(run, report_options, {summary.str(), throughput});
+  if (options.junit && !write_junit(*options.junit, "ominus.gate", junit_suites(run, options, accuracy, speed, findings))) {
+    std::cerr << "ominus gate: cannot write " << options.junit->string() << "\n";
+    return 2;
+  }
   std::cerr << "ominus gate: " << regressions << " regression(s); wrote gate.md; verdict "
             << (pass && run.pass() ? "PASS" : "FAIL") << "\n";
   return pass && run.pass() ? 0 : 1;

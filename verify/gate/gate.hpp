@@ -28,10 +28,17 @@ struct GateOptions {
   // "implementation=mutant": run the checks on a mutant (props/mutants.cpp) in
   // place of the implementation, to show that the gate catches it.
   std::vector<std::string> inject;
+  // Only these registered implementations (a consumer's, say); empty: all.
+  std::vector<std::string> implementations;
+  // JUnit XML of every check (gate/junit.hpp), for a CI system's test view.
+  std::optional<std::filesystem::path> junit;
+  // The tool's name as invoked, for the replay commands the gate prints.
+  std::string program = "ominus";
 };
 
-// 0: no regression and every check passes; 1: a regression or a failed
-// check; 2: the gate could not run (bad baseline, bad option).
+// Exit status: 0 when there is no regression and every check passes; 1 on a
+// regression or a failed check; 2 when the gate could not run (a bad or
+// missing baseline, an unknown implementation, a bad option).
 int gate(const GateOptions& options);
 
 }  // namespace ominus::verify

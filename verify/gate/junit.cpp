@@ -1,0 +1,73 @@
+#include "gate/junit.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace ominus::verify {
+namespace {
+
+// Text and attribute values: the five entities, and the control characters
+// XML 1.0 does not allow at all (a counterexample is printed text, but a
+// property's log could hold anything) as '?'.
+std::string escaped(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t' && c != '\r')
+          out += '?';
+        else
+          out += c;
+    }
+  }
+  return out;
+}
+
+int failures(const JunitSuite& suite) {
+  int n = 0;
+  for (const JunitCase& c : suite.cases) n += c.failure.has_value();
+  return n;
+}
+
+}  // namespace
+
+std::string junit_xml(const std::string& name, const std::vector<JunitSuite>& suites) {
+  int tests = 0, failed = 0;
+  for (const JunitSuite& s : suites) tests += static_cast<int>(s.cases.size()), failed += failures(s);
+  std::ostringstream xml;
+  xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<testsuites name=\"" << escaped(name) << "\" tests=\"" << tests << "\" failures=\"" << failed
+      << "\" errors=\"0\">\n";
+  for (const JunitSuite& s : suites) {
+    xml << "  <testsuite name=\"" << escaped(s.name) << "\" tests=\"" << s.cases.size() << "\" failures=\""
+        << failures(s) << "\" errors=\"0\" skipped=\"0\">\n";
+    for (const JunitCase& c : s.cases) {
+      xml << "    <testcase classname=\"" << escaped(name + "." + s.name) << "\" name=\"" << escaped(c.name)
+          << "\" time=\"" << c.seconds << "\"";
+      if (!c.failure) {
+        xml << "/>\n";
+        continue;
+      }
+      xml << ">\n      <failure message=\"" << escaped(c.failure->message) << "\" type=\"regression\">"
+          << escaped(c.failure->details) << "</failure>\n    </testcase>\n";
+    }
+    xml << "  </testsuite>\n";
+  }
+  xml << "</testsuites>\n";
+  return xml.str();
+}
+
+bool write_junit(const std::filesystem::path& file, const std::string& name, const std::vector<JunitSuite>& suites) {
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  std::ofstream out(file);
+  out << junit_xml(name, suites);
+  return static_cast<bool>(out);
+}
+
+}  // namespace ominus::verify

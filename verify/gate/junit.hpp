@@ -1,0 +1,34 @@
+// JUnit XML, the report format CI systems read (GitLab, Jenkins, GitHub
+// actions' test reporters): one <testsuite> per kind of check, one <testcase>
+// per check, a <failure> with the message and details where it failed.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ominus::verify {
+
+struct JunitFailure {
+  std::string message;  // one line
+  std::string details;  // e.g. the shrunk counterexample and the replay line
+};
+
+struct JunitCase {
+  std::string name;
+  std::optional<JunitFailure> failure;
+  double seconds = 0;
+};
+
+struct JunitSuite {
+  std::string name;
+  std::vector<JunitCase> cases;
+};
+
+// The document, with the characters XML forbids in text replaced; false when
+// the file cannot be written.
+std::string junit_xml(const std::string& name, const std::vector<JunitSuite>& suites);
+bool write_junit(const std::filesystem::path& file, const std::string& name, const std::vector<JunitSuite>& suites);
+
+}  // namespace ominus::verify
