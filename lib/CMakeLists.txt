@@ -1,7 +1,7 @@
 # ominus::ominus: the implementations, the registry, compose and the
 # convention adapters.  A shared library, so that its private dependencies
 # (SLEEF) stay off a consumer's link line: its public dependency is Eigen only.
-add_library(ominus_core
+add_library(ominus_core ${OMINUS_LIBRARY_TYPE}
   registry.cpp
   recommended.cpp
   compose.cpp
@@ -52,7 +52,7 @@ set_property(GLOBAL PROPERTY OMINUS_SIMD_KERNEL_FLAGS "simd_avx512.cpp: ${avx512
 # ominus::oracle.  Not a competitor: a separate library, linked by the
 # properties, the reports and the command-line tool.  Its header has only the
 # double-precision entry points, so Boost and libquadmath stay private.
-add_library(ominus_oracle oracle.cpp)
+add_library(ominus_oracle ${OMINUS_LIBRARY_TYPE} oracle.cpp)
 add_library(ominus::oracle ALIAS ominus_oracle)
 set_target_properties(ominus_oracle PROPERTIES EXPORT_NAME oracle
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

@@ -29,7 +29,7 @@ target_link_libraries(ominus_mutants_rejected_test PRIVATE ominus_props GTest::g
 gtest_discover_tests(ominus_mutants_rejected_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS props)
 
 add_executable(ominus_oracle_test oracle_test.cpp)
-target_link_libraries(ominus_oracle_test PRIVATE ominus_oracle GTest::gtest GTest::gtest_main ominus_warnings)
+target_link_libraries(ominus_oracle_test PRIVATE ominus_oracle Boost::headers quadmath GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_oracle_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
 
 add_executable(ominus_conventions_test conventions_test.cpp)

@@ -77,11 +77,12 @@ void extreme_inputs_follow_the_contract(const Subject& s) {
   RC_ASSERT(r.pose.tail<3>().allFinite());
   RC_ASSERT(has_canonical_angles(r.pose));
   RC_ASSERT(std::isfinite(r.cos_pitch) && r.cos_pitch >= 0 && r.cos_pitch <= 1);
-  if (r.status == Status::ok) RC_ASSERT(J.bottomRows<3>().allFinite());
+  // (A value-only subject has no J to judge: Subject::has_jacobian.)
+  if (r.status == Status::ok && s.has_jacobian) RC_ASSERT(J.bottomRows<3>().allFinite());
   // The translation part only where it is representable.
   if (kind == "finite") {
     RC_ASSERT(r.pose.head<3>().allFinite());
-    if (r.status == Status::ok) RC_ASSERT(J.topRows<3>().allFinite());
+    if (r.status == Status::ok && s.has_jacobian) RC_ASSERT(J.topRows<3>().allFinite());
   }
 }
 

@@ -1,1 +1,21 @@
-# The consumer's view, typed as the README tells a user to type it.
+# The consumer's view, typed as README's "Using ominus in your project" tells
+# a user to type it: the installed package, FetchContent, the .deb, and the
+# stable test names a CI tracks.  (Label `package`: these build other
+# projects, so the sanitizer run leaves them out.)
+add_test(NAME package.consumer_installed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer_installed.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/consumer-installed)
+add_test(NAME package.consumer_fetchcontent
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer_fetchcontent.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/consumer-fetchcontent)
+add_test(NAME package.deb_contents
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_contents.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deb)
+set_tests_properties(package.consumer_installed package.consumer_fetchcontent package.deb_contents PROPERTIES
+                     LABELS package RUN_SERIAL TRUE TIMEOUT 1200)
+
+add_test(NAME tests.names_are_stable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stable_names.sh --build ${PROJECT_BINARY_DIR})
+# ... and the check itself fails on a parameter dump.
+add_test(NAME tests.names_check_rejects_a_dump
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stable_names.sh ${CMAKE_CURRENT_SOURCE_DIR}/unstable_name.list)
+set_tests_properties(tests.names_check_rejects_a_dump PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(tests.names_are_stable tests.names_check_rejects_a_dump PROPERTIES LABELS names)
