@@ -1,9 +1,9 @@
 # The libFuzzer target of the CSV reader, alone (preset `fuzz`: clang++-14,
 # -fsanitize=fuzzer,address,undefined).  The reader needs only the standard
 # library, so nothing else is built.
-add_executable(csv_reader_fuzz csv_reader_fuzz.cpp ${PROJECT_SOURCE_DIR}/cli/csv.cpp
-                               ${PROJECT_SOURCE_DIR}/cli/csv_reader.cpp)
-target_include_directories(csv_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+add_executable(csv_reader_fuzz csv_reader_fuzz.cpp ${PROJECT_SOURCE_DIR}/verify/io/csv.cpp
+                               ${PROJECT_SOURCE_DIR}/verify/io/csv_reader.cpp)
+target_include_directories(csv_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/verify)
 target_compile_options(csv_reader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                                                -fno-omit-frame-pointer)
 target_link_options(csv_reader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
