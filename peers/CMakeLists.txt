@@ -3,6 +3,15 @@
 find_package(mrpt-poses QUIET)      # libmrpt-poses-dev: target mrpt::poses
 find_package(Ceres 2.1 QUIET)       # libceres-dev: only its headers (Jet, rotation.h) are used
 find_package(orocos_kdl QUIET)      # liborocos-kdl-dev: variables, no imported target
+# libtf2-dev: only its header-inline LinearMath (tf2Scalar = double).  Not find_package(tf2): its
+# catkin-generated config needs catkin's genmsg and stops the configuration, QUIET or not.
+find_path(TF2_LINEARMATH_INCLUDE_DIR tf2/LinearMath/Transform.h)
+# libbullet-dev ships a single and a double build; the double one has its own config file, which
+# defines BT_USE_DOUBLE_PRECISION (BULLET_DEFINITIONS) and names the *-float64 libraries.
+find_package(Bullet QUIET CONFIGS BulletConfig-float64.cmake)
+find_package(urdfdom_headers QUIET) # liburdfdom-headers-dev: header-only, urdf_model/pose.h
+# libeigen3-dev ships unsupported/ beside Eigen/ (the project needs Eigen anyway).
+find_path(EIGEN_EULER_ANGLES_INCLUDE_DIR unsupported/Eigen/EulerAngles HINTS ${EIGEN3_INCLUDE_DIRS} PATH_SUFFIXES eigen3)
 
 set(peer_names)
 set(peer_sources)
@@ -27,8 +36,37 @@ if(orocos_kdl_FOUND)
   list(APPEND peer_libraries "Orocos KDL ${orocos_kdl_VERSION}")
 endif()
 
+if(TF2_LINEARMATH_INCLUDE_DIR)
+  list(APPEND peer_names tf2_transform)
+  list(APPEND peer_sources tf2_transform.cpp)
+  list(APPEND peer_conventions_tests tf2_conventions_test.cpp)
+  # No CMake version to ask (see find_path above): the package's manifest has it.
+  file(STRINGS ${TF2_LINEARMATH_INCLUDE_DIR}/../share/tf2/package.xml tf2_version_line REGEX "<version>")
+  string(REGEX REPLACE ".*<version>(.*)</version>.*" "\\1" tf2_version "${tf2_version_line}")
+  list(APPEND peer_libraries "tf2 ${tf2_version}")
+endif()
+if(BULLET_FOUND)
+  list(APPEND peer_names bullet_euler_zyx bullet_euler_ypr)
+  list(APPEND peer_sources bullet_euler_zyx.cpp bullet_euler_ypr.cpp)
+  list(APPEND peer_conventions_tests bullet_conventions_test.cpp)
+  list(APPEND peer_libraries "Bullet ${BULLET_VERSION_STRING} (double)")
+endif()
+if(urdfdom_headers_FOUND)
+  list(APPEND peer_names urdf_rotation)
+  list(APPEND peer_sources urdf_rotation.cpp)
+  list(APPEND peer_conventions_tests urdf_conventions_test.cpp)
+  list(APPEND peer_libraries "urdfdom_headers ${urdfdom_headers_VERSION}")
+endif()
+if(EIGEN_EULER_ANGLES_INCLUDE_DIR)
+  list(APPEND peer_names eigen_euler_angles eigen_euler_system)
+  list(APPEND peer_sources eigen_euler_angles.cpp eigen_euler_system.cpp)
+  list(APPEND peer_conventions_tests eigen_conventions_test.cpp)
+  list(APPEND peer_libraries "Eigen ${Eigen3_VERSION}")
+endif()
+
 if(NOT peer_names)
-  message(STATUS "ominus peers: none found (install libmrpt-poses-dev, libceres-dev, liborocos-kdl-dev)")
+  message(STATUS "ominus peers: none found (install libmrpt-poses-dev, libceres-dev, liborocos-kdl-dev, "
+                 "libtf2-dev, libbullet-dev, liburdfdom-headers-dev)")
   return()
 endif()
 string(JOIN ", " peer_names_text ${peer_names})
@@ -58,6 +96,28 @@ if(orocos_kdl_FOUND)
   target_include_directories(ominus_peers SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(ominus_peers PRIVATE ${orocos_kdl_LIBRARIES})
 endif()
+# The header-inline libraries: their include directories and definitions, on every target that
+# includes their headers (the adapters and the conventions tests).
+function(ominus_use_header_peers target)
+  if(TF2_LINEARMATH_INCLUDE_DIR)
+    target_include_directories(${target} SYSTEM PRIVATE ${TF2_LINEARMATH_INCLUDE_DIR})
+  endif()
+  if(BULLET_FOUND)
+    # BT_USE_DOUBLE_PRECISION on every file that includes Bullet: its classes change layout with it.
+    # btTransform and btMatrix3x3 are inline in their headers; LinearMath-float64 is linked so that
+    # anything that is not resolves to the double build, never to the single one.
+    target_include_directories(${target} SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
+    target_compile_definitions(${target} PRIVATE BT_USE_DOUBLE_PRECISION)
+    target_link_libraries(${target} PRIVATE ${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS}/libLinearMath-float64.so)
+  endif()
+  if(urdfdom_headers_FOUND)
+    target_include_directories(${target} SYSTEM PRIVATE ${urdfdom_headers_INCLUDE_DIRS})
+  endif()
+  if(EIGEN_EULER_ANGLES_INCLUDE_DIR)
+    target_include_directories(${target} SYSTEM PRIVATE ${EIGEN_EULER_ANGLES_INCLUDE_DIR})
+  endif()
+endfunction()
+ominus_use_header_peers(ominus_peers)
 
 if(NOT OMINUS_BUILD_TESTS)
   return()
@@ -69,6 +129,7 @@ include(GoogleTest)
 add_executable(ominus_peers_test peers_test.cpp)
 target_link_libraries(ominus_peers_test PRIVATE ominus_peers ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_peers_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peers)
+
 
 # Each library's conventions, checked numerically; the Jacobian recovery from J Sigma J^T.
 add_executable(ominus_peers_conventions_test jacobian_from_covariance_test.cpp ${peer_conventions_tests})
@@ -86,4 +147,5 @@ if(orocos_kdl_FOUND)
   target_include_directories(ominus_peers_conventions_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(ominus_peers_conventions_test PRIVATE ${orocos_kdl_LIBRARIES})
 endif()
+ominus_use_header_peers(ominus_peers_conventions_test)
 gtest_discover_tests(ominus_peers_conventions_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peers)

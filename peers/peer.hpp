@@ -32,4 +32,17 @@ inline void no_jacobian(Jacobian* J_inv_t) {
   if (J_inv_t != nullptr) J_inv_t->setConstant(std::numeric_limits<double>::quiet_NaN());
 }
 
+// A pose from a library's translation and angles, in our order.
+inline Pose pose_of(double x, double y, double z, double roll, double pitch, double yaw) {
+  Pose t;
+  t << x, y, z, roll, pitch, yaw;
+  return t;
+}
+
+// The result of a value-only peer: its pose, and J (when asked) all NaN.
+inline PoseResult value_only_result(const Pose& inverse, Jacobian* J_inv_t) {
+  no_jacobian(J_inv_t);
+  return peer_result(inverse);
+}
+
 }  // namespace ominus::peer
