@@ -8,10 +8,13 @@
 #include <sstream>
 
 #include "accuracy.hpp"
+#include "angle_ranges.hpp"
 #include "check.hpp"
 #include "generators.hpp"
 #include "judging.hpp"
+#include "lock_sweep.hpp"
 #include "peer.hpp"
+#include "peer_notes.hpp"
 #include "report_format.hpp"
 
 namespace ominus::cli {
@@ -69,6 +72,110 @@ OracleSample with_reduced_angles(const OracleSample& sample) {
     reduced.truth.push_back(oracle::inverse(t));
   }
   return reduced;
+}
+
+// The implementation behind a subject: a peer, or one of the registry (analytic, for scale).
+const Implementation* implementation_named(std::string_view name) {
+  for (const Implementation* p : peers())
+    if (p->name == name) return p;
+  return find_implementation(name);
+}
+
+std::string pose_text(const Pose& t) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "[" << t[0];
+  for (int i = 1; i < 6; ++i) s << ", " << t[i];
+  s << "]";
+  return s.str();
+}
+
+std::string range_text(const peer::AngleRanges& r, int angle) {
+  return "[" + fixed(r.min[angle], 4) + ", " + fixed(r.max[angle], 4) + "]";
+}
+
+// Per peer: how close to lock its rotation stays within 1e-12 rad, its angles' ranges, what a user who takes
+// them for canonical ones gets, and (checked by hand, peer_notes.cpp) the cause and what to do instead.
+void per_peer_verdicts(std::ostringstream& md, const std::vector<const Subject*>& measured,
+                       const OracleSample& generic, const OracleSample& sample) {
+  std::vector<Pose> generic_truth, sample_truth;
+  for (const oracle::Inverse& e : generic.truth) generic_truth.push_back(e.pose);
+  for (const oracle::Inverse& e : sample.truth) sample_truth.push_back(e.pose);
+  md << "\n## Verdicts per peer\n\n"
+     << "**Safe down to**: a sweep over the output's distance to lock 1 - |a_x| (peers/lock_sweep.cpp): one input "
+     << "per decade from 1e-1 to 1e-32, " << "4 directions of approach (output roll and yaw), both poles, the rotation "
+     << "against the oracle; the smallest distance down to which every point from 1e-1 on is within "
+     << sci(peer::kSafeRotationError, 0) << " rad, and the worst error at any point closer to lock. "
+     << "**Angles**: the ranges of the returned roll, pitch, yaw over the " << sample.poses.size()
+     << " mixed poses, how many are outside the canonical ranges (roll, yaw in (-pi, pi], pitch in [-pi/2, pi/2]), "
+     << "and, over the " << generic.poses.size() << " generic poses, the largest |returned - canonical| of one "
+     << "angle: what a user who reads the angles as canonical is off by (0 where they are the canonical ones). "
+     << "`analytic` is ours, for scale.\n\n"
+     << "| subject | safe down to 1 - \\|a_x\\| = | worst error below [rad] | roll | pitch | yaw | "
+        "non-canonical (mixed) | off by, read as canonical [rad] |\n|---|---|---|---|---|---|---|---|\n";
+  struct Row {
+    const Subject* subject;
+    peer::LockSweep sweep;
+    peer::AngleRanges generic_ranges;
+  };
+  std::vector<Row> rows;
+  for (const Subject* s : measured) {
+    const Implementation* impl = implementation_named(s->name);
+    const peer::AngleRanges ranges = peer::angle_ranges(*impl, sample.poses, sample_truth);
+    Row row{s, peer::sweep_lock(*impl), peer::angle_ranges(*impl, generic.poses, generic_truth)};
+    md << "| " << s->name << " | "
+       << (row.sweep.safe_down_to ? sci(*row.sweep.safe_down_to, 0) : std::string("not even 1e-1")) << " | "
+       << (row.sweep.first_unsafe ? sci(row.sweep.worst_below, 1) : std::string("-")) << " | "
+       << range_text(ranges, 0) << " | " << range_text(ranges, 1) << " | " << range_text(ranges, 2) << " | "
+       << ranges.non_canonical << " of " << ranges.cases << " (" << ranges.minus_pi << " only by a -pi) | " << sci(row.generic_ranges.max_angle_difference, 1)
+       << " |\n";
+    rows.push_back(std::move(row));
+  }
+  md << "\n### The sweep to lock: rotation error by decade, max [rad]\n\n"
+     << "Each row: the 8 inputs (4 directions, 2 poles) made at that 1 - |a_x|; the distance the oracle measures "
+     << "for them may differ below 1e-30, where the double input cannot express it. NaN: a non-finite pose.\n\n"
+     << "| 1 - \\|a_x\\| |";
+  for (const Row& row : rows) md << " " << row.subject->name << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < rows.size(); ++i) md << "---|";
+  md << "\n";
+  for (std::size_t first = 0; first < rows.front().sweep.points.size();) {
+    const int decade = rows.front().sweep.points[first].decade;
+    md << "| 1e-" << decade << " |";
+    std::size_t end = first;
+    for (const Row& row : rows) {
+      double worst = 0;
+      for (end = first; end < row.sweep.points.size() && row.sweep.points[end].decade == decade; ++end)
+        if (!(row.sweep.points[end].rotation_error <= worst)) worst = row.sweep.points[end].rotation_error;
+      md << " " << sci(worst, 1) << " |";
+    }
+    md << "\n";
+    first = end;
+  }
+  for (const Row& row : rows) {
+    const peer::LockSweep& sweep = row.sweep;
+    md << "\n### " << row.subject->name << "\n\n";
+    if (sweep.first_unsafe) {
+      const peer::LockSweepPoint& p = sweep.points[*sweep.first_unsafe];
+      const peer::LockSweepPoint& w = sweep.points[sweep.worst];
+      md << "- Rotation within " << sci(peer::kSafeRotationError, 0) << " rad down to 1 - |a_x| = "
+         << (sweep.safe_down_to ? sci(*sweep.safe_down_to, 0) : std::string("(not even 1e-1)"))
+         << "; the first point beyond: 1 - |a_x| = " << sci(p.distance, 2) << ", error " << sci(p.rotation_error, 2)
+         << " rad at t = `" << pose_text(p.input) << "`; the worst: 1 - |a_x| = " << sci(w.distance, 2) << ", error "
+         << sci(w.rotation_error, 2) << " rad at t = `" << pose_text(w.input) << "`.\n";
+    } else {
+      md << "- Rotation within " << sci(peer::kSafeRotationError, 0) << " rad at every point of the sweep, down to "
+         << "1 - |a_x| = " << sci(*sweep.safe_down_to, 0) << " (worst " << sci(sweep.points[sweep.worst].rotation_error, 2)
+         << " rad).\n";
+    }
+    if (row.generic_ranges.max_angle_difference > peer::kSafeRotationError)
+      md << "- Read as canonical angles, off by " << sci(row.generic_ranges.max_angle_difference, 3)
+         << " rad in one angle at t = `" << pose_text(row.generic_ranges.worst_input) << "` (its rotation is right).\n";
+    if (const peer::PeerNotes* notes = peer::notes_for(row.subject->name)) {
+      md << "- Cause (checked by hand, peers/README.md): " << notes->cause << "\n";
+      md << "- What to do instead: " << notes->advice << "\n";
+    }
+  }
 }
 
 }  // namespace
@@ -131,6 +238,9 @@ int peers_report(const PeersReportOptions& options) {
     for (std::size_t i = 0; i < peer_subjects.size(); ++i) md << " " << verdict_cell(verdicts[row + i]) << " |";
     md << "\n";
   }
+
+  std::cerr << "ominus peers: sweep to lock and angle ranges\n";
+  per_peer_verdicts(md, measured, generic, sample);
 
   md << "\n## Findings\n\nEach failure with its claim and the shrunk counterexample as the harness prints it "
      << "(the pose, then what the property logged on it).\n";

@@ -79,10 +79,11 @@ string(JOIN "" peer_list ${peer_lines})
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/peers.list CONTENT "${peer_list}")
 string(JOIN ", " peer_libraries_text ${peer_libraries})
 
-add_library(ominus_peers peers.cpp jacobian_from_covariance.cpp ${peer_sources})
+add_library(ominus_peers peers.cpp jacobian_from_covariance.cpp lock_sweep.cpp angle_ranges.cpp peer_notes.cpp ${peer_sources})
 target_include_directories(ominus_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(ominus_peers PRIVATE OMINUS_PEER_LIBRARIES="${peer_libraries_text}")
-target_link_libraries(ominus_peers PUBLIC ominus_core PRIVATE ominus_warnings)
+# ominus_props and the oracle: the sweep to lock and the angle ranges of `ominus peers` judge with them.
+target_link_libraries(ominus_peers PUBLIC ominus_core PRIVATE ominus_props ominus_oracle ominus_warnings)
 if(mrpt-poses_FOUND)
   target_link_libraries(ominus_peers PRIVATE mrpt::poses)
 endif()
