@@ -131,6 +131,10 @@ add_executable(ominus_peers_test peers_test.cpp)
 target_link_libraries(ominus_peers_test PRIVATE ominus_peers ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_peers_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peers)
 
+# The judging catches a deliberately broken copy of a correct peer.
+add_executable(ominus_broken_peer_test broken_peer_test.cpp)
+target_link_libraries(ominus_broken_peer_test PRIVATE ominus_peers ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_broken_peer_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peers)
 
 # Each library's conventions, checked numerically; the Jacobian recovery from J Sigma J^T.
 add_executable(ominus_peers_conventions_test jacobian_from_covariance_test.cpp ${peer_conventions_tests})
