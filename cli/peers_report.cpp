@@ -96,14 +96,15 @@ std::string range_text(const peer::AngleRanges& r, int angle) {
 
 // Per peer: how close to lock its rotation stays within 1e-12 rad, its angles' ranges, what a user who takes
 // them for canonical ones gets, and (checked by hand, peer_notes.cpp) the cause and what to do instead.
-void per_peer_verdicts(std::ostringstream& md, const std::vector<const Subject*>& measured,
-                       const OracleSample& generic, const OracleSample& sample) {
+void per_peer_verdicts(std::ostringstream& md, const std::vector<const Subject*>& measured, const OracleSample& generic,
+                       const OracleSample& sample) {
   std::vector<Pose> generic_truth, sample_truth;
   for (const oracle::Inverse& e : generic.truth) generic_truth.push_back(e.pose);
   for (const oracle::Inverse& e : sample.truth) sample_truth.push_back(e.pose);
   md << "\n## Verdicts per peer\n\n"
      << "**Safe down to**: a sweep over the output's distance to lock 1 - |a_x| (peers/lock_sweep.cpp): one input "
-     << "per decade from 1e-1 to 1e-32, " << "4 directions of approach (output roll and yaw), both poles, the rotation "
+     << "per decade from 1e-1 to 1e-32, "
+     << "4 directions of approach (output roll and yaw), both poles, the rotation "
      << "against the oracle; the smallest distance down to which every point from 1e-1 on is within "
      << sci(peer::kSafeRotationError, 0) << " rad, and the worst error at any point closer to lock. "
      << "**Angles**: the ranges of the returned roll, pitch, yaw over the " << sample.poses.size()
@@ -125,10 +126,10 @@ void per_peer_verdicts(std::ostringstream& md, const std::vector<const Subject*>
     Row row{s, peer::sweep_lock(*impl), peer::angle_ranges(*impl, generic.poses, generic_truth)};
     md << "| " << s->name << " | "
        << (row.sweep.safe_down_to ? sci(*row.sweep.safe_down_to, 0) : std::string("not even 1e-1")) << " | "
-       << (row.sweep.first_unsafe ? sci(row.sweep.worst_below, 1) : std::string("-")) << " | "
-       << range_text(ranges, 0) << " | " << range_text(ranges, 1) << " | " << range_text(ranges, 2) << " | "
-       << ranges.non_canonical << " of " << ranges.cases << " (" << ranges.minus_pi << " only by a -pi) | " << sci(row.generic_ranges.max_angle_difference, 1)
-       << " |\n";
+       << (row.sweep.first_unsafe ? sci(row.sweep.worst_below, 1) : std::string("-")) << " | " << range_text(ranges, 0)
+       << " | " << range_text(ranges, 1) << " | " << range_text(ranges, 2) << " | " << ranges.non_canonical << " of "
+       << ranges.cases << " (" << ranges.minus_pi << " only by a -pi) | "
+       << sci(row.generic_ranges.max_angle_difference, 1) << " |\n";
     rows.push_back(std::move(row));
   }
   md << "\n### The sweep to lock: rotation error by decade, max [rad]\n\n"
@@ -165,8 +166,8 @@ void per_peer_verdicts(std::ostringstream& md, const std::vector<const Subject*>
          << sci(w.rotation_error, 2) << " rad at t = `" << pose_text(w.input) << "`.\n";
     } else {
       md << "- Rotation within " << sci(peer::kSafeRotationError, 0) << " rad at every point of the sweep, down to "
-         << "1 - |a_x| = " << sci(*sweep.safe_down_to, 0) << " (worst " << sci(sweep.points[sweep.worst].rotation_error, 2)
-         << " rad).\n";
+         << "1 - |a_x| = " << sci(*sweep.safe_down_to, 0) << " (worst "
+         << sci(sweep.points[sweep.worst].rotation_error, 2) << " rad).\n";
     }
     if (row.generic_ranges.max_angle_difference > peer::kSafeRotationError)
       md << "- Read as canonical angles, off by " << sci(row.generic_ranges.max_angle_difference, 3)

@@ -41,7 +41,8 @@ AngleRanges angle_ranges(const Implementation& implementation, std::span<const P
       ranges.max[a] = std::max(ranges.max[a], r.pose[kRoll + a]);
     }
     const Pose& exact = canonical_outputs[i];
-    if (std::cos(exact[kPitch]) < kUniqueAnglesCosPitch || next_to_the_cut(exact[kRoll]) || next_to_the_cut(exact[kYaw]))
+    if (std::cos(exact[kPitch]) < kUniqueAnglesCosPitch || next_to_the_cut(exact[kRoll]) ||
+        next_to_the_cut(exact[kYaw]))
       continue;
     const double difference = (r.pose.tail<3>() - exact.tail<3>()).cwiseAbs().maxCoeff();
     if (difference > ranges.max_angle_difference) {

@@ -22,10 +22,10 @@ TEST(EigenConventions, EulerAnglesIsYawPitchRollOfRzRyRxWithYawInZeroPi) {
     const Eigen::Vector3d ypr = R.eulerAngles(2, 1, 0);
     EXPECT_GE(ypr[0], 0);
     EXPECT_LE(ypr[0], pi);
-    const Rotation back = (Eigen::AngleAxisd(ypr[0], Eigen::Vector3d::UnitZ()) *
-                           Eigen::AngleAxisd(ypr[1], Eigen::Vector3d::UnitY()) *
-                           Eigen::AngleAxisd(ypr[2], Eigen::Vector3d::UnitX()))
-                              .toRotationMatrix();
+    const Rotation back =
+        (Eigen::AngleAxisd(ypr[0], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(ypr[1], Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(ypr[2], Eigen::Vector3d::UnitX()))
+            .toRotationMatrix();
     EXPECT_LE((back - R).norm(), 16 * kU) << t.transpose();
     if (t[kYaw] >= 0) {
       EXPECT_NEAR(ypr[0], t[kYaw], 8 * kU);

@@ -18,10 +18,10 @@ namespace {
 
 PoseResult eigen_euler_angles_inverse(const Pose& t, Jacobian* J_inv_t) {
   if (!all_finite(t)) return invalid_input_result(J_inv_t);  // our contract; Eigen has none
-  const Eigen::Matrix3d R = (Eigen::AngleAxisd(t[kYaw], Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(t[kPitch], Eigen::Vector3d::UnitY()) *
-                             Eigen::AngleAxisd(t[kRoll], Eigen::Vector3d::UnitX()))
-                                .toRotationMatrix();
+  const Eigen::Matrix3d R =
+      (Eigen::AngleAxisd(t[kYaw], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(t[kPitch], Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(t[kRoll], Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   const Eigen::Isometry3d inverse = eigen_inverse(t, R);
   const Eigen::Vector3d ypr = inverse.linear().eulerAngles(2, 1, 0);
   const Eigen::Vector3d p = inverse.translation();

@@ -1,8 +1,8 @@
 #include "lock_sweep.hpp"
 
-#include <limits>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "error_model.hpp"

@@ -16,7 +16,7 @@ namespace ominus::peer {
 inline constexpr double kSafeRotationError = 1e-12;
 
 struct LockSweepPoint {
-  int decade;             // of the grid: the output was made at 1 - |a_x| = 10^-decade
+  int decade;  // of the grid: the output was made at 1 - |a_x| = 10^-decade
   Pose input;
   double distance;        // 1 - |a_x| of the exact output (the oracle's c')
   double rotation_error;  // geodesic angle to the oracle's rotation [rad]; NaN if the pose is not finite
