@@ -10,43 +10,39 @@
 #include "judging.hpp"
 
 namespace ominus::peer {
-namespace {
 
-struct Case {
-  const props::Property* property;
-  const props::Subject* peer;
+class PeerJudged : public testing::Test {
+ public:
+  PeerJudged(const props::Property& property, const props::Subject& peer) : property_(property), peer_(peer) {}
+
+  void TestBody() override {
+    const props::CheckOutcome outcome = props::run_property(property_, peer_);
+    RecordProperty("verdict", outcome.passed ? "pass" : "fail");
+    if (outcome.passed) {
+      std::cout << outcome.message << "\n";
+      return;
+    }
+    std::cout << "FINDING: " << peer_.name << " fails " << property_.name << " (" << property_.claim << ") after "
+              << outcome.successes << " cases\n"
+              << outcome.counterexample << "\n";
+  }
+
+ private:
+  const props::Property& property_;
+  const props::Subject& peer_;
 };
 
-std::vector<Case> all_cases() {
-  std::vector<Case> cases;
-  for (const props::Property& p : props::properties())
-    for (const props::Subject& s : peer_subjects()) cases.push_back({&p, &s});
-  return cases;
-}
-
-// How GoogleTest lists a case (otherwise as bytes).
-void PrintTo(const Case& c, std::ostream* os) { *os << c.property->name << " on " << c.peer->name; }
-
-class PeerJudged : public testing::TestWithParam<Case> {};
-
-TEST_P(PeerJudged, ByProperty) {
-  const Case& c = GetParam();
-  if (const auto reason = not_applicable(*c.property, *c.peer)) GTEST_SKIP() << *reason;
-  const props::CheckOutcome outcome = props::run_property(*c.property, *c.peer);
-  RecordProperty("verdict", outcome.passed ? "pass" : "fail");
-  if (outcome.passed) {
-    std::cout << outcome.message << "\n";
-    return;
-  }
-  std::cout << "FINDING: " << c.peer->name << " fails " << c.property->name << " (" << c.property->claim << ") after "
-            << outcome.successes << " cases\n"
-            << outcome.counterexample << "\n";
-}
-
-INSTANTIATE_TEST_SUITE_P(Peers, PeerJudged, testing::ValuesIn(all_cases()),
-                         [](const testing::TestParamInfo<Case>& param_info) {
-                           return std::string(param_info.param.property->name) + "__" + param_info.param.peer->name;
-                         });
-
-}  // namespace
 }  // namespace ominus::peer
+
+// One test per property that applies and peer, registered by name.
+int main(int argc, char** argv) {
+  using namespace ominus;
+  testing::InitGoogleTest(&argc, argv);
+  for (const props::Property& p : props::properties())
+    for (const props::Subject& s : peer::peer_subjects()) {
+      if (!props::applies(p, s)) continue;
+      testing::RegisterTest("Peers", (std::string(p.name) + "__" + s.name).c_str(), nullptr, nullptr, __FILE__,
+                            __LINE__, [&p, &s]() -> testing::Test* { return new peer::PeerJudged(p, s); });
+    }
+  return RUN_ALL_TESTS();
+}
