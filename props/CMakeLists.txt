@@ -62,3 +62,8 @@ set_tests_properties(props.failure_prints_seed_and_replays PROPERTIES LABELS pro
 add_executable(ominus_simd_test simd_test.cpp)
 target_link_libraries(ominus_simd_test PRIVATE ominus_props rapidcheck_gtest GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_simd_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS simd)
+
+# The convention adapters: right declarations pass the catalogue, wrong ones fail it.
+add_executable(ominus_adapters_test adapters_test.cpp)
+target_link_libraries(ominus_adapters_test PRIVATE ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_adapters_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS props)

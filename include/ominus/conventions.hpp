@@ -50,7 +50,10 @@ struct Convention {
 // Conversions between ours and a convention.  Into degrees, each angle is
 // first reduced exactly to (-180, 180] (in double-double), so that the
 // conversion loses at most an ulp of the reduced angle even for angles of
-// millions of turns; radians pass through unchanged.
+// millions of turns; radians pass through unchanged.  An angle in degrees
+// still reaches the other code with an absolute error of up to ~u rad, which
+// next to the output's gimbal lock moves J's angle rows by ~u / c': claim a
+// J accuracy that grows as 1/c' (jacobian_lock_power 1) for code in degrees.
 Pose to_convention(const Pose& ours, const Convention& convention);
 Pose from_convention(const Pose& theirs, const Convention& convention);
 // J in ours from J in theirs (rows and columns reordered, degrees scaled, transposed).
