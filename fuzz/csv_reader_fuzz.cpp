@@ -1,4 +1,4 @@
-// libFuzzer target over the CSV reader of `ominus eval` (cli/csv_reader.hpp),
+// libFuzzer target over the CSV reader of `ominus eval` (verify/io/csv_reader.hpp),
 // built with ASan and UBSan by the `fuzz` preset.  Any crash, sanitizer
 // report or broken invariant (a trap) is a finding:
 //  - every outcome's line number lies in the input and they increase;

@@ -1,5 +1,5 @@
 // The peers: implementations of (-)t from other libraries (MRPT, Ceres,
-// Orocos KDL, tf2, Bullet, urdfdom_headers, Eigen), each behind the one interface (lib/ominus/implementation.hpp)
+// Orocos KDL, tf2, Bullet, urdfdom_headers, Eigen), each behind the one interface (include/ominus/implementation.hpp)
 // and built when its Debian package is found (peers/CMakeLists.txt).  They go
 // through the same properties as ours; their failures are findings
 // (reports/peers.md), not test failures.

@@ -1,7 +1,7 @@
 // How far a result may be from the oracle, and how that is measured.
 //
 // Each implementation states its own bounds (AccuracyClaim, in
-// lib/ominus/implementation.hpp): rotation and Jacobian errors in units of
+// include/ominus/implementation.hpp): rotation and Jacobian errors in units of
 // u = 2^-53, growing toward gimbal lock as (1/c')^power, inside a domain
 // c' >= min_cos_pitch.  What the problem itself allows:
 //  - Rotation: the rotation of (-)t is perfectly conditioned at any c': a few

@@ -19,3 +19,6 @@ add_test(NAME tests.names_check_rejects_a_dump
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stable_names.sh ${CMAKE_CURRENT_SOURCE_DIR}/unstable_name.list)
 set_tests_properties(tests.names_check_rejects_a_dump PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(tests.names_are_stable tests.names_check_rejects_a_dump PROPERTIES LABELS names)
+
+add_test(NAME tests.readme_snippets COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippets.cmake)
+set_tests_properties(tests.readme_snippets PROPERTIES LABELS names)

@@ -27,6 +27,17 @@ grep -q "Falsifiable after" "$work/wrong.log" && grep -q 'RC_PARAMS="reproduce='
   { echo "FAIL: no counterexample or reproduce string for the wrong variant"; cat "$work/wrong.log"; exit 1; }
 grep -m 1 -A 1 "FAILED  \]" "$work/wrong.log" || true
 
+# README's two gate commands: record a baseline, then gate against it with JUnit.
+(cd "$work" && RC_PARAMS=max_success=30 build/ypr_ominus_tool gate --impl consumer_ypr_degrees --baseline ominus-baseline \
+   --samples 500 --no-mutation --out gate-record --update-baseline > gate-record.log 2>&1) ||
+  { echo "FAIL: recording the consumer's baseline"; cat "$work/gate-record.log"; exit 1; }
+(cd "$work" && RC_PARAMS=max_success=30 build/ypr_ominus_tool gate --impl consumer_ypr_degrees --baseline ominus-baseline \
+   --samples 500 --no-mutation --out gate-check --junit gate.xml > gate-check.log 2>&1) ||
+  { echo "FAIL: the consumer's gate against its own baseline"; cat "$work/gate-check.log"; exit 1; }
+xmllint --noout --schema "$source/cli/junit.xsd" "$work/gate.xml"
+grep -q 'name="inverse_matches_oracle__consumer_ypr_degrees (seed 1)"' "$work/gate.xml" ||
+  { echo "FAIL: gate.xml lacks the consumer's property"; exit 1; }
+
 # The link interface of ominus::ominus: Eigen only.
 flags=$work/build/CMakeFiles/relative_pose.dir/flags.make
 link=$work/build/CMakeFiles/relative_pose.dir/link.txt

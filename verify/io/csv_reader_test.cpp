@@ -1,4 +1,4 @@
-// The CSV reader of `ominus eval` (cli/csv_reader.hpp) on bad input: random
+// The CSV reader of `ominus eval` (verify/io/csv_reader.hpp) on bad input: random
 // byte strings, and valid files with random corruptions.  It must never crash,
 // account for every line (a record, a bad line with its number and reason, or
 // blank), read every line left intact exactly as written, and reject every

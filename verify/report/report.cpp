@@ -229,7 +229,7 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
      << "## Errata in the seed\n\n"
      << errata_summary() << peers_markdown(options.directory) << "\n# What was checked\n\n";
   md << "## Implementations and their claims\n\n"
-     << "Each implementation declares the accuracy it claims (lib/ominus/implementation.hpp); the properties hold it "
+     << "Each implementation declares the accuracy it claims (include/ominus/implementation.hpp); the properties hold it "
         "to that claim inside its domain and check the singularity contract everywhere.\n\n"
      << "| implementation | what | claim |\n|---|---|---|\n";
   for (const Implementation* impl : registry())
