@@ -146,7 +146,7 @@ std::string speed_markdown(const ReportRun& run, const std::filesystem::path& di
 // Links the peers' verdicts when `ominus peers` wrote them into the same directory.
 std::string peers_markdown(const std::filesystem::path& directory) {
   if (!std::filesystem::exists(directory / "peers.md")) return {};
-  return "\n## Peers from other libraries\n\nMRPT, Ceres and Orocos KDL behind the same interface, judged by the "
+  return "\n## Peers from other libraries\n\nMRPT, Ceres, Orocos KDL, tf2, Bullet, urdfdom_headers and Eigen behind the same interface, judged by the "
          "same properties: [peers.md](peers.md).\n";
 }
 
