@@ -44,6 +44,14 @@ add_test(NAME cli.sweep_unknown_impl_message
 set_tests_properties(cli.sweep_unknown_impl_message PROPERTIES
                      PASS_REGULAR_EXPRESSION "unknown implementation 'nosuch' \\(registered: reference" LABELS cli)
 
+# With peers built, the explorer walks them beside ours.
+if(TARGET ominus_peers)
+  add_test(NAME cli.sweep_peers
+           COMMAND ominus sweep --impl analytic,peers --approach output_lock --from 1e-2 --to 1e-4 --no-plots
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-peers)
+  set_tests_properties(cli.sweep_peers PROPERTIES PASS_REGULAR_EXPRESSION "tf2_transform: value only" LABELS cli)
+endif()
+
 # The whole gate against the committed baseline: green on unchanged code, red
 # on an injected sign error in one Jacobian entry (d psi' / d theta of
 # analytic), with JUnit XML that names the failing property and a replay line

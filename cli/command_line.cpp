@@ -19,7 +19,7 @@ namespace {
 
 // `sweep` runs within the parse and ends it with its exit status
 // (CLI::RuntimeError, which CLI11_PARSE returns).
-void add_sweep_subcommand(CLI::App& app) {
+void add_sweep_subcommand(CLI::App& app, std::span<const Implementation* const> sweepable) {
   std::string description =
       "Walk every implementation toward gimbal lock on a log grid of the distance 1 - |a_x| (= 1 - |sin theta| of\n"
       "  the pitch that tends to +-pi/2), from several families and directions of approach, both poles, each\n"
@@ -32,7 +32,8 @@ void add_sweep_subcommand(CLI::App& app) {
     if (!what.empty()) description += "    " + std::string(name) + ": " + std::string(what) + "\n";
   auto* command = app.add_subcommand("sweep", description);
   auto options = std::make_shared<verify::SweepOptions>();
-  command->add_option("--impl", options->implementations, "Implementations (repeat, or a comma list; default: all)")
+  options->also_known.assign(sweepable.begin(), sweepable.end());
+  command->add_option("--impl", options->implementations, "Implementations (repeat, or a comma list; default: all registered; `peers`: every peer, where built)")
       ->delimiter(',');
   command->add_option("--approach", options->approaches, "Families of approach (repeat, or a comma list; default: all)")
       ->delimiter(',');
@@ -53,7 +54,7 @@ void add_sweep_subcommand(CLI::App& app) {
 
 }  // namespace
 
-int run(int argc, char** argv, const std::function<void(CLI::App&)>& add_commands) {
+int run(int argc, char** argv, const Extensions& extensions) {
   std::ios::sync_with_stdio(false);
   CLI::App app{"ominus: verification and benchmarks of 6-DOF pose inverse compounding and its Jacobian"};
   app.require_subcommand(1);
@@ -135,8 +136,8 @@ int run(int argc, char** argv, const std::function<void(CLI::App&)>& add_command
   check->add_option("--seed", replay_options.seed, "RapidCheck seed")->capture_default_str();
   check->add_option("--inject", replay_options.inject, "implementation=mutant, as for gate");
 
-  add_sweep_subcommand(app);  // runs within the parse
-  if (add_commands) add_commands(app);
+  add_sweep_subcommand(app, extensions.sweepable);  // runs within the parse
+  if (extensions.add_commands) extensions.add_commands(app);
 
   CLI11_PARSE(app, argc, argv);
 

@@ -1,12 +1,14 @@
 // The `ominus` command-line tool.
 #include "ominus/tool.hpp"
 #ifdef OMINUS_WITH_PEERS
+#include "peers.hpp"
 #include "peers_report.hpp"
 #endif
 
 int main(int argc, char** argv) {
 #ifdef OMINUS_WITH_PEERS
-  return ominus::cli::run(argc, argv, ominus::cli::add_peers_command);  // `ominus peers`, when peers are built
+  // `ominus peers`, and the peers in `ominus sweep --impl`, when peers are built.
+  return ominus::cli::run(argc, argv, {ominus::cli::add_peers_command, ominus::peers()});
 #else
   return ominus::cli::run(argc, argv);
 #endif

@@ -3,11 +3,13 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <sstream>
 
 #include "angle_ranges.hpp"
+#include "gate/baseline.hpp"
 #include "report/accuracy.hpp"
 #include "check.hpp"
 #include "generators.hpp"
@@ -302,6 +304,41 @@ int peers_report(const PeersReportOptions& options) {
                  return std::to_string(a.non_finite) + " (" + std::to_string(a.singular) + ")";
                });
 
+  // The watch: what changed since the baseline (a library upgrade), as information.
+  WatchTable watch;
+  for (const Verdict& v : verdicts)
+    if (!v.not_applicable)
+      watch[{v.peer->name, std::string(v.property->name)}] = {v.outcome.passed, std::numeric_limits<double>::quiet_NaN()};
+  for (const Subject* s : measured) {
+    const Accuracy a = measure(*s, generic);
+    watch[{s->name, "max rotation error on generic poses [u]"}] = {true, a.max_rotation_ulps};
+    if (s->has_jacobian) watch[{s->name, "max J error by output block on generic poses"}] = {true, a.max_jacobian_block};
+  }
+  md << "\n## Changes since the baseline\n\n";
+  try {
+    if (options.baseline && options.update_baseline) {
+      write_watch_csv(*options.baseline / "peers.csv", watch);
+      md << "This run is the baseline (" << (*options.baseline / "peers.csv").string() << ").\n";
+    } else if (options.baseline) {
+      const std::vector<Finding> changes = compare_watch(read_watch_csv(*options.baseline / "peers.csv"), watch);
+      md << "Each peer's verdict on each property and the size of its errors on generic poses, against "
+         << (*options.baseline / "peers.csv").string() << ": information about the libraries (an upgrade that "
+         << "fixed or broke something), never a failure.\n\n";
+      if (changes.empty()) md << "None.\n";
+      else md << "| where | change |\n|---|---|\n";
+      for (const Finding& f : changes)
+        md << "| " << f.subject << " | "
+           << (f.kind == Finding::Kind::regression ? "worse: " : f.kind == Finding::Kind::improvement ? "better: " : "")
+           << f.what << " |\n";
+      std::cerr << "ominus peers: " << changes.size() << " change(s) since the baseline\n";
+    } else {
+      md << "Not compared (no --baseline).\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "ominus peers: " << e.what() << "\n";
+    return 2;
+  }
+
   std::filesystem::create_directories(options.directory);
   const std::filesystem::path path = options.directory / "peers.md";
   std::ofstream out(path);
@@ -324,6 +361,9 @@ void add_peers_command(CLI::App& app) {
   command->add_option("--out", options->directory, "Directory for the report")->capture_default_str();
   command->add_option("--seed", options->seed, "The seed of the properties and of the sample")->capture_default_str();
   command->add_option("--samples", options->accuracy_samples, "Poses in the accuracy sample")->capture_default_str();
+  command->add_option("--baseline", options->baseline,
+                      "Directory of peers.csv: report what changed in the peers' verdicts and error sizes (information)");
+  command->add_flag("--update-baseline", options->update_baseline, "Record this run in the baseline's peers.csv");
   // CLI11_PARSE returns a RuntimeError's exit code silently: the command ends the program here.
   command->callback([options] { throw CLI::RuntimeError(peers_report(*options)); });
 }

@@ -4,6 +4,9 @@
 #pragma once
 
 #include <functional>
+#include <span>
+
+#include "ominus/implementation.hpp"
 
 namespace CLI {
 class App;
@@ -11,8 +14,16 @@ class App;
 
 namespace ominus::cli {
 
+// What a tool adds to the command line: subcommands of its own, and
+// implementations that `sweep --impl` accepts by name besides the
+// registered ones (`ominus` gives the peers, so that the explorer walks them
+// toward lock beside ours; they never join the registry, the gate or report).
+struct Extensions {
+  std::function<void(CLI::App&)> add_commands;
+  std::span<const Implementation* const> sweepable;
+};
+
 // Parses argv and runs the subcommand; returns the process's exit status.
-// add_commands, when given, adds subcommands of its own to the parser.
-int run(int argc, char** argv, const std::function<void(CLI::App&)>& add_commands = {});
+int run(int argc, char** argv, const Extensions& extensions = {});
 
 }  // namespace ominus::cli

@@ -1,5 +1,6 @@
 #include "gate/baseline.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -165,6 +166,49 @@ std::vector<Finding> compare_speed(const SpeedBaseline& baseline, const std::map
     else if (change < -tolerance)
       findings.push_back({Finding::Kind::improvement, subject, what.str()});
   }
+  return findings;
+}
+
+void write_watch_csv(const std::filesystem::path& file, const WatchTable& table) {
+  std::filesystem::create_directories(file.parent_path());
+  std::ofstream out(file);
+  out << "subject,check,passed,size\n";
+  for (const auto& [key, record] : table) {
+    if ((key.first + key.second).find_first_of(",\n") != std::string::npos)
+      throw std::invalid_argument("a watched name holds a comma or a line end: " + key.first + ", " + key.second);
+    std::string line = key.first + "," + key.second + "," + (record.passed ? "1" : "0") + ",";
+    csv::append_number(line, record.size);
+    out << line << "\n";
+  }
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+WatchTable read_watch_csv(const std::filesystem::path& file) {
+  WatchTable table;
+  for (const auto& f : read_csv(file, 4).rows) table[{f[0], f[1]}] = {f[2] == "1", number(f[3])};
+  return table;
+}
+
+std::vector<Finding> compare_watch(const WatchTable& baseline, const WatchTable& current) {
+  std::vector<Finding> findings;
+  for (const auto& [key, now] : current) {
+    const std::string subject = key.first + ", " + key.second;
+    const auto it = baseline.find(key);
+    if (it == baseline.end()) {
+      findings.push_back({Finding::Kind::unbaselined, subject, now.passed ? "new: passes" : "new: fails"});
+      continue;
+    }
+    const WatchRecord& was = it->second;
+    if (was.passed != now.passed)
+      findings.push_back({now.passed ? Finding::Kind::improvement : Finding::Kind::regression, subject,
+                          now.passed ? "fixed: failed in the baseline, passes now" : "now fails: passed in the baseline"});
+    if (std::isfinite(was.size) && std::isfinite(now.size) && (now.size > 2 * was.size || now.size < was.size / 2))
+      findings.push_back({now.size > was.size ? Finding::Kind::regression : Finding::Kind::improvement, subject,
+                          both("size", was.size, now.size)});
+  }
+  for (const auto& [key, was] : baseline)
+    if (!current.count(key))
+      findings.push_back({Finding::Kind::improvement, key.first + ", " + key.second, "gone: not measured any more"});
   return findings;
 }
 

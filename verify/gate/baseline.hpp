@@ -49,6 +49,22 @@ struct Finding {
   std::string what;     // the quantity and both values
 };
 
+// What the gate watches and reports as information, never as a failure: a
+// peer's verdict on each property and the size of its errors, so that an
+// upgrade of another library (a Debian update of tf2 or MRPT) shows up.
+struct WatchRecord {
+  bool passed = true;
+  double size = 0;  // an error's size where the check has one, else NaN
+};
+using WatchTable = std::map<std::pair<std::string, std::string>, WatchRecord>;  // (subject, check)
+void write_watch_csv(const std::filesystem::path& file, const WatchTable& table);
+WatchTable read_watch_csv(const std::filesystem::path& file);
+// A verdict that changed (fixed, or now failing), a size that moved by more
+// than a factor 2 either way, and checks new or gone: improvement for the
+// better, regression for the worse, unbaselined for the new; for people to
+// read, not to fail on.
+std::vector<Finding> compare_watch(const WatchTable& baseline, const WatchTable& current);
+
 // The name of an accuracy cell in findings (Markdown: the bars escaped).
 std::string decade_name(const std::string& implementation, int decade);
 

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "gate/baseline.hpp"
 #include "gate/bench_results.hpp"
@@ -133,6 +134,35 @@ TEST(SpeedGate, BaselineRoundTripsThroughCsv) {
   EXPECT_EQ(read.cpu, "a CPU");
   EXPECT_EQ(read.ratios, speed_baseline().ratios);
   EXPECT_EQ(read.runs, 6u);
+}
+
+// The watch on the peers: a verdict that flips or a size that moves by more
+// than 2x is reported, either way; a size within 2x is not; it round-trips.
+TEST(PeerWatch, ChangesAreReportedBothWays) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  WatchTable was, now;
+  was[{"tf2_transform", "inverse_matches_oracle"}] = {false, nan};
+  was[{"tf2_transform", "max rotation error on generic poses [u]"}] = {true, 6};
+  was[{"kdl_frame", "singularity_contract"}] = {true, nan};
+  now = was;
+  EXPECT_TRUE(compare_watch(was, now).empty());
+  now[{"tf2_transform", "max rotation error on generic poses [u]"}] = {true, 11};  // within 2x: noise
+  EXPECT_TRUE(compare_watch(was, now).empty());
+  now[{"tf2_transform", "inverse_matches_oracle"}] = {true, nan};  // a library update fixed it
+  now[{"kdl_frame", "singularity_contract"}] = {false, nan};       // ... and broke another
+  now[{"tf2_transform", "max rotation error on generic poses [u]"}] = {true, 600};
+  const std::vector<Finding> changes = compare_watch(was, now);
+  ASSERT_EQ(changes.size(), 3u);
+  int better = 0, worse = 0;
+  for (const Finding& f : changes) (f.kind == Finding::Kind::improvement ? better : worse) += 1;
+  EXPECT_EQ(better, 1);
+  EXPECT_EQ(worse, 2);
+
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "ominus-watch-test" / "peers.csv";
+  write_watch_csv(file, now);
+  const WatchTable read = read_watch_csv(file);
+  EXPECT_TRUE(compare_watch(now, read).empty());
+  EXPECT_EQ(read.size(), now.size());
 }
 
 }  // namespace

@@ -146,8 +146,14 @@ std::string speed_markdown(const ReportRun& run, const std::filesystem::path& di
 // Links the peers' verdicts when `ominus peers` wrote them into the same directory.
 std::string peers_markdown(const std::filesystem::path& directory) {
   if (!std::filesystem::exists(directory / "peers.md")) return {};
-  return "\n## Peers from other libraries\n\nMRPT, Ceres, Orocos KDL, tf2, Bullet, urdfdom_headers and Eigen behind the same interface, judged by the "
-         "same properties: [peers.md](peers.md).\n";
+  std::string md = "\n## Peers from other libraries\n\nMRPT, Ceres, Orocos KDL, tf2, Bullet, urdfdom_headers and Eigen "
+                   "behind the same interface, judged by the same properties: [peers.md](peers.md) (verdicts, safe "
+                   "distances to lock, findings, and what changed since the baseline).\n";
+  if (std::filesystem::exists(directory / "sweep-peers" / "sweep-rotation.png"))
+    md += "\nTheir rotation error walked toward the lock beside ours (`ominus sweep --impl analytic,peers`; numbers "
+          "in [sweep-peers/sweep.md](sweep-peers/sweep.md)):\n\n"
+          "![Rotation error of the peers vs distance to lock](sweep-peers/sweep-rotation.png)\n";
+  return md;
 }
 
 }  // namespace

@@ -74,7 +74,8 @@ Measured measure(const Implementation& impl, const SweepPoint& point, const Trut
   Measured m;
   m.status = r.status;
   m.cos_pitch = r.cos_pitch;
-  m.finite = r.pose.allFinite() && J.allFinite();
+  // A value-only implementation (a peer) is judged on its pose: its J columns are NaN.
+  m.finite = r.pose.allFinite() && (J.allFinite() || !impl.has_jacobian);
   const double u = props::kUnitRoundoff;
   const double translation_norm = point.pose.head<3>().norm();
   m.jacobian_error = props::relative_jacobian_error(J, truth.inverse.J_inv_t, translation_norm);
@@ -170,11 +171,20 @@ std::optional<Selection> select(const SweepOptions& options, std::ostream& error
   if (options.implementations.empty())
     for (const Implementation* i : registry()) s.impls.push_back(i);
   for (const std::string& name : options.implementations) {
+    if (name == "peers" && !options.also_known.empty()) {  // every one the tool knows besides the registry
+      for (const Implementation* other : options.also_known)
+        if (std::find(s.impls.begin(), s.impls.end(), other) == s.impls.end()) s.impls.push_back(other);
+      continue;
+    }
     const Implementation* impl = find_implementation(name);
+    for (const Implementation* other : options.also_known)
+      if (impl == nullptr && other->name == name) impl = other;
     if (impl == nullptr) {
-      std::vector<std::string> known;
+      std::vector<std::string> known, others;
       for (const Implementation* i : registry()) known.emplace_back(i->name);
-      errors << "ominus sweep: unknown implementation '" << name << "' (registered: " << join(known, ", ") << ")\n";
+      for (const Implementation* i : options.also_known) others.emplace_back(i->name);
+      errors << "ominus sweep: unknown implementation '" << name << "' (registered: " << join(known, ", ")
+             << (others.empty() ? "" : "; also: " + join(others, ", ")) << ")\n";
       return std::nullopt;
     }
     if (std::find(s.impls.begin(), s.impls.end(), impl) == s.impls.end()) s.impls.push_back(impl);
@@ -451,16 +461,18 @@ std::string summary_markdown(const Selection& s, const Results& r, const SweepOp
     md << "\n";
     for (std::size_t a = 0; a < s.approaches.size(); ++a) {
       md << "| " << s.approaches[a]->info.name << " |";
-      for (std::size_t j = 0; j < s.impls.size(); ++j) md << " " << cell(r.tallies[a][j]) << " |";
+      for (std::size_t j = 0; j < s.impls.size(); ++j) md << " " << cell(r.tallies[a][j], *s.impls[j]) << " |";
       md << "\n";
     }
   };
-  table("Worst Jacobian error by output block (at 1 - |a_x|)", [](const Tally& t) {
+  table("Worst Jacobian error by output block (at 1 - |a_x|)", [](const Tally& t, const Implementation& impl) {
+    if (!impl.has_jacobian) return std::string("no J");
     return t.rows > t.non_finite ? sci(t.max_jacobian_error, 1) + " (" + sci(t.at_distance, 0) + ")" : "-";
   });
-  table("Worst rotation error of the returned pose, in u",
-        [](const Tally& t) { return t.rows > t.non_finite_pose ? fixed(t.max_rotation_ulps, 1) : "-"; });
-  table("Non-finite results (of them flagged singular) / status singular", [](const Tally& t) {
+  table("Worst rotation error of the returned pose, in u", [](const Tally& t, const Implementation&) {
+    return t.rows > t.non_finite_pose ? fixed(t.max_rotation_ulps, 1) : "-";
+  });
+  table("Non-finite results (of them flagged singular) / status singular", [](const Tally& t, const Implementation&) {
     return std::to_string(t.non_finite) + " (" + std::to_string(t.non_finite_singular) + ") / " +
            std::to_string(t.singular);
   });
@@ -481,8 +493,11 @@ void print_summary(const Selection& s, const Results& r, const SweepOptions& opt
   for (std::size_t j = 0; j < s.impls.size(); ++j) {
     Tally all;
     for (std::size_t a = 0; a < s.approaches.size(); ++a) all.merge(r.tallies[a][j]);
-    out << "  " << s.impls[j]->name << ": worst J error " << sci(all.max_jacobian_error, 1) << " (at 1-|a_x| "
-        << sci(all.at_distance, 0) << "), worst rotation " << fixed(all.max_rotation_ulps, 1) << " u, "
+    out << "  " << s.impls[j]->name << ": "
+        << (s.impls[j]->has_jacobian
+                ? "worst J error " + sci(all.max_jacobian_error, 1) + " (at 1-|a_x| " + sci(all.at_distance, 0) + ")"
+                : std::string("value only (no J)"))
+        << ", worst rotation " << fixed(all.max_rotation_ulps, 1) << " u, "
         << all.non_finite << " non-finite (" << all.non_finite_singular << " flagged singular), " << all.singular
         << " singular\n";
   }

@@ -20,10 +20,14 @@
 #include <string_view>
 #include <vector>
 
+#include "ominus/implementation.hpp"
+
 namespace ominus::verify {
 
 struct SweepOptions {
-  std::vector<std::string> implementations;  // registered names; empty: all
+  std::vector<std::string> implementations;  // registered names (or of also_known); empty: all registered
+  // Implementations that may be named besides the registered ones (the tool's peers).
+  std::vector<const Implementation*> also_known;
   std::vector<std::string> approaches;       // names of lock_approaches() (approaches.hpp); empty: all
   double from = 1e-1;                        // the grid of the approached distance 1 - |a_x|, from ..
   double to = 1e-32;                         // .. to (either order)
