@@ -1,4 +1,4 @@
-// The one interface every implementation of (-)t sits behind, and the
+// The one interface every implementation of (-)t and (+) sits behind, and the
 // registry that lists them: what the properties, benchmarks, reports and the
 // gate iterate over.  A consumer's implementation is one Implementation object
 // (see ominus/conventions.hpp to adapt code in other conventions).
@@ -15,13 +15,18 @@ namespace ominus {
 // Jacobian d((-)t)/dt there.  A caller who does not ask for J pays nothing.
 using InverseFunction = PoseResult (*)(const Pose& t, Jacobian* J_inv_t);
 
+// Compose entry: t1 (+) t2; when J1 / J2 are not null, also d(t1 (+) t2)/dt1
+// and d(t1 (+) t2)/dt2 (design notes §1).
+using ComposeFunction = PoseResult (*)(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2);
+
 // Batch entry: out[i] = inverse(poses[i]); J_inv_t is empty or as long as poses.
 using InverseBatchFunction = void (*)(std::span<const Pose> poses, std::span<PoseResult> out,
                                       std::span<Jacobian> J_inv_t);
 
 // What an implementation claims about its accuracy against the exact result
 // (design notes §2), as bounds in units of u = 2^-53 that may grow toward
-// gimbal lock as (1/c')^power, c' = cos(theta') of the output.  The properties
+// gimbal lock as (1/c')^power, c' = cos(theta') of the output ((-)t's, or
+// t1 (+) t2's for the claim about compose).  The properties
 // hold each implementation to its own claim, inside its own domain; the
 // reports show where each claim is loose or where the domain ends.
 struct AccuracyClaim {
@@ -45,6 +50,11 @@ struct Implementation {
   // without J(-), peers/); asked for J, it fills it with NaN, and the
   // properties skip their Jacobian checks for it (props/properties.hpp).
   bool has_jacobian = true;
+  // Optional: (+), null when the implementation does not provide it; its claim
+  // is about t1 (+) t2, c' the cosine of its output pitch.  The compose
+  // properties run exactly on implementations that provide it.
+  ComposeFunction compose = nullptr;
+  AccuracyClaim compose_accuracy = {};
 
   void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) const;
 };
