@@ -1,10 +1,10 @@
 # ominus::ominus: the implementations, the registry, compose and the
 # convention adapters.  A shared library, so that its private dependencies
-# (SLEEF) stay off a consumer's link line: its public dependency is Eigen only.
+# (SLEEF, libquadmath) stay off a consumer's link line: its public dependency is Eigen only.
 add_library(ominus_core ${OMINUS_LIBRARY_TYPE}
   registry.cpp
   recommended.cpp
-  compose.cpp
+  compose_lock.cpp
   conventions.cpp
   impl/reference.cpp
   impl/analytic.cpp
@@ -28,7 +28,9 @@ target_include_directories(ominus_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(ominus_core PUBLIC cxx_std_20)
-target_link_libraries(ominus_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:Boost::headers> ominus_warnings)
+# quadmath: the 113-bit entries of compose_lock.cpp, next to the lock of t1 (+) t2.
+target_link_libraries(ominus_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:Boost::headers> quadmath
+                      ominus_warnings)
 # Calls between the library's own functions need not go through the PLT.
 target_compile_options(ominus_core PRIVATE -fno-semantic-interposition)
 

@@ -1,5 +1,6 @@
 // The entry points of ominus/ominus.hpp: the implementations the reports
 // recommend, behind names that do not change when the recommendation does.
+#include "ominus/compose.hpp"
 #include "ominus/ominus.hpp"
 
 namespace ominus {
@@ -9,6 +10,10 @@ extern const Implementation simd;
 }  // namespace impl
 
 PoseResult inverse(const Pose& t, Jacobian* J_inv_t) { return impl::analytic.inverse(t, J_inv_t); }
+
+PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacobian* J_compose_t2) {
+  return impl::analytic.compose(t1, t2, J_compose_t1, J_compose_t2);
+}
 
 void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) {
   impl::simd.inverse_many(poses, out, J_inv_t);

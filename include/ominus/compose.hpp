@@ -1,5 +1,6 @@
 // Compounding t1 (+) t2 = (R1 p2 + p1, angles of R1 R2) with its Jacobians
-// J1 = d/dt1 and J2 = d/dt2 (derived in compose.cpp; the seed does not give them).
+// J1 = d/dt1 and J2 = d/dt2: the recommended implementation's (+), accurate to
+// a few ulps at any distance to the output's gimbal lock.
 #pragma once
 
 #include "ominus/pose.hpp"

@@ -1,7 +1,8 @@
-// The recommended implementation: the closed form of eqs. 3-7 (corrected),
+// The recommended implementation of (-) and (+).  (-): the closed form of eqs. 3-7 (corrected),
 // with R's vanishing entries computed without cancellation next to the
 // output's gimbal lock (inverse_rotation.hpp), c'^2 = n_x^2 + o_x^2 instead of
 // 1 - a_x^2, one sine-cosine pair per angle and one division.
+#include "ominus/compose_lock.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/inverse_jacobian.hpp"
 #include "ominus/inverse_value.hpp"
@@ -23,14 +24,26 @@ PoseResult analytic_inverse(const Pose& t, Jacobian* J_inv_t) {
   return pose_result(v);
 }
 
+// (+) with the output angles and J's angle rows accurate at any distance to
+// the output's lock (compose_lock.hpp).
+PoseResult analytic_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
+  return compose_closed_form(t1, t2, J1, J2, accurate_compose_output);
+}
+
 }  // namespace
 
 extern const Implementation analytic;
 const Implementation analytic{
-    "analytic",
-    "closed form, cancellation-free next to gimbal lock (recommended)",
-    analytic_inverse,
+    .name = "analytic",
+    .summary = "closed form, cancellation-free next to gimbal lock (recommended)",
+    .inverse = analytic_inverse,
     // Every entry is a short sum of accurate products: a few ulps, at any c'.
-    {.rotation_ulps = 16, .rotation_lock_power = 0, .jacobian_ulps = 32, .jacobian_lock_power = 0, .min_cos_pitch = 0}};
+    .accuracy = {.rotation_ulps = 16, .rotation_lock_power = 0, .jacobian_ulps = 32, .jacobian_lock_power = 0, .min_cos_pitch = 0},
+    .compose = analytic_compose,
+    .compose_accuracy = {.rotation_ulps = 16,
+                         .rotation_lock_power = 0,
+                         .jacobian_ulps = 32,
+                         .jacobian_lock_power = 0,
+                         .min_cos_pitch = 0}};
 
 }  // namespace ominus::impl

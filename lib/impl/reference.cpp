@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ominus/compose_form.hpp"
 #include "ominus/euler.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/nonfinite.hpp"
@@ -76,18 +77,34 @@ PoseResult inverse(const Pose& t, Jacobian* J_inv_t, SeedForm form) {
 }  // namespace ominus::reference
 
 namespace ominus::impl {
+namespace {
+// (+) in the plain closed form (compose_form.hpp): R3 = R1 R2 in double and
+// J's angle rows from the sines and cosines of the rounded output angles.
+PoseResult reference_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
+  return compose_closed_form(t1, t2, J1, J2, plain_compose_output);
+}
+}  // namespace
+
 extern const Implementation reference;
 const Implementation reference{
-    "reference",
-    "the seed's closed form (eqs. 3-7), errata corrected",
-    [](const Pose& t, Jacobian* J) { return reference::inverse(t, J, reference::SeedForm::corrected); },
+    .name = "reference",
+    .summary = "the seed's closed form (eqs. 3-7), errata corrected",
+    .inverse = [](const Pose& t, Jacobian* J) { return reference::inverse(t, J, reference::SeedForm::corrected); },
     // R's entries that vanish at lock carry an absolute error ~u, so psi' and
     // phi' (atan2 of them) are off by ~u/c'; Q divides by 1 - a_x^2, which has
     // an absolute error ~u: a relative error ~u/c'^2.  Below c' ~ 1e-8,
     // 1 - a_x^2 rounds to 0 and the reference reports singular.
-    {.rotation_ulps = 16,
-     .rotation_lock_power = 1,
-     .jacobian_ulps = 8,
-     .jacobian_lock_power = 2,
-     .min_cos_pitch = 1e-7}};
+    .accuracy = {.rotation_ulps = 16,
+                 .rotation_lock_power = 1,
+                 .jacobian_ulps = 8,
+                 .jacobian_lock_power = 2,
+                 .min_cos_pitch = 1e-7},
+    .compose = reference_compose,
+    // R3's vanishing entries carry absolute errors ~u: roll3 and yaw3 off by
+    // ~u/c3, and cos(fl(theta3)) in J's angle rows relatively wrong by as much.
+    .compose_accuracy = {.rotation_ulps = 32,
+                         .rotation_lock_power = 1,
+                         .jacobian_ulps = 32,
+                         .jacobian_lock_power = 1,
+                         .min_cos_pitch = 1e-7}};
 }  // namespace ominus::impl

@@ -1,0 +1,67 @@
+// The output of t1 (+) t2 as accurate as its rounding allows at any distance
+// to the output's lock.
+//
+// Next to lock the entries of R3 = R1 R2 that decide roll3, yaw3 and c3 (n3x,
+// n3y, o3z, a3z) are O(c3) but sums of O(1) products of R1's and R2's entries:
+// in double they carry absolute errors ~u, relative ~u / c3.  Where the double
+// estimate of c3 is small they are therefore evaluated again from the input
+// angles in 113-bit floating point (compose_lock.cpp), whose absolute error
+// ~1e-34 leaves them accurate to u down to c3 ~ 1e-18 (1 - |a_x| ~ 1e-36, below
+// what the rounding of doubles reaches).  The angles are then atan2 of the
+// rounded entries, and J's sines and cosines are ratios of entries, never
+// sines and cosines of rounded angles (whose cos(theta3) is off by u / c3, and
+// whose sin(yaw3 - yaw1) is off by u where it should be O(c3)).
+#pragma once
+
+#include <cmath>
+
+#include "ominus/compose_form.hpp"
+
+namespace ominus {
+
+// c3 (double estimate) below which the 113-bit entries are used.  Above it the
+// double entries lose at most a factor 1 / 0.25 = 4 (see compose_lock.cpp).
+inline constexpr double kComposeExtendedBelowCosPitch = 0.25;
+
+// What the output is taken from: n3z, and the rest relative to c3.
+struct OutputEntries {
+  double nx, ny, nz, oz, az;  // first column n3 and third row (n3z, o3z, a3z) of R3
+  double cos_pitch;           // c3 = |(n3x, n3y)| = |(o3z, a3z)|
+  SinCos yaw_from_yaw1;       // of yaw3 - yaw1: (c1, s1 of yaw1) . (n3x, n3y) / c3
+  SinCos roll_from_roll2;     // of roll3 - roll2: (c, s of roll2) . (a3z, o3z) / c3
+};
+
+// From n3 and the third row in any precision S, and the sines and cosines
+// (in S) of yaw1 and roll2; rounded once to double.
+template <class S>
+OutputEntries output_entries_of(const S& nx, const S& ny, const S& nz, const S& oz, const S& az, const S& s_yaw1,
+                                const S& c_yaw1, const S& s_roll2, const S& c_roll2) {
+  using std::sqrt;
+  const S c = sqrt(nx * nx + ny * ny), c_roll = sqrt(oz * oz + az * az);
+  const auto d = [](const S& x) { return static_cast<double>(x); };
+  return {d(nx),
+          d(ny),
+          d(nz),
+          d(oz),
+          d(az),
+          d(c),
+          {d((c_yaw1 * ny - s_yaw1 * nx) / c), d((c_yaw1 * nx + s_yaw1 * ny) / c)},
+          {d((c_roll2 * oz - s_roll2 * az) / c_roll), d((c_roll2 * az + s_roll2 * oz) / c_roll)}};
+}
+
+// Those of R1 R2, in 113 bits.
+OutputEntries extended_output_entries(const Pose& t1, const Pose& t2);
+
+inline ComposeOutput accurate_compose_output(const Pose& t1, const Pose& t2, const Rotation& R3) {
+  const SinCos yaw1 = sin_cos(t1[kYaw]), roll2 = sin_cos(t2[kRoll]);
+  OutputEntries e = output_entries_of(R3(0, 0), R3(1, 0), R3(2, 0), R3(2, 1), R3(2, 2), yaw1.s, yaw1.c, roll2.s, roll2.c);
+  if (e.cos_pitch < kComposeExtendedBelowCosPitch) e = extended_output_entries(t1, t2);
+  const double c = e.cos_pitch;
+  return {{canonical_angle(std::atan2(e.oz, e.az)), std::atan2(-e.nz, c), canonical_angle(std::atan2(e.ny, e.nx))},
+          {-e.nz, c},
+          e.yaw_from_yaw1,
+          e.roll_from_roll2,
+          c};
+}
+
+}  // namespace ominus
