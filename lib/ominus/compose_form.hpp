@@ -18,6 +18,7 @@
 // accurate relative to c3, which sines of the rounded yaw3, roll3 are not.
 #pragma once
 
+#include <algorithm>
 #include <limits>
 
 #include "ominus/angular_rates.hpp"
@@ -51,7 +52,7 @@ PoseResult compose_closed_form(const Pose& t1, const Pose& t2, Jacobian* J1, Jac
 
   PoseResult r;
   r.pose << R1p2 + t1.head<3>(), out.angles.roll, out.angles.pitch, out.angles.yaw;
-  r.cos_pitch = out.cos_pitch;
+  r.cos_pitch = std::min(out.cos_pitch, 1.0);  // a distance to lock: |n3| can round past 1
   r.status = out.cos_pitch > 0 ? Status::ok : Status::singular;
   if (J1 == nullptr && J2 == nullptr) return r;
 
