@@ -139,6 +139,72 @@ rc::Gen<Pose> any_pose() {
       shape, any_translation(), wrap_amount(), wrap_amount(), wrap_amount());
 }
 
+namespace {
+using PosePair = std::pair<Pose, Pose>;
+
+rc::Gen<PosePair> output_near_lock_pair() {
+  return rc::gen::apply(
+      [](double pole, double delta, double out_roll, double out_yaw, double roll1, double pitch1, double yaw1) {
+        const Matrix3<double> R1 = rotation_from_euler(roll1, pitch1, yaw1);
+        const Matrix3<double> R3 = rotation_from_euler(out_roll, pole * (half_pi - delta), out_yaw);
+        const EulerAngles<double> a2 = euler_from_rotation(multiply(transpose(R1), R3));
+        return PosePair{make_pose(Eigen::Vector3d::Zero(), roll1, pitch1, yaw1),
+                        make_pose(Eigen::Vector3d::Zero(), a2.roll, a2.pitch, a2.yaw)};
+      },
+      sign(), log_uniform_small(0.5, 17), symmetric_real(pi), symmetric_real(pi), symmetric_real(pi),
+      symmetric_real(half_pi), symmetric_real(pi));
+}
+
+rc::Gen<PosePair> input_lock_pair() {
+  return rc::gen::apply([](const Pose& t1, const Pose& t2) { return PosePair{t1, t2}; }, input_lock_pose(),
+                        rc::gen::oneOf(input_lock_pose(), generic_pose(), tiny_angle_pose()));
+}
+
+// t (+) ((-)t + small): next to the identity, with t anywhere.
+rc::Gen<PosePair> near_inverse_pair() {
+  return rc::gen::apply(
+      [](const Pose& t, double d_roll, double d_pitch, double d_yaw) {
+        const PoseOf<double> inv = inverse_value(PoseOf<double>{t[0], t[1], t[2], t[3], t[4], t[5]});
+        return PosePair{t, make_pose({inv[0], inv[1], inv[2]}, inv[3] + d_roll, inv[4] + d_pitch, inv[5] + d_yaw)};
+      },
+      rc::gen::oneOf(generic_pose(), output_near_lock_pose(), input_lock_pose()), offset(), offset(), offset());
+}
+
+rc::Gen<PosePair> pair_of(const rc::Gen<Pose>& gen) {
+  return rc::gen::apply([](const Pose& t1, const Pose& t2) { return PosePair{t1, t2}; }, gen, gen);
+}
+
+// A translation of any scale and angles wrapped by turns, on one pose of a pair.
+Pose rescaled(Pose t, const Eigen::Vector3d& p, double wrap_roll, double wrap_pitch, double wrap_yaw) {
+  t.head<3>() = p;
+  t[kRoll] += wrap_roll;
+  t[kPitch] += wrap_pitch;
+  t[kYaw] += wrap_yaw;
+  return t;
+}
+}  // namespace
+
+rc::Gen<PosePair> compose_pair() {
+  const auto shape = rc::gen::weightedOneOf<PosePair>({{6, output_near_lock_pair()},
+                                                       {2, input_lock_pair()},
+                                                       {2, pair_of(generic_pose())},
+                                                       {1, pair_of(tiny_angle_pose())}});
+  const auto six_wraps = rc::gen::apply(
+      [](double a, double b, double c, double d, double e, double f) {
+        Pose w;
+        w << a, b, c, d, e, f;
+        return w;
+      },
+      wrap_amount(), wrap_amount(), wrap_amount(), wrap_amount(), wrap_amount(), wrap_amount());
+  const auto rescaled_shape = rc::gen::apply(
+      [](const PosePair& pair, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Pose& w) {
+        return PosePair{rescaled(pair.first, p1, w[0], w[1], w[2]), rescaled(pair.second, p2, w[3], w[4], w[5])};
+      },
+      shape, any_translation(), any_translation(), six_wraps);
+  // Near-inverse pairs keep their translations (t2's is -R1^T p1).
+  return rc::gen::weightedOneOf<PosePair>({{10, rescaled_shape}, {1, near_inverse_pair()}});
+}
+
 double lock_distance(double cos_pitch) {
   const double s = std::sqrt(std::max(0.0, 1 - cos_pitch * cos_pitch));
   return cos_pitch * cos_pitch / (1 + s);

@@ -6,6 +6,7 @@
 #include <rapidcheck.h>
 
 #include <string>
+#include <utility>
 
 #include "ominus/pose.hpp"
 #include "show.hpp"
@@ -46,6 +47,15 @@ rc::Gen<Pose> tiny_angle_pose();
 // The weighted mix every property draws from, with translations of every
 // scale (1e-300 to 1e12, and 0) and angles wrapped by multiples of 2 pi.
 rc::Gen<Pose> any_pose();
+
+// A pair (t1, t2) for (+), concentrated on the lock of t1 (+) t2: output
+// pitch +-(pi/2 - delta), delta log-uniform in [1e-17, 0.3] (1 - |a_x| from
+// 5e-2 down to what doubles express), both poles, from every direction (the
+// output's roll and yaw and t1 at random, t2 the angles of R1^T R3); inputs at
+// their own lock (with t2 also at lock, generic or tiny); near-inverse pairs
+// t (+) ((-)t + small); generic and tiny pairs; translations of every scale
+// and angles wrapped by multiples of 2 pi.
+rc::Gen<std::pair<Pose, Pose>> compose_pair();
 
 // 1 - |a_x| of the output, its distance to gimbal lock, from c' = cos(theta'):
 // 1 - |sin| = c'^2 / (1 + |sin|), without cancellation.

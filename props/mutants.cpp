@@ -4,6 +4,7 @@
 // whose score reports/mutation.md gives.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "ominus/compose.hpp"
@@ -33,27 +34,50 @@ Subject mutate(const Subject& base, std::string name, Defect defect) {
   return m;
 }
 
-Subject mutate_compose(const Subject& base, std::string name, int which, int row, int column) {
+// A defect applied to a correct result of (+).
+using ComposeDefect = std::function<void(const Pose& t1, const Pose& t2, PoseResult& r, Jacobian* J1, Jacobian* J2)>;
+
+Subject mutate_compose(const Subject& base, std::string name, ComposeDefect defect) {
   Subject m = base;
   m.name = std::move(name);
-  m.compose = [which, row, column](const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
-    const PoseResult r = compose(t1, t2, J1, J2);
-    Jacobian* J = which == 1 ? J1 : J2;
-    if (J != nullptr) (*J)(row, column) = -(*J)(row, column);
+  m.compose = [compose = base.compose, defect = std::move(defect)](const Pose& t1, const Pose& t2, Jacobian* J1,
+                                                                   Jacobian* J2) {
+    PoseResult r = compose(t1, t2, J1, J2);
+    defect(t1, t2, r, J1, J2);
     return r;
   };
   return m;
 }
 
+Subject flip_compose_entry(const Subject& base, std::string name, int which, int row, int column) {
+  return mutate_compose(base, std::move(name), [which, row, column](const Pose&, const Pose&, PoseResult&,
+                                                                    Jacobian* J1, Jacobian* J2) {
+    Jacobian* J = which == 1 ? J1 : J2;
+    if (J != nullptr) (*J)(row, column) = -(*J)(row, column);
+  });
+}
+
 }  // namespace
 
 Subject subject_of(const Implementation& impl) {
-  const auto in_tree = in_tree_registry();
-  return {std::string(impl.name), impl.inverse, impl.accuracy, library_compose, impl.has_jacobian,
-          std::find(in_tree.begin(), in_tree.end(), &impl) != in_tree.end()};
+  const bool own = impl.compose != nullptr;
+  return {std::string(impl.name), impl.inverse,          impl.accuracy,
+          own ? ComposeFn(impl.compose) : ComposeFn(library_compose), impl.has_jacobian, own,
+          impl.compose_accuracy};
 }
 
 namespace {
+
+Subject analytic_subject() { return subject_of(*find_implementation("analytic")); }
+
+// The recommended (+)'s claim with the plain closed form (reference's (+)):
+// the double entries of R3 next to the output's lock.
+Subject double_path_everywhere() {
+  Subject m = analytic_subject();
+  m.name = "compose_double_path_everywhere";
+  m.compose = find_implementation("reference")->compose;
+  return m;
+}
 
 std::vector<Subject> make_reference_mutants() {
   const Subject reference = subject_of(*find_implementation("reference"));
@@ -94,8 +118,38 @@ std::vector<Subject> make_reference_mutants() {
              [](const Pose& t, PoseResult& r, Jacobian*) {
                if (t.tail<3>().cwiseAbs().maxCoeff() > 1e6) r.pose.tail<3>() = -t.tail<3>();
              }),
-      mutate_compose(reference, "compose_J1_entry_flipped", 1, kX, kPitch),  // d x3 / d theta1
-      mutate_compose(reference, "compose_J2_entry_flipped", 2, kYaw, kYaw),  // d phi3 / d phi2
+      flip_compose_entry(reference, "compose_J1_entry_flipped", 1, kX, kPitch),  // d x3 / d theta1
+      flip_compose_entry(reference, "compose_J2_entry_flipped", 2, kYaw, kYaw),  // d phi3 / d phi2
+      flip_compose_entry(reference, "compose_J1_angle_entry_flipped", 1, kRoll, kRoll),  // d psi3 / d psi1
+      mutate_compose(reference, "compose_dropped_p1",  // p3 = R1 p2, without + p1
+                     [](const Pose& t1, const Pose&, PoseResult& r, Jacobian*, Jacobian*) {
+                       if (r.status != Status::invalid_input) r.pose.head<3>() -= t1.head<3>();
+                     }),
+      mutate_compose(reference, "compose_p1_rotated",  // p3 = R1 (p2 + p1)
+                     [](const Pose& t1, const Pose&, PoseResult& r, Jacobian*, Jacobian*) {
+                       if (r.status != Status::invalid_input)
+                         r.pose.head<3>() += rotation_of(t1) * t1.head<3>() - t1.head<3>();
+                     }),
+      mutate_compose(reference, "compose_yaw_offset",
+                     [](const Pose&, const Pose&, PoseResult& r, Jacobian*, Jacobian*) { r.pose[kYaw] += 1e-9; }),
+      mutate_compose(reference, "compose_yaw_not_canonical",  // the same rotation, yaw3 outside (-pi, pi]
+                     [](const Pose&, const Pose&, PoseResult& r, Jacobian*, Jacobian*) {
+                       if (r.status != Status::invalid_input) r.pose[kYaw] += 2 * std::numbers::pi;
+                     }),
+      mutate_compose(reference, "compose_nonfinite_reported_ok",
+                     [](const Pose&, const Pose&, PoseResult& r, Jacobian*, Jacobian*) {
+                       if (r.status == Status::invalid_input) r.status = Status::ok;
+                     }),
+      // The recommended (+) and its claim, but status singular and NaN angle
+      // rows next to the output's lock, where J exists.
+      mutate_compose(analytic_subject(), "compose_singular_next_to_lock",
+                     [](const Pose&, const Pose&, PoseResult& r, Jacobian* J1, Jacobian* J2) {
+                       if (r.cos_pitch >= 1e-9 || r.status != Status::ok) return;
+                       r.status = Status::singular;
+                       for (Jacobian* J : {J1, J2})
+                         if (J != nullptr) J->bottomRows<3>().setConstant(std::numeric_limits<double>::quiet_NaN());
+                     }),
+      double_path_everywhere(),
   };
 }
 

@@ -1,6 +1,7 @@
 #include "properties.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numbers>
 
@@ -191,23 +192,100 @@ void implementations_agree(const Subject& s) {
   }
 }
 
+// A pair for (+), its oracle, and the coverage tag by the output's decade.
+struct ComposeCase {
+  Pose t1, t2;
+  oracle::Compose truth;
+  double scale;  // |p1| + |p2|: what the translation and J's translation rows are relative to
+};
+
+ComposeCase draw_compose_case() {
+  const auto [t1, t2] = *compose_pair();
+  ComposeCase c{t1, t2, oracle::compose(t1, t2), t1.head<3>().norm() + t2.head<3>().norm()};
+  RC_TAG(lock_decade_tag(c.truth.cos_pitch));
+  return c;
+}
+
+bool in_compose_domain(const Subject& s, double cos_pitch) { return cos_pitch >= s.compose_accuracy.min_cos_pitch; }
+
 void compose_matches_oracle(const Subject& s) {
-  const Pose t1 = *generic_pose();
-  const Pose t2 = *generic_pose();
+  const ComposeCase c = draw_compose_case();
+  const double cp = c.truth.cos_pitch;
+  const AccuracyClaim& claim = s.compose_accuracy;
+  RC_PRE(in_compose_domain(s, cp));
+  Jacobian J1, J2;
+  const PoseResult r = s.compose(c.t1, c.t2, &J1, &J2);
+  const double rotation = rotation_error(r.pose, c.truth.pose);
+  const double translation = translation_error(r.pose, c.truth.pose, c.scale);
+  const double jacobian1 = relative_jacobian_error(J1, c.truth.J_compose_t1, c.scale);
+  const double jacobian2 = relative_jacobian_error(J2, c.truth.J_compose_t2, c.scale);
+  RC_LOG() << "c' = " << cp << ": rotation " << rotation << " rad (tolerance " << claim.rotation_tolerance(cp)
+           << "), translation " << translation << " relative, J1 " << jacobian1 << ", J2 " << jacobian2
+           << " by output block (tolerance " << claim.jacobian_tolerance(cp) << ")\n";
+  RC_ASSERT(r.status == Status::ok);
+  RC_ASSERT(rotation <= claim.rotation_tolerance(cp));
+  RC_ASSERT(translation <= 2 * kTranslationUlps * u);
+  RC_ASSERT(std::abs(r.cos_pitch - cp) <= claim.rotation_tolerance(cp));
+  if (s.has_jacobian) {
+    RC_ASSERT(jacobian1 <= claim.jacobian_tolerance(cp));
+    RC_ASSERT(jacobian2 <= claim.jacobian_tolerance(cp));
+  }
+}
+
+// Design notes §2 for (+): everywhere on the pair generator, and for
+// non-finite input.
+void compose_singularity_contract(const Subject& s) {
+  auto [t1, t2] = *compose_pair();
+  const auto nonfinite = *rc::gen::weightedOneOf<int>({{4, rc::gen::just(-1)}, {1, rc::gen::inRange(0, 12)}});
+  if (nonfinite >= 0) {
+    const double bad = *rc::gen::element(std::numeric_limits<double>::quiet_NaN(),
+                                          std::numeric_limits<double>::infinity(),
+                                          -std::numeric_limits<double>::infinity());
+    (nonfinite < 6 ? t1 : t2)[nonfinite % 6] = bad;
+  }
   Jacobian J1, J2;
   const PoseResult r = s.compose(t1, t2, &J1, &J2);
-  const oracle::Compose o = oracle::compose(t1, t2);
-  const double rotation = rotation_error(r.pose, o.pose);
-  const double translation = translation_error(r.pose, o.pose, t1.head<3>().norm() + t2.head<3>().norm());
-  const double jacobian1 = relative_jacobian_error(J1, o.J_compose_t1, t1.head<3>().norm() + t2.head<3>().norm());
-  const double jacobian2 = relative_jacobian_error(J2, o.J_compose_t2, t1.head<3>().norm() + t2.head<3>().norm());
-  const double tolerance = kComposeUlps * u / (o.cos_pitch * o.cos_pitch);
-  RC_LOG() << "rotation " << rotation << " rad, translation " << translation << ", J1 " << jacobian1 << ", J2 "
-           << jacobian2 << ", cos_pitch " << o.cos_pitch << "\n";
-  RC_ASSERT(rotation <= kComposeUlps * u / o.cos_pitch);
-  RC_ASSERT(translation <= 2 * kTranslationUlps * u);
-  RC_ASSERT(jacobian1 <= tolerance);
-  RC_ASSERT(jacobian2 <= tolerance);
+  RC_LOG() << "status " << to_string(r.status) << ", cos_pitch " << r.cos_pitch << "\n";
+  if (nonfinite >= 0) {
+    RC_ASSERT(r.status == Status::invalid_input);
+    RC_ASSERT(r.pose.array().isNaN().all() && std::isnan(r.cos_pitch));
+    RC_ASSERT(J1.array().isNaN().all() && J2.array().isNaN().all());
+    return;
+  }
+  const double cp = oracle::compose(t1, t2).cos_pitch;
+  RC_TAG(lock_decade_tag(cp));
+  RC_ASSERT(r.pose.allFinite());
+  RC_ASSERT(r.status != Status::invalid_input);
+  RC_ASSERT(has_canonical_angles(r.pose));
+  RC_ASSERT(std::isfinite(r.cos_pitch) && r.cos_pitch >= 0 && r.cos_pitch <= 1);
+  if (r.status == Status::ok && s.has_jacobian) RC_ASSERT(J1.allFinite() && J2.allFinite());
+  if (in_compose_domain(s, cp)) RC_ASSERT(r.status == Status::ok);
+}
+
+// (t1 (+) t2) (+) t3 = t1 (+) (t2 (+) t3) as rotations and translations, each
+// (+) within its claim at its own output's c' (a rotation error of an
+// intermediate result carries over unchanged, and moves the translation by as
+// much times the |p| it rotates).
+void compose_is_associative(const Subject& s) {
+  const auto [t1, t2] = *compose_pair();
+  const Pose t3 = *rc::gen::oneOf(generic_pose(), tiny_angle_pose(), input_lock_pose());
+  const PoseResult t12 = s.compose(t1, t2, nullptr, nullptr), t23 = s.compose(t2, t3, nullptr, nullptr);
+  const PoseResult left = s.compose(t12.pose, t3, nullptr, nullptr), right = s.compose(t1, t23.pose, nullptr, nullptr);
+  const double c12 = oracle::compose(t1, t2).cos_pitch, c23 = oracle::compose(t2, t3).cos_pitch;
+  const double c_left = oracle::compose(t12.pose, t3).cos_pitch, c_right = oracle::compose(t1, t23.pose).cos_pitch;
+  RC_TAG(lock_decade_tag(c12));
+  RC_PRE(in_compose_domain(s, c12) && in_compose_domain(s, c23) && in_compose_domain(s, c_left) &&
+         in_compose_domain(s, c_right));
+  const AccuracyClaim& claim = s.compose_accuracy;
+  const double rotation_tolerance = claim.rotation_tolerance(c12) + claim.rotation_tolerance(c23) +
+                                    claim.rotation_tolerance(c_left) + claim.rotation_tolerance(c_right);
+  const double scale = t1.head<3>().norm() + t2.head<3>().norm() + t3.head<3>().norm();
+  const double rotation = rotation_error(left.pose, right.pose);
+  const double translation = translation_error(left.pose, right.pose, scale);
+  RC_LOG() << "(t1 (+) t2) (+) t3 vs t1 (+) (t2 (+) t3): rotation " << rotation << " rad (tolerance "
+           << rotation_tolerance << "), translation " << translation << "\n";
+  RC_ASSERT(rotation <= rotation_tolerance);
+  RC_ASSERT(translation <= 4 * kTranslationUlps * u + rotation_tolerance);
 }
 
 const std::vector<Property>& catalogue() {
@@ -254,9 +332,22 @@ const std::vector<Property>& catalogue() {
        implementations_agree,
        {"seed_as_printed", "jacobian_entry_flipped", "yaw_offset"}},
       {"compose_matches_oracle",
-       "t1 (+) t2, J1(+) and J2(+) agree with the 113-bit oracle",
+       "t1 (+) t2, J1(+) and J2(+) agree with the oracle within the implementation's claim for (+), concentrated "
+       "on the output's gimbal lock: rotation, translation, J1 and J2 by output block",
        compose_matches_oracle,
-       {"compose_J1_entry_flipped", "compose_J2_entry_flipped"},
+       {"compose_J1_entry_flipped", "compose_J2_entry_flipped", "compose_J1_angle_entry_flipped",
+        "compose_dropped_p1", "compose_p1_rotated", "compose_yaw_offset", "compose_double_path_everywhere"},
+       Judges::compose},
+      {"compose_singularity_contract",
+       "(+): finite canonical pose, cos_pitch in [0, 1], status ok inside the claimed domain, finite J1 and J2 "
+       "whenever ok; NaN or +-inf in: invalid_input, all NaN out",
+       compose_singularity_contract,
+       {"compose_yaw_not_canonical", "compose_nonfinite_reported_ok", "compose_singular_next_to_lock"},
+       Judges::compose},
+      {"compose_is_associative",
+       "(t1 (+) t2) (+) t3 = t1 (+) (t2 (+) t3), compared as rotation and translation",
+       compose_is_associative,
+       {"compose_p1_rotated", "compose_yaw_offset"},
        Judges::compose},
   };
   return all;
@@ -267,8 +358,7 @@ const std::vector<Property>& catalogue() {
 std::span<const Property> properties() { return catalogue(); }
 
 std::optional<std::string_view> not_applicable(const Property& property, const Subject& subject) {
-  if (property.judges == Judges::compose && !subject.in_tree)
-    return "judges the library's compose, which every subject shares";
+  if (property.judges == Judges::compose && !subject.provides_compose) return "provides no (+) to judge";
   if (property.judges == Judges::jacobian && !subject.has_jacobian) return "value only: no Jacobian to judge";
   return std::nullopt;
 }

@@ -16,9 +16,9 @@ namespace ominus::props {
 // What a property judges of its subject.  A subject without a Jacobian
 // (Subject::has_jacobian false: value-only code) gets the `inverse`
 // properties with their Jacobian assertions skipped, and none of the
-// `jacobian` ones; `compose` properties judge the library's (+), which every
-// subject shares: they run on the in-tree implementations only, never on a
-// consumer's code or a peer.  applies() is that rule, for every runner.
+// `jacobian` ones; `compose` properties judge the subject's own (+), under its
+// own claim for (+): they run exactly on the subjects that provide one.
+// applies() is that rule, for every runner.
 enum class Judges { inverse, jacobian, compose };
 
 struct Property {

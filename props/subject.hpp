@@ -1,6 +1,7 @@
 // What a property is run on: an inverse, the accuracy it claims, and the
-// compose it is checked with.  Registered implementations pair with the
-// library's compose; mutants (mutants.hpp) break one or the other on purpose.
+// compose it is checked with: the implementation's own (+) when it provides
+// one (the compose properties judge it, under its own claim), otherwise the
+// recommended one.  Mutants (mutants.cpp) break one or the other on purpose.
 #pragma once
 
 #include <functional>
@@ -22,12 +23,14 @@ struct Subject {
   AccuracyClaim accuracy;
   ComposeFn compose;
   bool has_jacobian = true;  // Implementation::has_jacobian
-  // One of lib/implementations.list (or a mutant of one): the library's
-  // compose is judged with these, not charged to a consumer's code or a peer.
-  bool in_tree = false;
+  // compose is the implementation's own (Implementation::compose), judged
+  // under compose_accuracy; false: the recommended (+), judged elsewhere.
+  bool provides_compose = false;
+  AccuracyClaim compose_accuracy = {};
 };
 
-// The subject of an implementation: its inverse and claim, the library's compose.
+// The subject of an implementation: its inverse and claim, its (+) and claim
+// (or the recommended (+), not judged here, when it has none).
 Subject subject_of(const Implementation& impl);
 
 // One subject per registered implementation, in registry order.
