@@ -20,7 +20,9 @@
 namespace ominus {
 
 // c3 (double estimate) below which the 113-bit entries are used.  Above it the
-// double entries lose at most a factor 1 / 0.25 = 4 (see compose_lock.cpp).
+// double entries' rotation error stays within 13 u (measured: ~2.7 u / c3, 18 u
+// at c3 = 0.2); 3.1 % of uniformly random pairs fall below, and the 113-bit
+// path (six sincosq, ~1 us each) costs ~8 us against ~0.4 us for the rest.
 inline constexpr double kComposeExtendedBelowCosPitch = 0.25;
 
 // What the output is taken from: n3z, and the rest relative to c3.
@@ -32,21 +34,23 @@ struct OutputEntries {
 };
 
 // From n3 and the third row in any precision S, and the sines and cosines
-// (in S) of yaw1 and roll2; rounded once to double.
+// (in S) of yaw1 and roll2.  What cancels (the entries, and the numerators of
+// cos and sin of yaw3 - yaw1, roll3 - roll2) is formed in S and rounded once;
+// the rest (c3, the divisions) is accurate in double.
 template <class S>
 OutputEntries output_entries_of(const S& nx, const S& ny, const S& nz, const S& oz, const S& az, const S& s_yaw1,
                                 const S& c_yaw1, const S& s_roll2, const S& c_roll2) {
-  using std::sqrt;
-  const S c = sqrt(nx * nx + ny * ny), c_roll = sqrt(oz * oz + az * az);
   const auto d = [](const S& x) { return static_cast<double>(x); };
-  return {d(nx),
-          d(ny),
+  const double x = d(nx), y = d(ny), o = d(oz), a = d(az);
+  const double c = std::sqrt(x * x + y * y), c_roll = std::sqrt(o * o + a * a);
+  return {x,
+          y,
           d(nz),
-          d(oz),
-          d(az),
-          d(c),
-          {d((c_yaw1 * ny - s_yaw1 * nx) / c), d((c_yaw1 * nx + s_yaw1 * ny) / c)},
-          {d((c_roll2 * oz - s_roll2 * az) / c_roll), d((c_roll2 * az + s_roll2 * oz) / c_roll)}};
+          o,
+          a,
+          c,
+          {d(c_yaw1 * ny - s_yaw1 * nx) / c, d(c_yaw1 * nx + s_yaw1 * ny) / c},
+          {d(c_roll2 * oz - s_roll2 * az) / c_roll, d(c_roll2 * az + s_roll2 * oz) / c_roll}};
 }
 
 // Those of R1 R2, in 113 bits.

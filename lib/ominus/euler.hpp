@@ -29,7 +29,15 @@ struct EulerAngles {
   S roll, pitch, yaw;
 };
 
-// R = Rz(yaw) * Ry(pitch) * Rx(roll); columns n, o, a (seed eq. 8, transposed).
+// R = Rz(yaw) * Ry(pitch) * Rx(roll); columns n, o, a (seed eq. 8, transposed),
+// from the sines and cosines of the angles.
+template <class S>
+Matrix3<S> rotation_from_sines_cosines(const S& sr, const S& cr, const S& sp, const S& cp, const S& sy, const S& cy) {
+  return {{{cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr},
+           {sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr},
+           {-sp, cp * sr, cp * cr}}};
+}
+
 template <class S>
 Matrix3<S> rotation_from_euler(const S& roll, const S& pitch, const S& yaw) {
   using std::cos;
@@ -37,9 +45,7 @@ Matrix3<S> rotation_from_euler(const S& roll, const S& pitch, const S& yaw) {
   const S cr = cos(roll), sr = sin(roll);
   const S cp = cos(pitch), sp = sin(pitch);
   const S cy = cos(yaw), sy = sin(yaw);
-  return {{{cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr},
-           {sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr},
-           {-sp, cp * sr, cp * cr}}};
+  return rotation_from_sines_cosines<S>(sr, cr, sp, cp, sy, cy);
 }
 
 // Maps an angle returned by atan2, in [-pi, pi], to the canonical (-pi, pi].
