@@ -20,8 +20,9 @@ namespace ominus::props {
 
 inline constexpr double kUnitRoundoff = 0x1p-53;
 inline constexpr double kTranslationUlps = 16;
-// For compose, whose closed form is one shared function: a few ulps, and
-// (u / c3^2) where its Jacobians divide by cos(theta3).
+// For (+) where an inverse property uses it (t (+) (-)t and its Jacobians):
+// its output is the identity there, far from its own lock, so a few ulps.
+// The compose properties hold (+) to its implementation's own claim instead.
 inline constexpr double kComposeUlps = 32;
 
 // Geodesic angle between the rotations of two poses' angles.

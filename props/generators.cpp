@@ -155,9 +155,14 @@ rc::Gen<PosePair> output_near_lock_pair() {
       symmetric_real(half_pi), symmetric_real(pi));
 }
 
+// One input at its own lock, the other at lock, generic or tiny, either way
+// round (a tiny other one puts the output next to lock, J's angle rows O(1)).
 rc::Gen<PosePair> input_lock_pair() {
-  return rc::gen::apply([](const Pose& t1, const Pose& t2) { return PosePair{t1, t2}; }, input_lock_pose(),
-                        rc::gen::oneOf(input_lock_pose(), generic_pose(), tiny_angle_pose()));
+  return rc::gen::apply(
+      [](const Pose& at_lock, const Pose& other, bool first) {
+        return first ? PosePair{at_lock, other} : PosePair{other, at_lock};
+      },
+      input_lock_pose(), rc::gen::oneOf(input_lock_pose(), generic_pose(), tiny_angle_pose()), rc::gen::arbitrary<bool>());
 }
 
 // t (+) ((-)t + small): next to the identity, with t anywhere.

@@ -52,7 +52,7 @@ rc::Gen<Pose> any_pose();
 // pitch +-(pi/2 - delta), delta log-uniform in [1e-17, 0.3] (1 - |a_x| from
 // 5e-2 down to what doubles express), both poles, from every direction (the
 // output's roll and yaw and t1 at random, t2 the angles of R1^T R3); inputs at
-// their own lock (with t2 also at lock, generic or tiny); near-inverse pairs
+// their own lock (the other also at lock, generic or tiny); near-inverse pairs
 // t (+) ((-)t + small); generic and tiny pairs; translations of every scale
 // and angles wrapped by multiples of 2 pi.
 rc::Gen<std::pair<Pose, Pose>> compose_pair();
