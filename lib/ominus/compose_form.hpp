@@ -83,7 +83,7 @@ PoseResult compose_closed_form(const Pose& t1, const Pose& t2, Jacobian* J1, Jac
 }
 
 // cos and sin of a - b from those of a and b.
-inline SinCos difference(SinCos a, SinCos b) { return {a.s * b.c - a.c * b.s, a.c * b.c + a.s * b.s}; }
+inline SinCos sin_cos_of_difference(SinCos a, SinCos b) { return {a.s * b.c - a.c * b.s, a.c * b.c + a.s * b.s}; }
 
 // The plain output: the angles of R3 (euler.hpp), J's sines and cosines those
 // of the rounded angles.  Next to the output's lock R3's vanishing entries
@@ -92,8 +92,8 @@ inline SinCos difference(SinCos a, SinCos b) { return {a.s * b.c - a.c * b.s, a.
 inline ComposeOutput plain_compose_output(const Pose& t1, const Pose& t2, const Rotation& R3) {
   const Matrix3<double> R = to_array(R3);
   const EulerAngles<double> a = euler_from_rotation(R);
-  return {a, sin_cos(a.pitch), difference(sin_cos(a.yaw), sin_cos(t1[kYaw])),
-          difference(sin_cos(a.roll), sin_cos(t2[kRoll])), cos_pitch_of(R)};
+  return {a, sin_cos(a.pitch), sin_cos_of_difference(sin_cos(a.yaw), sin_cos(t1[kYaw])),
+          sin_cos_of_difference(sin_cos(a.roll), sin_cos(t2[kRoll])), cos_pitch_of(R)};
 }
 
 }  // namespace ominus

@@ -29,8 +29,8 @@ inline constexpr double kComposeExtendedBelowCosPitch = 0.25;
 struct OutputEntries {
   double nx, ny, nz, oz, az;  // first column n3 and third row (n3z, o3z, a3z) of R3
   double cos_pitch;           // c3 = |(n3x, n3y)| = |(o3z, a3z)|
-  SinCos yaw_from_yaw1;       // of yaw3 - yaw1: (c1, s1 of yaw1) . (n3x, n3y) / c3
-  SinCos roll_from_roll2;     // of roll3 - roll2: (c, s of roll2) . (a3z, o3z) / c3
+  SinCos yaw_from_yaw1;       // of yaw3 - yaw1: (cos, sin of yaw1) . (n3x, n3y) / c3
+  SinCos roll_from_roll2;     // of roll3 - roll2: (cos, sin of roll2) . (a3z, o3z) / c3
 };
 
 // From n3 and the third row in any precision S, and the sines and cosines
