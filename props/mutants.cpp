@@ -2,7 +2,6 @@
 // defect.  The reference mutants show that each property can fail (properties
 // list the ones they must reject); the analytic mutants are the mutation set
 // whose score reports/mutation.md gives.
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -61,9 +60,8 @@ Subject flip_compose_entry(const Subject& base, std::string name, int which, int
 
 Subject subject_of(const Implementation& impl) {
   const bool own = impl.compose != nullptr;
-  return {std::string(impl.name), impl.inverse,          impl.accuracy,
-          own ? ComposeFn(impl.compose) : ComposeFn(library_compose), impl.has_jacobian, own,
-          impl.compose_accuracy};
+  return {std::string(impl.name), impl.inverse, impl.accuracy,
+          own ? ComposeFn(impl.compose) : ComposeFn(library_compose), impl.has_jacobian, own, impl.compose_accuracy};
 }
 
 namespace {
