@@ -223,7 +223,7 @@ int peers_report(const PeersReportOptions& options) {
      << " by output block, for c' >= " << claim.min_cos_pitch
      << " (u = 2^-53). A failure is a finding about the peer, with RapidCheck's shrunk "
      << "counterexample; it does not fail our tests. Peers that give the value only have their Jacobian "
-     << "checks skipped; properties of the library's own compose (which every subject shares) are not run. What "
+     << "checks skipped; properties of (+) run only on peers that provide one (none does yet). What "
      << "lies behind the findings, checked by hand outside the harness: [peers/README.md](../peers/README.md).\n\n";
 
   md << "## The peers\n\n| peer | what | Jacobian |\n|---|---|---|\n";

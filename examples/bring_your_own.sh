@@ -5,7 +5,7 @@
 #   examples/bring_your_own.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 source_dir=$1 build_dir=$2
-cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DOMINUS_BUILD_BENCHMARKS=OFF \
+cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DOMINUS_BUILD_BENCHMARKS=OFF -DOMINUS_BUILD_TESTS=OFF -DOMINUS_WITH_PEERS=OFF \
   -DOMINUS_EXTRA_IMPLEMENTATIONS="$source_dir/examples/seed_as_printed.cpp" >/dev/null
 cmake --build "$build_dir" --target ominus -j "$(nproc)" >/dev/null
 "$build_dir/cli/ominus" list | grep -qx seed_as_printed

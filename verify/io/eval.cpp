@@ -9,7 +9,6 @@
 
 #include "io/csv.hpp"
 #include "io/csv_reader.hpp"
-#include "ominus/compose.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/nonfinite.hpp"
 #include "ominus/oracle.hpp"
@@ -84,15 +83,18 @@ int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOp
     compose_fn = oracle_compose;
   } else if (const Implementation* impl = find_implementation(options.implementation)) {
     inverse_fn = impl->inverse;
-    if (options.implementation == "reference")
-      compose_fn = [](const Pose& a, const Pose& b, Jacobian* J1, Jacobian* J2) { return compose(a, b, J1, J2); };
+    if (impl->compose != nullptr) compose_fn = impl->compose;
   } else {
     errors << "ominus eval: unknown implementation '" << options.implementation
            << "' (see `ominus list`; `oracle` is also accepted)\n";
     return 2;
   }
   if (compose_op && !compose_fn) {
-    errors << "ominus eval: --op compose is provided by `reference` and `oracle` only\n";
+    std::string providers;
+    for (const Implementation* i : registry())
+      if (i->compose != nullptr) providers += "`" + std::string(i->name) + "`, ";
+    errors << "ominus eval: " << options.implementation << " provides no compose; --op compose is provided by "
+           << providers << "and `oracle`\n";
     return 2;
   }
 

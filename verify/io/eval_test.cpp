@@ -95,7 +95,7 @@ TEST(Eval, ComposeColumnsAndValues) {
   t1 << 1, 2, 3, 0.1, 0.2, 0.3;
   t2 << -1, 0.5, 2, 1, -0.4, 2;
   Jacobian J1, J2;
-  const PoseResult expected = compose(t1, t2, &J1, &J2);
+  const PoseResult expected = find_implementation("reference")->compose(t1, t2, &J1, &J2);
   const auto values = numbers_after(out[1], 12, 6 + 72);
   for (int i = 0; i < 6; ++i) EXPECT_EQ(values[static_cast<std::size_t>(i)], expected.pose[i]);
   for (int k = 0; k < 36; ++k) {
