@@ -8,6 +8,6 @@ set style data histograms
 set style histogram clustered gap 1
 set style fill solid 0.85 border -1
 set boxwidth 0.9
-set xtics rotate by -30 nomirror
+set xtics rotate by -30 nomirror noenhanced
 set key top left
 plot 'speed.dat' using 2:xtic(1) title '1 thread' lc rgb '#1b9e77', '' using 3 title '2 threads (wall time per pose)' lc rgb '#7570b3'

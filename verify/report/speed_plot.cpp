@@ -28,16 +28,22 @@ PlotOutcome draw_speed_plot(const std::map<BenchKey, double>& throughput, const 
   const std::filesystem::path directory = png.has_parent_path() ? png.parent_path() : std::filesystem::path(".");
   const std::string data_name = png.stem().string() + ".dat";
   std::ofstream(directory / data_name) << data.str();
+  return draw_script(speed_plot_script(png, data_name), png, "gnuplot");
+}
+
+std::string speed_plot_script(const std::filesystem::path& png, const std::string& data_name) {
   std::ostringstream script;
   script << "set terminal pngcairo size 1100,520 font 'Sans,10'\n"
          << "set output '" << png.filename().string() << "'\n"
          << "set title 'Time per pose with J, batches of 4096 generic poses (median of the repetitions)'\n"
          << "set ylabel 'ns per pose (log scale)'\nset logscale y\nset grid ytics\n"
          << "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.85 border -1\n"
-         << "set boxwidth 0.9\nset xtics rotate by -30 nomirror\nset key top left\n"
+         // The tick labels are implementation names: as written, not as enhanced text (ceres_jet_value's
+         // underscores would be subscripts).
+         << "set boxwidth 0.9\nset xtics rotate by -30 nomirror noenhanced\nset key top left\n"
          << "plot '" << data_name << "' using 2:xtic(1) title '1 thread' lc rgb '#1b9e77', "
          << "'' using 3 title '2 threads (wall time per pose)' lc rgb '#7570b3'\n";
-  return draw_script(script.str(), png, "gnuplot");
+  return script.str();
 }
 
 }  // namespace ominus::verify

@@ -14,4 +14,7 @@ namespace ominus::verify {
 
 PlotOutcome draw_speed_plot(const std::map<BenchKey, double>& throughput, const std::filesystem::path& png);
 
+// Its gnuplot script, reading the rows from data_name beside png.
+std::string speed_plot_script(const std::filesystem::path& png, const std::string& data_name);
+
 }  // namespace ominus::verify

@@ -10,6 +10,7 @@
 
 #include "io/csv.hpp"
 #include "ominus/implementation.hpp"
+#include "report/speed_plot.hpp"
 #include "sweep/sweep.hpp"
 
 namespace ominus::verify {
@@ -234,6 +235,21 @@ TEST_F(Sweep, DrawsThreePngPlotsWithGnuplot) {
     EXPECT_FALSE(fs::exists(o.directory / (std::string(name) + ".log"))) << "gnuplot complained";
   }
   EXPECT_NE(r.out.find("plot: "), std::string::npos);
+}
+
+// Names in plots appear as written: the speed plot's tick labels are
+// implementation names, which gnuplot's enhanced text would set with
+// subscripts at every underscore (ceres_jet_value).
+TEST(Plots, SpeedPlotTickLabelsAreNotEnhancedText) {
+  const std::string script = speed_plot_script("speed.png", "speed.dat");
+  std::istringstream lines(script);
+  bool found = false;
+  for (std::string line; std::getline(lines, line);)
+    if (line.starts_with("set xtics")) {
+      found = true;
+      EXPECT_NE(line.find("noenhanced"), std::string::npos) << line;
+    }
+  EXPECT_TRUE(found);
 }
 
 }  // namespace
