@@ -39,16 +39,27 @@ struct ComposeOutput {
   double cos_pitch;
 };
 
-// output(t1, t2, R3) -> ComposeOutput, R3 = R1 R2 as plain double products.
+// The sines and cosines of a pose's three angles, each taken once.
+struct AngleSinCos {
+  SinCos roll, pitch, yaw;
+};
+inline AngleSinCos sin_cos_of_angles(const Pose& t) { return {sin_cos(t[kRoll]), sin_cos(t[kPitch]), sin_cos(t[kYaw])}; }
+inline Rotation rotation_of(const AngleSinCos& a) {
+  return to_eigen(rotation_from_sines_cosines(a.roll.s, a.roll.c, a.pitch.s, a.pitch.c, a.yaw.s, a.yaw.c));
+}
+
+// output(t1, t2, R3, a1, a2) -> ComposeOutput, R3 = R1 R2 as plain double
+// products, a1 and a2 the inputs' sines and cosines.
 template <class Output>
 PoseResult compose_closed_form(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2, Output&& output) {
   if (!all_finite(t1) || !all_finite(t2)) {
     if (J2 != nullptr) invalid_input_result(J2);
     return invalid_input_result(J1);
   }
-  const Rotation R1 = rotation_of(t1);
+  const AngleSinCos a1 = sin_cos_of_angles(t1), a2 = sin_cos_of_angles(t2);
+  const Rotation R1 = rotation_of(a1);
   const Translation R1p2 = R1 * t2.head<3>();
-  const ComposeOutput out = output(t1, t2, Rotation(R1 * rotation_of(t2)));
+  const ComposeOutput out = output(t1, t2, Rotation(R1 * rotation_of(a2)), a1, a2);
 
   PoseResult r;
   r.pose << R1p2 + t1.head<3>(), out.angles.roll, out.angles.pitch, out.angles.yaw;
@@ -60,18 +71,18 @@ PoseResult compose_closed_form(const Pose& t1, const Pose& t2, Jacobian* J1, Jac
   const double c3 = out.pitch.c, s3 = out.pitch.s;
   if (J1 != nullptr) {
     Jacobian& J = *J1;
-    const SinCos pitch1 = sin_cos(t1[kPitch]);
+    const SinCos pitch1 = a1.pitch;
     const double C1 = out.yaw_from_yaw1.c, S1 = out.yaw_from_yaw1.s;
     J.setZero();
     J.block<3, 3>(0, 0).setIdentity();
-    J.block<3, 3>(0, 3) = -skew(R1p2) * euler_rates_to_space_velocity(pitch1, sin_cos(t1[kYaw]));
+    J.block<3, 3>(0, 3) = -skew(R1p2) * euler_rates_to_space_velocity(pitch1, a1.yaw);
     J.block<3, 3>(3, 3) << pitch1.c * C1 * inv_c3, S1 * inv_c3, 0,  //
         -pitch1.c * S1, C1, 0,                                      //
         (s3 * pitch1.c * C1 - c3 * pitch1.s) * inv_c3, s3 * S1 * inv_c3, c3 * inv_c3;
   }
   if (J2 != nullptr) {
     Jacobian& J = *J2;
-    const SinCos pitch2 = sin_cos(t2[kPitch]);
+    const SinCos pitch2 = a2.pitch;
     const double C2 = out.roll_from_roll2.c, S2 = out.roll_from_roll2.s;
     J.setZero();
     J.block<3, 3>(0, 0) = R1;
@@ -89,11 +100,12 @@ inline SinCos sin_cos_of_difference(SinCos a, SinCos b) { return {a.s * b.c - a.
 // of the rounded angles.  Next to the output's lock R3's vanishing entries
 // carry absolute errors ~u, so roll3 and yaw3 are off by ~u / c3, and so is
 // cos(fl(theta3)) relative to c3.
-inline ComposeOutput plain_compose_output(const Pose& t1, const Pose& t2, const Rotation& R3) {
+inline ComposeOutput plain_compose_output(const Pose&, const Pose&, const Rotation& R3, const AngleSinCos& a1,
+                                          const AngleSinCos& a2) {
   const Matrix3<double> R = to_array(R3);
   const EulerAngles<double> a = euler_from_rotation(R);
-  return {a, sin_cos(a.pitch), sin_cos_of_difference(sin_cos(a.yaw), sin_cos(t1[kYaw])),
-          sin_cos_of_difference(sin_cos(a.roll), sin_cos(t2[kRoll])), cos_pitch_of(R)};
+  return {a, sin_cos(a.pitch), sin_cos_of_difference(sin_cos(a.yaw), a1.yaw),
+          sin_cos_of_difference(sin_cos(a.roll), a2.roll), cos_pitch_of(R)};
 }
 
 }  // namespace ominus

@@ -56,8 +56,9 @@ OutputEntries output_entries_of(const S& nx, const S& ny, const S& nz, const S& 
 // Those of R1 R2, in 113 bits.
 OutputEntries extended_output_entries(const Pose& t1, const Pose& t2);
 
-inline ComposeOutput accurate_compose_output(const Pose& t1, const Pose& t2, const Rotation& R3) {
-  const SinCos yaw1 = sin_cos(t1[kYaw]), roll2 = sin_cos(t2[kRoll]);
+inline ComposeOutput accurate_compose_output(const Pose& t1, const Pose& t2, const Rotation& R3, const AngleSinCos& a1,
+                                             const AngleSinCos& a2) {
+  const SinCos yaw1 = a1.yaw, roll2 = a2.roll;
   OutputEntries e = output_entries_of(R3(0, 0), R3(1, 0), R3(2, 0), R3(2, 1), R3(2, 2), yaw1.s, yaw1.c, roll2.s, roll2.c);
   if (e.cos_pitch < kComposeExtendedBelowCosPitch) e = extended_output_entries(t1, t2);
   const double c = e.cos_pitch;
