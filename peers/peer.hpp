@@ -14,8 +14,7 @@ namespace ominus::peer {
 // closed form (lib/impl/reference.cpp): rotation within 16 u / c', J within
 // 8 u / c'^2 by output block, for c' >= 1e-7.  Not the peer's own promise
 // (none of the libraries states one): the point is to judge it.
-inline constexpr AccuracyClaim kPeerClaim{
-    .rotation_ulps = 16, .rotation_lock_power = 1, .jacobian_ulps = 8, .jacobian_lock_power = 2, .min_cos_pitch = 1e-7};
+inline constexpr AccuracyClaim kPeerClaim = kClosedFormClaim;
 
 // The result of a peer's output pose.  The libraries report no status and no
 // distance to lock: the status is ok (a peer that hands out a non-finite J

@@ -77,11 +77,6 @@ PoseResult adapted(const Pose& t, Jacobian* J_inv_t) {
   return adapted_inverse(fn, c, t, J_inv_t, has_jacobian);
 }
 
-// What the seed's closed form achieves (rotation 16 u / c', J 8 u / c'^2 by
-// output block, for c' >= 1e-7): a fair claim for closed-form code of one's own.
-inline constexpr AccuracyClaim kClosedFormClaim{
-    .rotation_ulps = 16, .rotation_lock_power = 1, .jacobian_ulps = 8, .jacobian_lock_power = 2, .min_cos_pitch = 1e-7};
-
 template <ForeignInverse fn, Convention c>
 constexpr Implementation adapt(std::string_view name, std::string_view summary, AccuracyClaim claim) {
   return {.name = name, .summary = summary, .inverse = &adapted<fn, c, true>, .accuracy = claim};

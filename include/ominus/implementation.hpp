@@ -40,6 +40,12 @@ struct AccuracyClaim {
   double jacobian_tolerance(double cos_pitch) const;
 };
 
+// What the seed's closed form achieves (rotation 16 u / c', J 8 u / c'^2 by
+// output block, for c' >= 1e-7): the reference's claim,
+// the peers' yardstick, and a fair claim for closed-form code of one's own.
+inline constexpr AccuracyClaim kClosedFormClaim{
+    .rotation_ulps = 16, .rotation_lock_power = 1, .jacobian_ulps = 8, .jacobian_lock_power = 2, .min_cos_pitch = 1e-7};
+
 struct Implementation {
   std::string_view name;
   std::string_view summary;  // one line: what the implementation is

@@ -94,11 +94,7 @@ const Implementation reference{
     // phi' (atan2 of them) are off by ~u/c'; Q divides by 1 - a_x^2, which has
     // an absolute error ~u: a relative error ~u/c'^2.  Below c' ~ 1e-8,
     // 1 - a_x^2 rounds to 0 and the reference reports singular.
-    .accuracy = {.rotation_ulps = 16,
-                 .rotation_lock_power = 1,
-                 .jacobian_ulps = 8,
-                 .jacobian_lock_power = 2,
-                 .min_cos_pitch = 1e-7},
+    .accuracy = kClosedFormClaim,
     .compose = reference_compose,
     // R3's vanishing entries carry absolute errors ~u: roll3 and yaw3 off by
     // ~u/c3, and cos(fl(theta3)) in J's angle rows relatively wrong by as much.
