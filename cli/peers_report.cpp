@@ -206,9 +206,11 @@ int peers_report(const PeersReportOptions& options) {
     if (s.name == "analytic") measured.push_back(&s);  // ours, for scale
   for (const Subject& s : peer_subjects) measured.push_back(&s);
   std::vector<AccuracyByDecade> results, reduced_results;
+  std::vector<Accuracy> generic_accuracy;  // for the table of generic poses and the watch
   for (const Subject* s : measured) {
     results.push_back(measure_by_decade(*s, sample));
     reduced_results.push_back(measure_by_decade(*s, reduced));
+    generic_accuracy.push_back(measure(*s, generic));
   }
 
   const AccuracyClaim& claim = peer::kPeerClaim;
@@ -263,8 +265,9 @@ int peers_report(const PeersReportOptions& options) {
      << " rad at input and output, angles in [-pi, pi], seed " << options.seed << "), against the oracle.\n\n"
      << "| subject | rotation, max [u] | translation, max [u] | J Frobenius-relative, median | max | J by output "
         "block, max | non-finite |\n|---|---|---|---|---|---|---|\n";
-  for (const Subject* s : measured) {
-    const Accuracy a = measure(*s, generic);
+  for (std::size_t i = 0; i < measured.size(); ++i) {
+    const Subject* s = measured[i];
+    const Accuracy& a = generic_accuracy[i];
     md << "| " << s->name << " | " << fixed(a.max_rotation_ulps) << " | " << fixed(a.max_translation_ulps) << " | ";
     if (s->has_jacobian)
       md << sci(median(a.jacobian_frobenius)) << " | " << sci(a.max_jacobian_frobenius) << " | "
@@ -309,8 +312,9 @@ int peers_report(const PeersReportOptions& options) {
   for (const Verdict& v : verdicts)
     if (!v.not_applicable)
       watch[{v.peer->name, std::string(v.property->name)}] = {v.outcome.passed, std::numeric_limits<double>::quiet_NaN()};
-  for (const Subject* s : measured) {
-    const Accuracy a = measure(*s, generic);
+  for (std::size_t i = 0; i < measured.size(); ++i) {
+    const Subject* s = measured[i];
+    const Accuracy& a = generic_accuracy[i];
     watch[{s->name, "max rotation error on generic poses [u]"}] = {true, a.max_rotation_ulps};
     if (s->has_jacobian) watch[{s->name, "max J error by output block on generic poses"}] = {true, a.max_jacobian_block};
   }

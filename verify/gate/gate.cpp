@@ -77,7 +77,7 @@ std::vector<JunitSuite> junit_suites(const ReportRun& run, const GateOptions& op
   }
   std::vector<JunitSuite> suites = {properties, mutants, cells};
   if (!speed.empty()) suites.push_back(benchmarks);
-  if (props::score(run.verdicts).survived > 0 || !run.verdicts.empty())
+  if (!run.verdicts.empty())  // the analytic mutation analysis ran
     suites.push_back({"mutation", {{"analytic mutation set", failure_of("analytic mutation set")}}});
   return suites;
 }
