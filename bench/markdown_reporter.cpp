@@ -113,6 +113,47 @@ void MarkdownReporter::targets_markdown(std::ostream& md, double analytic_j, dou
         "stored doubles.\n\n";
 }
 
+void MarkdownReporter::compose_markdown(std::ostream& md) const {
+  const double floor = ns_per_pose("floor/6_sincos_3_atan2", 1);
+  const double paired = time_ratio("paired/compose/analytic/pose+J");  // analytic's (+) time / the floor's
+  const double analytic_j = ns_per_pose("compose/analytic/pose+J", 1);
+  const double ceres_pair = time_ratio("versus_floor/compose/ceres_jet_value/pose+J");
+  const double ceres_j = ns_per_pose("compose/ceres_jet_value/pose+J", 1);
+  const auto quotient = [](double a, double b) { return a > 0 && b > 0 ? a / b : 0.0; };
+  const auto shown = [](double v) { return v > 0 ? number(v, 2) + "x" : std::string("-"); };
+  const auto verdict = [](double v, bool met) { return v <= 0 ? "not measured" : met ? "met" : "**not met**"; };
+  md << "## (+): compounding with J1 and J2\n\n"
+     << "4096 pairs of generic poses, t1[i] (+) t2[i]. Floor in the same run: 6 sincos + 3 atan2 of glibc per pair, "
+     << number(floor) << " ns on 1 thread.\n\n"
+     << "| target | wanted | paired | medians | |\n|---|---|---|---|---|\n";
+  const double own = paired > 0 ? paired : quotient(analytic_j, floor);
+  md << "| analytic (+) with J1, J2 / its scalar floor | <= 1.30x | " << shown(paired) << " | "
+     << shown(quotient(analytic_j, floor)) << " | " << verdict(own, own <= 1.3) << " |\n";
+  const double versus_ceres = ceres_pair > 0 && paired > 0 ? ceres_pair / paired : quotient(ceres_j, analytic_j);
+  md << "| analytic (+) faster than Ceres Jet (+) (ceres_jet_value) | >= 1.7x | " << shown(quotient(ceres_pair, paired))
+     << " | " << shown(quotient(ceres_j, analytic_j)) << " | " << verdict(versus_ceres, versus_ceres >= 1.7) << " |\n";
+  md << "\n| implementation | pose, 1 thread | pose, 2 threads | pose + J, 1 thread | pose + J, 2 threads | pose + J / "
+        "floor | latency, pose + J |\n|---|---|---|---|---|---|---|\n";
+  std::vector<std::string> names;
+  for (const Implementation* impl : registry())
+    if (impl->compose != nullptr) names.emplace_back(impl->name);
+  for (const auto& [name, by_threads] : ns_per_pose_)  // the peers' (+), when they ran
+    if (name.starts_with("compose/") && name.ends_with("/pose")) {
+      const std::string peer = name.substr(8, name.size() - 13);
+      if (std::find(names.begin(), names.end(), peer) == names.end()) names.push_back(peer);
+    }
+  for (const std::string& name : names) {
+    const std::string base = "compose/" + name;
+    const double j1 = ns_per_pose(base + "/pose+J", 1);
+    md << "| " << name << " | " << number(ns_per_pose(base + "/pose", 1)) << " | "
+       << number(ns_per_pose(base + "/pose", 2)) << " | " << number(j1) << " | "
+       << number(ns_per_pose(base + "/pose+J", 2)) << " | " << ratio(j1, floor) << " | "
+       << number(ns_per_pose("compose_latency/" + name + "/pose+J", 1)) << " |\n";
+  }
+  md << "\nns per composed pose; on 2 threads, both threads' pairs over the wall time. Latency: one pair at a time, "
+        "each call waiting for the one before.\n\n";
+}
+
 void MarkdownReporter::Finalize() {
   ConsoleReporter::Finalize();
   const auto get = [&](const std::string& name, std::int64_t threads) { return ns_per_pose(name, threads); };
@@ -134,6 +175,8 @@ void MarkdownReporter::Finalize() {
   const double soa_j2 = get("inverse_soa/simd/pose+J", 2);
   const double target = machine_.simd_level == "avx512" ? 6 : machine_.simd_level == "avx2" ? 3 : 1;
   targets_markdown(md, analytic_j, scalar_floor, reference, soa_j, target);
+
+  compose_markdown(md);
 
   md << "## Batch throughput\n\n"
      << "| implementation | layout | pose, 1 thread | pose, 2 threads | pose + J, 1 thread | pose + J, 2 threads | "

@@ -37,6 +37,8 @@ class MarkdownReporter : public benchmark::ConsoleReporter {
   double time_ratio(const std::string& name) const;
   void targets_markdown(std::ostream& md, double analytic_j, double scalar_floor, double reference, double soa_j,
                         double simd_target) const;
+  // The section of (+): its floor, targets, batches and latency.
+  void compose_markdown(std::ostream& md) const;
 
   std::string path_;
   Machine machine_;

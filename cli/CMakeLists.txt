@@ -60,6 +60,12 @@ endif()
 set(gate_run $<TARGET_FILE:ominus> gate --baseline ${PROJECT_SOURCE_DIR}/reports/baseline --samples 500 --no-mutation)
 add_test(NAME gate.unchanged_passes COMMAND ${gate_run} --out gate-unchanged)
 add_test(NAME gate.catches_injected_sign_error
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_injected_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd ${gate_run})
-set_tests_properties(gate.unchanged_passes gate.catches_injected_sign_error PROPERTIES LABELS gate
-                     ENVIRONMENT "RC_PARAMS=max_success=30")
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_injected_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd analytic_sign_J45
+                 inverse_matches_oracle "analytic, .*Jacobian error" ${gate_run})
+# ... and on analytic's (+) taken from plain double products next to lock:
+# its accuracy cells "analytic (+)" regress, compose_matches_oracle fails.
+add_test(NAME gate.catches_injected_compose_error
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_injected_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd
+                 compose_double_path_everywhere compose_matches_oracle "analytic (+), .*rotation error" ${gate_run})
+set_tests_properties(gate.unchanged_passes gate.catches_injected_sign_error gate.catches_injected_compose_error
+                     PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")

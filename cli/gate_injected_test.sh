@@ -1,25 +1,25 @@
 #!/bin/sh
-# gate.catches_injected_sign_error: the gate, run with one Jacobian entry of
-# analytic sign-flipped, must fail; gate.md must name the Jacobian error; the
-# JUnit XML must be valid against cli/junit.xsd and hold the failing property
-# by name; and the replay command gate.md prints must reproduce the failure.
-#   gate_injected_test.sh JUNIT_XSD OMINUS gate ARGS...
+# gate.catches_injected_*: the gate, run with analytic replaced by one of its
+# mutants, must fail; gate.md must name the regressed accuracy cell; the JUnit
+# XML must be valid against cli/junit.xsd and hold the failing property by
+# name; and the replay command gate.md prints must reproduce the failure.
+#   gate_injected_test.sh JUNIT_XSD MUTANT PROPERTY CELL_PATTERN OMINUS gate ARGS...
 set -eu
-xsd=$1
-shift
-out=gate-injected
+xsd=$1 mutant=$2 property=$3 cell=$4
+shift 4
+out=gate-injected-$mutant
 rm -rf "$out"
-if "$@" --out "$out" --inject analytic=analytic_sign_J45 --junit "$out/gate.xml"; then
-  echo "FAIL: the gate passed an injected sign error"
+if "$@" --out "$out" --inject "analytic=$mutant" --junit "$out/gate.xml"; then
+  echo "FAIL: the gate passed analytic=$mutant"
   exit 1
 fi
-grep -q 'analytic, .*Jacobian error' "$out/gate.md" || { echo "FAIL: gate.md names no Jacobian error of analytic"; exit 1; }
+grep -q "$cell" "$out/gate.md" || { echo "FAIL: gate.md names no regression matching '$cell'"; exit 1; }
 xmllint --noout --schema "$xsd" "$out/gate.xml"
-grep -A1 'name="inverse_matches_oracle__analytic (seed 1)"' "$out/gate.xml" | grep -q '<failure' ||
-  { echo "FAIL: gate.xml does not show inverse_matches_oracle__analytic failing"; exit 1; }
+grep -A1 "name=\"${property}__analytic (seed 1)\"" "$out/gate.xml" | grep -q '<failure' ||
+  { echo "FAIL: gate.xml does not show ${property}__analytic failing"; exit 1; }
 replay=$(grep -o 'replay: `[^`]*`' "$out/gate.md" | head -n 1 | sed 's/^replay: `//; s/`$//')
 echo "replaying: $replay"
-case $replay in *"--inject analytic=analytic_sign_J45"*) ;; *) echo "FAIL: the replay line drops --inject"; exit 1 ;; esac
+case $replay in *"--inject analytic=$mutant"*) ;; *) echo "FAIL: the replay line drops --inject"; exit 1 ;; esac
 if sh -c "$replay" > "$out/replay.txt" 2>&1; then
   echo "FAIL: the replay command passed"
   exit 1

@@ -1,5 +1,6 @@
 #include "gate/baseline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -68,6 +69,15 @@ AccuracyTable accuracy_table(const std::vector<std::pair<std::string, AccuracyBy
   for (const auto& [name, by_decade] : measured)
     for (const auto& [decade, a] : by_decade)
       table[{name, decade}] = {a.cases, a.max_rotation_ulps, a.max_jacobian_block, a.non_finite, a.singular};
+  return table;
+}
+
+AccuracyTable compose_accuracy_table(const ComposeAccuracyBySubject& measured) {
+  AccuracyTable table;
+  for (const auto& [name, by_decade] : measured)
+    for (const auto& [decade, a] : by_decade)
+      table[{compose_cell_name(name), decade}] = {a.cases, a.max_rotation_ulps, std::max(a.max_J1_block, a.max_J2_block),
+                                                  a.non_finite, a.singular};
   return table;
 }
 

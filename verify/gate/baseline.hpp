@@ -1,5 +1,6 @@
 // The committed baseline the gate compares a run with (reports/baseline/):
-// accuracy per implementation and decade of distance to gimbal lock, and speed
+// accuracy per implementation and decade of distance to gimbal lock (of (-)t,
+// and of (+) as "NAME (+)"), and speed
 // as the time ratios of the paired benchmarks.  Both are plain CSV so that a change to them reads
 // as a diff in review.
 #pragma once
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "report/accuracy.hpp"
+#include "report/compose_accuracy.hpp"
 #include "gate/bench_results.hpp"
 
 namespace ominus::verify {
@@ -25,6 +27,10 @@ struct AccuracyRecord {
 using AccuracyTable = std::map<std::pair<std::string, int>, AccuracyRecord>;  // (implementation, decade)
 
 AccuracyTable accuracy_table(const std::vector<std::pair<std::string, AccuracyByDecade>>& measured);
+// The cells of (+), as those of an implementation named "NAME (+)" (J: the
+// worse of J1 and J2), for the same table and file.
+AccuracyTable compose_accuracy_table(const ComposeAccuracyBySubject& measured);
+inline std::string compose_cell_name(const std::string& implementation) { return implementation + " (+)"; }
 void write_accuracy_csv(const std::filesystem::path& file, const AccuracyTable& table, std::size_t samples,
                         std::uint64_t seed);
 struct AccuracyBaseline {

@@ -136,7 +136,8 @@ int gate(const GateOptions& options) {
   }
 
   const ReportRun run = run_checks(report_options);
-  const AccuracyTable accuracy = accuracy_table(run.accuracy_by_decade);
+  AccuracyTable accuracy = accuracy_table(run.accuracy_by_decade);
+  accuracy.merge(compose_accuracy_table(run.compose_by_decade));
 
   if (options.update_baseline) {
     std::filesystem::create_directories(options.baseline);
@@ -178,7 +179,8 @@ int gate(const GateOptions& options) {
      << " (fresh); reference mutants rejected: " << run.mutants_rejected()
      << " of " << run.mutant_runs.size() << ".\n"
      << "- Accuracy: " << accuracy.size() << " (implementation, decade of 1 - |a_x|) cells from "
-     << report_options.accuracy_samples << " mixed poses, seed " << run.fixed_seed << ", against "
+     << report_options.accuracy_samples << " mixed poses and as many pairs for (+) (cells \"NAME (+)\"), seed "
+     << run.fixed_seed << ", against "
      << (options.update_baseline ? std::string("nothing (this run is the new baseline)")
                                  : (options.baseline / "accuracy.csv").string() + " (" +
                                        std::to_string(accuracy_baseline.samples) + " poses)")

@@ -2,21 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 #include "error_model.hpp"
 #include "generators.hpp"
+#include "report/decade_table.hpp"
 #include "report/report_format.hpp"
 #include "sampling.hpp"
 
 namespace ominus::verify {
 namespace {
-
-int decade_of(double cos_pitch) {
-  const double d = props::lock_distance(cos_pitch);
-  if (d <= 0) return -400;  // exactly at lock
-  return std::min(-1, static_cast<int>(std::floor(std::log10(d))));
-}
 
 // A subject without a Jacobian (a value-only peer) has its pose measured, its J fields left at 0.
 void add(Accuracy& a, const props::Subject& s, const Pose& t, const oracle::Inverse& truth, const PoseResult& r,
@@ -61,6 +57,12 @@ void measure_into(const props::Subject& subject, const OracleSample& sample, Key
 
 }  // namespace
 
+int decade_of(double cos_pitch) {
+  const double d = props::lock_distance(cos_pitch);
+  if (d <= 0) return -400;  // exactly at lock
+  return std::min(-1, static_cast<int>(std::floor(std::log10(d))));
+}
+
 std::string decade_label(int decade) {
   if (decade == -1) return ">= 1e-1";
   if (decade == -400) return "0";
@@ -95,8 +97,8 @@ AccuracyBySubject measure_by_decade(const std::vector<props::Subject>& subjects,
 }
 
 std::string accuracy_markdown(const AccuracyBySubject& measured, const OracleSample& sample, std::uint64_t seed) {
-  AccuracyByDecade cases;  // which decades occur, and how often
-  for (const oracle::Inverse& o : sample.truth) ++cases[decade_of(o.cos_pitch)].cases;
+  std::map<int, int, std::greater<>> cases;  // which decades occur, and how often
+  for (const oracle::Inverse& o : sample.truth) ++cases[decade_of(o.cos_pitch)];
 
   std::ostringstream md;
   md << "# Accuracy next to gimbal lock\n\n"
@@ -108,21 +110,9 @@ std::string accuracy_markdown(const AccuracyBySubject& measured, const OracleSam
      << "Condition number of J with respect to relative input perturbations: "
      << "kappa = (1 + |psi| + |theta| + |phi|) / cos(theta'); u = 2^-53.\n\n";
 
-  auto table = [&](const std::string& title, const std::string& note, auto cell) {
-    md << "## " << title << "\n\n" << note << "\n\n| 1 - \\|a_x\\| | cases |";
-    for (const auto& [name, by_decade] : measured) md << " " << name << " |";
-    md << "\n|---|---|";
-    for (std::size_t i = 0; i < measured.size(); ++i) md << "---|";
-    md << "\n";
-    for (const auto& [decade, count] : cases) {
-      md << "| " << decade_label(decade) << " | " << count.cases << " |";
-      for (const auto& [name, r] : measured) {
-        const auto it = r.find(decade);
-        md << " " << (it == r.end() ? std::string("-") : cell(it->second)) << " |";
-      }
-      md << "\n";
-    }
-    md << "\n";
+  using Cell = std::function<std::string(const Accuracy&)>;
+  auto table = [&](const std::string& title, const std::string& note, Cell cell) {
+    decade_table(md, title, note, cases, measured, cell);
   };
   auto finite_cases = [](const Accuracy& a) { return a.cases > a.non_finite; };
   table("Jacobian error in units of kappa u",

@@ -37,7 +37,12 @@ struct Accuracy {
 // Keyed by decade: floor(log10(1 - |a_x|)), with everything >= 1e-1 under -1.
 using AccuracyByDecade = std::map<int, Accuracy, std::greater<>>;
 
-// A decade key as a row label: "[1e-5, 1e-4)", ">= 1e-1", "0" (exactly at lock).
+// The decade key of an output with that cos(theta'): floor(log10(1 - |a_x|)),
+// -1 for everything >= 1e-1, -400 exactly at lock.
+int decade_of(double cos_pitch);
+
+// A decade key as a row label: "[1e-5, 1e-4)", ">= 1e-1", "0" (exactly at lock)
+// (report/decade_table.hpp).
 std::string decade_label(int decade);
 
 Accuracy measure(const props::Subject& subject, const OracleSample& sample);

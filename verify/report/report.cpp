@@ -83,7 +83,7 @@ std::string near_lock_markdown(const ReportRun& run, const std::filesystem::path
   if (!run.accuracy_by_decade.empty())
     for (const auto& [decade, a] : run.accuracy_by_decade.front().second)
       md << " " << decade_label(decade) << ": " << a.cases << ";";
-  md << "\n\n";
+  md << " The same for (+), by decade of t1 (+) t2's distance to its lock, below it.\n\n";
   if (std::filesystem::exists(directory / "sweep" / "sweep-jacobian.png"))
     md << "Walked toward the lock along four families of approach, both poles, several directions "
           "(`ominus sweep`; numbers in [sweep/sweep.md](sweep/sweep.md), every point in [sweep/sweep.csv]"
@@ -135,6 +135,17 @@ std::string speed_markdown(const ReportRun& run, const std::filesystem::path& di
     md << "| simd, on its own SoA rows | " << ns(throughput, "inverse_soa/simd/pose", 1) << " | "
        << ns(throughput, "inverse_soa/simd/pose+J", 1) << " | " << ns(throughput, "inverse_soa/simd/pose+J", 2)
        << " | |\n";
+  md << "\n(+), ns per composed pose (pairs of generic poses; + J: J1 and J2):\n\n"
+     << "| implementation | pose | pose + J | pose + J, 2 threads | latency, pose + J |\n|---|---|---|---|---|\n"
+     << "| *floor: 6 sincos + 3 atan2 (scalar)* | " << ns(throughput, "floor/6_sincos_3_atan2", 1) << " | | "
+     << ns(throughput, "floor/6_sincos_3_atan2", 2) << " | |\n";
+  for (const props::Subject& s : run.subjects) {
+    if (!s.provides_compose) continue;
+    const std::string batch = "compose/" + s.name;
+    md << "| " << s.name << " | " << ns(throughput, batch + "/pose", 1) << " | " << ns(throughput, batch + "/pose+J", 1)
+       << " | " << ns(throughput, batch + "/pose+J", 2) << " | "
+       << ns(throughput, "compose_latency/" + s.name + "/pose+J", 1) << " |\n";
+  }
   const PlotOutcome plot = draw_speed_plot(throughput, directory / "speed.png");
   if (plot.drawn)
     md << "\n![ns per pose with J, 1 and 2 threads](speed.png)\n";
@@ -209,6 +220,9 @@ ReportRun run_checks(const ReportOptions& options) {
   run.generic = oracle_sample("generic", options.accuracy_samples, run.fixed_seed);
   run.mixed = oracle_sample("any", options.accuracy_samples, run.fixed_seed);
   run.accuracy_by_decade = measure_by_decade(run.subjects, run.mixed);
+  std::cerr << "ominus: oracle on " << options.accuracy_samples << " pairs for (+)\n";
+  run.compose_pairs = compose_oracle_sample(options.accuracy_samples, run.fixed_seed);
+  run.compose_by_decade = measure_compose_by_decade(run.subjects, run.compose_pairs);
   return run;
 }
 
@@ -231,15 +245,17 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
                              : "an analytic mutant SURVIVED")
      << ".\n\n"
      << extras.verdict_section << summary_markdown(run, extras.throughput)
+     << compose_summary_markdown(run, extras.throughput)
      << near_lock_markdown(run, options.directory) << speed_markdown(run, options.directory, extras.throughput)
      << "## Errata in the seed\n\n"
      << errata_summary() << peers_markdown(options.directory) << "\n# What was checked\n\n";
   md << "## Implementations and their claims\n\n"
      << "Each implementation declares the accuracy it claims (include/ominus/implementation.hpp); the properties hold it "
         "to that claim inside its domain and check the singularity contract everywhere.\n\n"
-     << "| implementation | what | claim |\n|---|---|---|\n";
+     << "| implementation | what | claim for (-)t | claim for (+) |\n|---|---|---|---|\n";
   for (const Implementation* impl : registry())
-    md << "| " << impl->name << " | " << impl->summary << " | " << claim_text(impl->accuracy) << " |\n";
+    md << "| " << impl->name << " | " << impl->summary << " | " << claim_text(impl->accuracy) << " | "
+       << (impl->compose != nullptr ? claim_text(impl->compose_accuracy) : "no (+)") << " |\n";
 
   md << "\n## Properties\n\n"
      << "Each property on each registered implementation, with the fixed seed " << options.fixed_seed
@@ -300,7 +316,8 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
   if (!verdicts.empty())
     std::ofstream(options.directory / "mutation.md") << mutation_markdown(verdicts, options.fixed_seed);
   std::ofstream(options.directory / "accuracy.md")
-      << accuracy_markdown(run.accuracy_by_decade, run.mixed, options.fixed_seed);
+      << accuracy_markdown(run.accuracy_by_decade, run.mixed, options.fixed_seed)
+      << compose_accuracy_markdown(run.compose_by_decade, run.compose_pairs, options.fixed_seed);
   std::cerr << "ominus: wrote report.md, errata.md, mutation.md, accuracy.md in " << options.directory.string()
             << "; checks " << (pass ? "PASS" : "FAIL") << "\n";
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "report/accuracy.hpp"
+#include "report/compose_accuracy.hpp"
 #include "gate/bench_results.hpp"
 #include "check.hpp"
 #include "report/errata.hpp"
@@ -43,6 +44,8 @@ struct ReportRun {
   std::vector<props::MutantVerdict> verdicts;  // empty when the mutation analysis was skipped
   OracleSample generic, mixed;
   AccuracyBySubject accuracy_by_decade;  // on the mixed sample
+  ComposeSample compose_pairs;
+  ComposeAccuracyBySubject compose_by_decade;  // of the subjects with their own (+)
 
   bool all_properties_hold() const;
   int mutants_rejected() const;  // of mutant_runs

@@ -49,6 +49,8 @@ std::string fixed(double v, int digits) {
   return s.str();
 }
 
+std::string ulps_text(double v) { return v < 1e5 ? fixed(v, 1) : sci(v, 1); }
+
 std::string code_block(const std::string& text) {
   return "```\n" + text + (text.ends_with('\n') ? "" : "\n") + "```\n";
 }

@@ -11,6 +11,8 @@ std::string cpu_model();            // "model name" of /proc/cpuinfo
 std::string machine_description();  // CPU, threads, kernel, compiler
 std::string sci(double v, int digits = 2);
 std::string fixed(double v, int digits = 1);
+// An error in u: fixed with one decimal, scientific from 1e5 on.
+std::string ulps_text(double v);
 std::string code_block(const std::string& text);
 double median(std::vector<double> v);
 

@@ -46,10 +46,11 @@ std::vector<Row> rows(const ReportRun& run, const std::map<BenchKey, double>& th
   return out;
 }
 
-std::string usable_text(const Row& r) {
-  if (r.first_unusable_decade == 0) return "everywhere sampled";
-  if (r.first_unusable_decade == -1) return "not even far from lock";
-  return "down to 1 - \\|a_x\\| ~ 1e" + std::to_string(r.first_unusable_decade + 1);
+// Where J stops being usable, from the first decade (far to near) where it is not.
+std::string usable_text(int first_unusable_decade) {
+  if (first_unusable_decade == 0) return "everywhere sampled";
+  if (first_unusable_decade == -1) return "not even far from lock";
+  return "down to 1 - \\|a_x\\| ~ 1e" + std::to_string(first_unusable_decade + 1);
 }
 
 // The decade nearest to lock that the sample reaches short of exact lock.
@@ -108,13 +109,50 @@ std::string summary_markdown(const ReportRun& run, const std::map<BenchKey, doub
   auto ns = [](double v) { return std::isnan(v) ? std::string("-") : fixed(v, 0); };
   for (const Row& r : all)
     md << "| " << r.name << " | " << (r.properties_hold ? "all hold" : "**FAIL**") << " | " << sci(r.worst_jacobian)
-       << " | " << fixed(r.worst_rotation_ulps, 1) << " | " << usable_text(r) << " | " << r.non_finite << " ("
+       << " | " << fixed(r.worst_rotation_ulps, 1) << " | " << usable_text(r.first_unusable_decade) << " | " << r.non_finite << " ("
        << r.unflagged_non_finite << ") | " << ns(r.ns_per_pose_with_J) << " | " << ns(r.ns_per_pose_with_J_2) << " | "
        << ns(r.latency_with_J) << " |\n";
   md << "\nErrors against the oracle on " << run.mixed.poses.size()
      << " poses of the mixed generator (seed " << run.fixed_seed
      << "), worst over every decade of distance to lock; J by output block (translation rows and angle rows each "
         "against their own norm); u = 2^-53. Speed: median of the benchmark run of the same job (bench.md).\n\n";
+  return md.str();
+}
+
+std::string compose_summary_markdown(const ReportRun& run, const std::map<BenchKey, double>& throughput) {
+  if (run.compose_by_decade.empty()) return {};
+  std::ostringstream md;
+  md << "### (+) and its Jacobians\n\n"
+     << "| implementation | (+) properties | worst rotation [u] | worst J1 error | worst J2 error | J usable (error <= "
+     << sci(kUsable, 0) << ") | non-finite (not flagged) | ns/pose with J1, J2, 1 thread | latency with J1, J2 |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  auto ns = [](double v) { return std::isnan(v) ? std::string("-") : fixed(v, 0); };
+  for (const auto& [name, by_decade] : run.compose_by_decade) {
+    bool hold = true;
+    for (const PropertyRun& p : run.property_runs)
+      if (p.subject == name && p.property->judges == props::Judges::compose)
+        hold = hold && p.fixed_seed.passed && p.fresh_seed.passed;
+    double rotation = 0, j1 = 0, j2 = 0;
+    int non_finite = 0, unflagged = 0, first_unusable = 0;
+    for (const auto& [decade, a] : by_decade) {
+      non_finite += a.non_finite;
+      unflagged += a.non_finite - std::min(a.non_finite, a.singular);
+      if (a.cases > a.non_finite) {
+        rotation = std::max(rotation, a.max_rotation_ulps);
+        j1 = std::max(j1, a.max_J1_block);
+        j2 = std::max(j2, a.max_J2_block);
+      }
+      const bool usable = a.non_finite == 0 && std::max(a.max_J1_block, a.max_J2_block) <= kUsable;
+      if (!usable && first_unusable == 0) first_unusable = decade;
+    }
+    md << "| " << name << " | " << (hold ? "all hold" : "**FAIL**") << " | " << ulps_text(rotation) << " | "
+       << sci(j1) << " | " << sci(j2) << " | " << usable_text(first_unusable) << " | "
+       << non_finite << " (" << unflagged << ") | " << ns(ns_per_item(throughput, "compose/" + name + "/pose+J", 1))
+       << " | " << ns(ns_per_item(throughput, "compose_latency/" + name + "/pose+J", 1)) << " |\n";
+  }
+  md << "\nThe same for each implementation's own (+), on " << run.compose_pairs.pairs.size()
+     << " pairs of the pair generator (seed " << run.fixed_seed
+     << "), worst over every decade of the distance of t1 (+) t2 to its lock ([accuracy.md](accuracy.md)).\n\n";
   return md.str();
 }
 

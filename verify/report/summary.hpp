@@ -13,5 +13,7 @@ namespace ominus::verify {
 
 // `throughput` is the benchmark run's median items/s (empty: no speed columns).
 std::string summary_markdown(const ReportRun& run, const std::map<BenchKey, double>& throughput);
+// The same for (+), over the implementations that provide their own.
+std::string compose_summary_markdown(const ReportRun& run, const std::map<BenchKey, double>& throughput);
 
 }  // namespace ominus::verify

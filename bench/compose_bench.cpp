@@ -1,0 +1,147 @@
+// The benchmarks of (+) over the implementations that provide it, on 1 and 2
+// threads, beside a floor of its own in the same run:
+//   compose/NAME/pose, compose/NAME/pose+J   batch throughput over 4096 generic
+//                                            pairs (+J: J1 and J2), AoS
+//   compose_latency/NAME/pose+J              one pair at a time, each call
+//                                            waiting for the one before
+//   floor/6_sincos_3_atan2                   what any (+) costs at least: the
+//                                            sine-cosine pairs of both inputs'
+//                                            angles and three atan2 (glibc)
+//   paired/compose/NAME/pose+J               NAME's batches alternating with the
+//                                            floor's (the gate's measure)
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "ominus/implementation.hpp"
+#include "registration.hpp"
+#ifdef OMINUS_WITH_PEERS
+#include "peers.hpp"
+#endif
+
+namespace ominus::bench {
+namespace {
+
+// One batch of t1[i] (+) t2[i] with its buffers.  (A registry entry's (+) is a
+// scalar entry: a batch is a loop over it.)
+class ComposeBatch {
+ public:
+  ComposeBatch(const Implementation* impl, bool with_jacobians)
+      : impl_(impl), t1_(generic_poses(0)), t2_(generic_poses(1)), out_(kBatch), J1_(with_jacobians ? kBatch : 0),
+        J2_(with_jacobians ? kBatch : 0), count_(kBatch + extra_poses(impl)) {}
+  void run() {
+    const bool jacobians = !J1_.empty();
+    for (std::size_t n = 0; n < count_; ++n) {
+      const std::size_t i = n % kBatch;
+      out_[i] = impl_->compose(t1_[i], t2_[i], jacobians ? &J1_[i] : nullptr, jacobians ? &J2_[i] : nullptr);
+    }
+    benchmark::DoNotOptimize(out_.data());
+    benchmark::DoNotOptimize(J1_.data());
+    benchmark::DoNotOptimize(J2_.data());
+    benchmark::ClobberMemory();
+  }
+
+ private:
+  const Implementation* impl_;
+  std::vector<Pose> t1_, t2_;
+  std::vector<PoseResult> out_;
+  std::vector<Jacobian> J1_, J2_;
+  std::size_t count_;
+};
+
+void compose_batch(benchmark::State& state, const Implementation* impl, bool with_jacobians) {
+  ComposeBatch batch(impl, with_jacobians);
+  for (auto _ : state) batch.run();
+  count_poses(state, kBatch);
+}
+
+// One pair at a time; the next pair's angles wait for the previous result.
+void compose_latency(benchmark::State& state, const Implementation* impl, bool with_jacobians) {
+  const std::vector<Pose> t1s = generic_poses(0), t2s = generic_poses(1);
+  Jacobian J1 = Jacobian::Zero(), J2 = Jacobian::Zero();
+  double carry = 0;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kBatch; ++i) {
+      Pose t1 = t1s[i], t2 = t2s[i];
+      t1.tail<3>().array() += carry;
+      t2.tail<3>().array() += carry;
+      const PoseResult r = impl->compose(t1, t2, with_jacobians ? &J1 : nullptr, with_jacobians ? &J2 : nullptr);
+      carry = (r.pose[kX] + r.pose[kRoll] + r.pose[kYaw] + r.cos_pitch + J1(3, 5) + J2(5, 3)) * 0.0;
+    }
+    benchmark::DoNotOptimize(carry);
+  }
+  count_poses(state, kBatch);
+}
+
+// What every (+) must at least do: sine and cosine of the six input angles,
+// and three atan2 for the output angles (glibc, one pair at a time).
+class ComposeFloor {
+ public:
+  ComposeFloor() : t1_(generic_poses(0)), t2_(generic_poses(1)), out_(kBatch) {}
+  void run() {
+    for (std::size_t i = 0; i < kBatch; ++i) {
+      const Pose& a = t1_[i];
+      const Pose& b = t2_[i];
+      double s[6], c[6];
+      for (int k = 0; k < 3; ++k) {
+        s[k] = std::sin(a[3 + k]), c[k] = std::cos(a[3 + k]);
+        s[3 + k] = std::sin(b[3 + k]), c[3 + k] = std::cos(b[3 + k]);
+      }
+      out_[i] = std::atan2(s[0] + s[3], c[1] + c[4]) + std::atan2(s[1] + s[4], c[2] + c[5]) +
+                std::atan2(s[2] + s[5], c[0] + c[3]);
+    }
+    benchmark::DoNotOptimize(out_.data());
+    benchmark::ClobberMemory();
+  }
+
+ private:
+  std::vector<Pose> t1_, t2_;
+  std::vector<double> out_;
+};
+
+void floor_6_sincos_3_atan2(benchmark::State& state) {
+  ComposeFloor floor;
+  for (auto _ : state) floor.run();
+  count_poses(state, kBatch);
+}
+
+}  // namespace
+
+void register_compose_benchmarks() {
+  add("floor/6_sincos_3_atan2", floor_6_sincos_3_atan2);
+  std::vector<const Implementation*> composers;
+  for (const Implementation* impl : registry())
+    if (impl->compose != nullptr) composers.push_back(impl);
+  for (const Implementation* impl : composers)
+    for (bool with_jacobians : {false, true}) {
+      const std::string suffix = std::string(impl->name) + (with_jacobians ? "/pose+J" : "/pose");
+      add("compose/" + suffix, compose_batch, impl, with_jacobians);
+      add("compose_latency/" + suffix, compose_latency, impl, with_jacobians);
+    }
+#ifdef OMINUS_WITH_PEERS
+  for (const Implementation* impl : peers())
+    if (impl->compose != nullptr)
+      for (bool with_jacobians : {false, true}) {
+        if (with_jacobians && !impl->has_jacobian) continue;
+        add("compose/" + std::string(impl->name) + (with_jacobians ? "/pose+J" : "/pose"), compose_batch, impl,
+            with_jacobians);
+      }
+#endif
+  // The gate's pairs, as for (-)t: every (+) but the reference's against the
+  // floor; the reference's and Ceres's for bench.md's targets, not gated.
+  const Implementation* reference = find_implementation("reference");
+  for (const Implementation* impl : composers)
+    add_on(1, 1, (impl == reference ? "versus_floor" : "paired") + std::string("/compose/") + std::string(impl->name) +
+                     "/pose+J",
+           paired<ComposeBatch, ComposeFloor>, ComposeBatch(impl, true), ComposeFloor());
+#ifdef OMINUS_WITH_PEERS
+  for (const Implementation* impl : peers())
+    if (impl->compose != nullptr && impl->name == "ceres_jet_value")
+      add_on(1, 1, "versus_floor/compose/ceres_jet_value/pose+J", paired<ComposeBatch, ComposeFloor>,
+             ComposeBatch(impl, true), ComposeFloor());
+#endif
+}
+
+}  // namespace ominus::bench
