@@ -59,6 +59,20 @@ Gradient arg_gradient(Complex a, const Gradient& d_re, const Gradient& d_im) {
   return ((a.re / m) * d_im - (a.im / m) * d_re) / m;
 }
 
+// d(angles of Q)/dQ along the unit sphere: psi = arg A - arg B,
+// phi = arg A + arg B (atan2 derivatives), theta = asin(s) with
+// d asin(s) = ds / c.
+Eigen::Matrix<double, 3, 4> angle_gradient(const Quaternion& Q, const HalfAngleFactors& f, double cos_pitch) {
+  const Gradient d_arg_A = arg_gradient(f.A, Gradient(1, 0, -1, 0), Gradient(0, 1, 0, 1));
+  const Gradient d_arg_B = arg_gradient(f.B, Gradient(1, 0, 1, 0), Gradient(0, -1, 0, 1));
+  const Gradient d_s = 2 * Gradient(Q.y, -Q.z, Q.w, -Q.x);
+  Eigen::Matrix<double, 3, 4> d_angles;
+  d_angles.row(0) = d_arg_A - d_arg_B;
+  d_angles.row(1) = d_s / cos_pitch;
+  d_angles.row(2) = d_arg_A + d_arg_B;
+  return d_angles;
+}
+
 PoseResult quaternion_inverse(const Pose& t, Jacobian* J_inv_t) {
   if (!all_finite(t)) return invalid_input_result(J_inv_t);
   const SinCos r = half_angle(t[kRoll]), p = half_angle(t[kPitch]), y = half_angle(t[kYaw]);
@@ -88,17 +102,73 @@ PoseResult quaternion_inverse(const Pose& t, Jacobian* J_inv_t) {
     return result;
   }
 
-  // d(angles')/dq*: psi' = arg A - arg B, phi' = arg A + arg B (atan2
-  // derivatives), theta' = asin(s) with d asin(s) = ds / c' (along the unit
-  // sphere, where dq*/d(angles) lies).
-  const Gradient d_arg_A = arg_gradient(f.A, Gradient(1, 0, -1, 0), Gradient(0, 1, 0, 1));
-  const Gradient d_arg_B = arg_gradient(f.B, Gradient(1, 0, 1, 0), Gradient(0, -1, 0, 1));
-  const Gradient d_s = 2 * Gradient(qi.y, -qi.z, qi.w, -qi.x);
-  Eigen::Matrix<double, 3, 4> d_angles;
-  d_angles.row(0) = d_arg_A - d_arg_B;
-  d_angles.row(1) = d_s / cos_pitch;
-  d_angles.row(2) = d_arg_A + d_arg_B;
-  J.block<3, 3>(3, 3) = d_angles * dqi;
+  // d(angles')/dq* (dq*/d(angles) lies along the unit sphere).
+  J.block<3, 3>(3, 3) = angle_gradient(qi, f, cos_pitch) * dqi;
+  return result;
+}
+
+// d(p q)/dp and d(p q)/dq as 4x4 matrices on (w, x, y, z).
+Eigen::Matrix4d derivative_by_left_factor(const Quaternion& q) {  // d(p q)/dp
+  Eigen::Matrix4d M;
+  M << q.w, -q.x, -q.y, -q.z,  //
+      q.x, q.w, q.z, -q.y,     //
+      q.y, -q.z, q.w, q.x,     //
+      q.z, q.y, -q.x, q.w;
+  return M;
+}
+Eigen::Matrix4d derivative_by_right_factor(const Quaternion& p) {  // d(p q)/dq
+  Eigen::Matrix4d M;
+  M << p.w, -p.x, -p.y, -p.z,  //
+      p.x, p.w, -p.z, p.y,     //
+      p.y, p.z, p.w, -p.x,     //
+      p.z, -p.y, p.x, p.w;
+  return M;
+}
+
+// (+) through the product q3 = q1 q2: p3 = R(q1) p2 + p1, the angles of q3
+// by the same extraction as (-)t's.  J by the chain rule: d(q1 v q1*)/dq1
+// for the translation rows, d(angles of q3)/dq3 times d q3 / d q1 (right
+// multiplication by q2) or d q3 / d q2 (left multiplication by q1) times
+// d q / d(angles) for the angle rows.
+PoseResult quaternion_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
+  if (!all_finite(t1) || !all_finite(t2)) {
+    if (J2 != nullptr) invalid_input_result(J2);
+    return invalid_input_result(J1);
+  }
+  const SinCos r1 = half_angle(t1[kRoll]), p1 = half_angle(t1[kPitch]), y1 = half_angle(t1[kYaw]);
+  const SinCos r2 = half_angle(t2[kRoll]), p2 = half_angle(t2[kPitch]), y2 = half_angle(t2[kYaw]);
+  const Quaternion q1 = normalized(from_euler(r1, p1, y1)), q2 = normalized(from_euler(r2, p2, y2));
+  const Quaternion q3 = normalized(multiply(q1, q2));
+  const Rotation R1 = matrix_of(q1);
+  const HalfAngleFactors f = half_angle_factors(q3);
+  const QuaternionAngles angles = angles_of(q3, f, matrix_of(q3));
+  const Eigen::Vector3d position2 = t2.head<3>();
+  PoseResult result;
+  result.pose.head<3>() = R1 * position2 + t1.head<3>();
+  result.pose[kRoll] = angles.roll;
+  result.pose[kPitch] = angles.pitch;
+  result.pose[kYaw] = angles.yaw;
+  result.cos_pitch = angles.cos_pitch;
+  result.status = angles.cos_pitch > 0 ? Status::ok : Status::singular;
+  if (J1 == nullptr && J2 == nullptr) return result;
+
+  const QuaternionJacobian dq1 = euler_derivative(q1, r1, p1, y1), dq2 = euler_derivative(q2, r2, p2, y2);
+  const Eigen::Matrix<double, 3, 4> d_angles =
+      result.status == Status::ok ? angle_gradient(q3, f, angles.cos_pitch)
+                                  : Eigen::Matrix<double, 3, 4>::Constant(std::numeric_limits<double>::quiet_NaN());
+  if (J1 != nullptr) {
+    Jacobian& J = *J1;
+    J.setZero();
+    J.block<3, 3>(0, 0).setIdentity();
+    J.block<3, 3>(0, 3) = rotate_derivative(q1, position2) * dq1;
+    J.block<3, 3>(3, 3) = d_angles * derivative_by_left_factor(q2) * dq1;
+  }
+  if (J2 != nullptr) {
+    Jacobian& J = *J2;
+    J.setZero();
+    J.block<3, 3>(0, 0) = R1;
+    J.block<3, 3>(3, 3) = d_angles * derivative_by_right_factor(q1) * dq2;
+  }
   return result;
 }
 
@@ -126,11 +196,30 @@ constexpr AccuracyClaim kAccuracy{.rotation_ulps = 32,
                                   .jacobian_lock_power = 1,
                                   .min_cos_pitch = 1e-14};
 
+// (+), measured against the oracle on 3e5 pairs of the properties'
+// generator.  Rotation: at most 10.6 u at any c3 (q3's errors move roll3 and
+// yaw3 together, as for (-)).  Jacobian: d(angles)/dq3 is O(1/c3) with a
+// relative error u/c3 (A or B small, known to an absolute u), so the angle
+// rows carry an absolute error ~u/c3^2; where the angle block is O(1) (an
+// input at its own lock, which the pairs whose pitches sum to +-pi/2 always
+// have) that is its relative error: at most 6.1 u/c3^2 by output block, 3.2
+// below 1 - |a_x| = 0.1.  The claim is 5 times that, where it says something
+// (c3 >= 1e-7, as kClosedFormClaim's).
+constexpr AccuracyClaim kComposeAccuracy{.rotation_ulps = 32,
+                                         .rotation_lock_power = 0,
+                                         .jacobian_ulps = 32,
+                                         .jacobian_lock_power = 2,
+                                         .min_cos_pitch = 1e-7};
+
 }  // namespace
 
 extern const Implementation quaternion;
-const Implementation quaternion{"quaternion",
-                                "unit quaternions: conjugate, rotate, standard ZYX extraction, chain-rule Jacobian",
-                                quaternion_inverse, kAccuracy};
+const Implementation quaternion{
+    .name = "quaternion",
+    .summary = "unit quaternions: conjugate or product, rotate, standard ZYX extraction, chain-rule Jacobians",
+    .inverse = quaternion_inverse,
+    .accuracy = kAccuracy,
+    .compose = quaternion_compose,
+    .compose_accuracy = kComposeAccuracy};
 
 }  // namespace ominus::impl

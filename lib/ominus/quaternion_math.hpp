@@ -20,6 +20,12 @@ struct Quaternion {
 
 inline Quaternion conjugate(const Quaternion& q) { return {q.w, -q.x, -q.y, -q.z}; }
 
+// The Hamilton product: R(p q) = R(p) R(q).
+inline Quaternion multiply(const Quaternion& p, const Quaternion& q) {
+  return {p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z, p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y,
+          p.w * q.y - p.x * q.z + p.y * q.w + p.z * q.x, p.w * q.z + p.x * q.y - p.y * q.x + p.z * q.w};
+}
+
 
 // The products of half-angle sines and cosines leave |q| = 1 only to a few
 // ulps; R(q) below assumes |q| = 1, so the scale error would reach p'.
