@@ -48,6 +48,7 @@
 #include <limits>
 #include <numbers>
 
+#include "ominus/compose_lock.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/inverse_value.hpp"
 #include "ominus/nonfinite.hpp"
@@ -129,26 +130,33 @@ std::array<double, 3> angle_changes(const AngleVectors& sample, const AngleVecto
   return change;
 }
 
-// Column j of the translation rows.  Each entry of R, hence p', is
-// c + a cos + b sin of angle j, so from samples at offsets s+ > 0 > s- of the
-// centre its derivative there is exactly
+// The translation rows' derivative along one angle.  Each entry of R, hence
+// of p' (or of p3 = R1 p2 + p1), is c + a cos + b sin of any one angle, so
+// from samples at offsets s+ > 0 > s- of the centre its derivative there is
+// exactly
 //   (d+ w- - d- w+) / (sin(s+) w- - sin(s-) w+),  w = 1 - cos(s) = 2 sin^2(s/2)
 // (d = sample - centre): one wide difference, rounding errors u |p| only.
 // The formula holds for any two offsets: next to the largest double, where
 // hi +- step overflows, both samples are taken on the other side.
-void translation_rows(const Pose& t, const InverseValue& v, int j, Jacobian& J) {
-  const ReducedAngle angle = reduce_angle(t[j]);
+// change_at(at) is the translation with the angle replaced by `at`, less the centre's.
+template <class TranslationChange>
+Translation wide_difference(double input_angle, TranslationChange&& change_at) {
+  const ReducedAngle angle = reduce_angle(input_angle);
   const double step = std::max(kTranslationRowStep, spacing_at(angle.hi));  // > pi/2 only beyond 2^50 rad
   const double plus = std::isfinite(angle.hi + step) ? angle.hi + step : angle.hi - 2 * step;
   const double minus = std::isfinite(angle.hi - step) ? angle.hi - step : angle.hi + 2 * step;
   const double s_plus = (plus - angle.hi) - angle.lo, s_minus = (minus - angle.hi) - angle.lo;
-  auto translation_at = [&](double at) {
-    const Translation centre(v.translation[0], v.translation[1], v.translation[2]);
-    return Translation(inverse_translation(entries_with(t, v, j, at), t[kX], t[kY], t[kZ]) - centre);
-  };
   const double w_plus = 2 * std::pow(std::sin(s_plus / 2), 2), w_minus = 2 * std::pow(std::sin(s_minus / 2), 2);
-  J.block<3, 1>(0, j) = (translation_at(plus) * w_minus - translation_at(minus) * w_plus) /
-                        (std::sin(s_plus) * w_minus - std::sin(s_minus) * w_plus);
+  return (change_at(plus) * w_minus - change_at(minus) * w_plus) /
+         (std::sin(s_plus) * w_minus - std::sin(s_minus) * w_plus);
+}
+
+// Column j of the translation rows of J(-).
+void translation_rows(const Pose& t, const InverseValue& v, int j, Jacobian& J) {
+  const Translation centre(v.translation[0], v.translation[1], v.translation[2]);
+  J.block<3, 1>(0, j) = wide_difference(t[j], [&](double at) {
+    return Translation(inverse_translation(entries_with(t, v, j, at), t[kX], t[kY], t[kZ]) - centre);
+  });
 }
 
 // One entry's Ridders tableau.
@@ -158,10 +166,13 @@ struct Extrapolation {
   bool done = false;
 };
 
-// Column j of the angle rows, by Ridders' extrapolation from first_step down.
-void angle_rows(const Pose& t, const InverseValue& v, int j, double first_step, Jacobian& J) {
-  const ReducedAngle angle = reduce_angle(t[j]);
-  const AngleVectors centre = angle_vectors(v.R);
+// The derivative of three output angles along one input angle, by Ridders'
+// extrapolation from first_step down.  changes_at(at, offset) is the outputs'
+// change (modulo 2 pi) with the input angle replaced by `at`, `offset` from
+// the centre.
+template <class AngleChanges>
+std::array<double, 3> extrapolated_column(double input_angle, double first_step, AngleChanges&& changes_at) {
+  const ReducedAngle angle = reduce_angle(input_angle);
   std::array<Extrapolation, 3> entry;
   std::array<double, kMaxSteps> x{};  // the extrapolation variable of each step
   const double h0 = std::max({first_step, spacing_at(angle.hi), kSmallestStep});
@@ -169,15 +180,15 @@ void angle_rows(const Pose& t, const InverseValue& v, int j, double first_step, 
   for (int i = 0; i < kMaxSteps; ++i, h /= kShrink) {
     // Samples at hi +- h, offset from the centre hi + lo by s+ and s- (in units of h0).
     const double plus = angle.hi + h, minus = angle.hi - h;
-    const double s_plus = ((plus - angle.hi) - angle.lo) / h0, s_minus = ((minus - angle.hi) - angle.lo) / h0;
+    const double offset_plus = (plus - angle.hi) - angle.lo, offset_minus = (minus - angle.hi) - angle.lo;
+    const double s_plus = offset_plus / h0, s_minus = offset_minus / h0;
     // Every error term of the three-point formula below has the factor
     // -s+ s- (= h^2 - lo^2): extrapolating in it to 0 removes the offset too.
     const auto ui = static_cast<std::size_t>(i);
     x[ui] = -s_plus * s_minus;
     if (!(s_plus > 0 && s_minus < 0 && x[ui] < previous_x)) break;  // the step no longer shrinks
     previous_x = x[ui];
-    const std::array<double, 3> d_plus = angle_changes(angle_vectors(entries_with(t, v, j, plus)), centre);
-    const std::array<double, 3> d_minus = angle_changes(angle_vectors(entries_with(t, v, j, minus)), centre);
+    const std::array<double, 3> d_plus = changes_at(plus, offset_plus), d_minus = changes_at(minus, offset_minus);
     bool all_done = true;
     for (std::size_t k = 0; k < 3; ++k) {
       Extrapolation& e = entry[k];
@@ -205,7 +216,16 @@ void angle_rows(const Pose& t, const InverseValue& v, int j, double first_step, 
     }
     if (all_done) break;
   }
-  for (std::size_t k = 0; k < 3; ++k) J(static_cast<int>(k) + 3, j) = entry[k].best;
+  return {entry[0].best, entry[1].best, entry[2].best};
+}
+
+// Column j of the angle rows of J(-).
+void angle_rows(const Pose& t, const InverseValue& v, int j, double first_step, Jacobian& J) {
+  const AngleVectors centre = angle_vectors(v.R);
+  const std::array<double, 3> column = extrapolated_column(t[j], first_step, [&](double at, double) {
+    return angle_changes(angle_vectors(entries_with(t, v, j, at)), centre);
+  });
+  for (int k = 0; k < 3; ++k) J(k + 3, j) = column[static_cast<std::size_t>(k)];
 }
 
 PoseResult numeric_inverse(const Pose& t, Jacobian* J_inv_t) {
@@ -242,6 +262,105 @@ PoseResult numeric_inverse(const Pose& t, Jacobian* J_inv_t) {
   return result;
 }
 
+// (+): J1 and J2 by the same differences of analytic's value function of
+// t1 (+) t2 (compose_form.hpp, compose_lock.hpp), the pose its own result.
+// Its angles are taken from R3 through three vectors, each known relative to
+// c3 (ComposeOutput): (C2, S2) of roll3 - roll2, (c3, s3) of pitch3, (C1, S1)
+// of yaw3 - yaw1; an output angle's change is the angle between a sample's
+// vector and the centre's, plus the input angle's own offset where it is
+// roll2 or yaw1.
+
+struct ComposeValue {
+  PoseResult result;
+  ComposeOutput output;
+};
+
+ComposeValue evaluate_compose(const Pose& t1, const Pose& t2) {
+  ComposeOutput output;
+  const PoseResult result = compose_closed_form(t1, t2, nullptr, nullptr, [&output](const auto&... arguments) {
+    return output = accurate_compose_output(arguments...);
+  });
+  return {result, output};
+}
+
+AngleVectors angle_vectors(const ComposeOutput& o) {
+  return {{{o.roll_from_roll2.c, o.roll_from_roll2.s}, {o.pitch.c, o.pitch.s}, {o.yaw_from_yaw1.c, o.yaw_from_yaw1.s}}};
+}
+
+// p3 = R1 p2 + p1 as the value function forms it.
+Translation compose_translation(const Pose& t1, const Pose& t2) {
+  return rotation_of(sin_cos_of_angles(t1)) * t2.head<3>() + t1.head<3>();
+}
+
+PoseResult numeric_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
+  if (!all_finite(t1) || !all_finite(t2)) {
+    if (J2 != nullptr) invalid_input_result(J2);
+    return invalid_input_result(J1);
+  }
+  const ComposeValue v = evaluate_compose(t1, t2);
+  if (J1 == nullptr && J2 == nullptr) return v.result;
+  Jacobian K1, K2;  // filled whole, copied to the caller's
+  K1.setZero();
+  K2.setZero();
+
+  // Translation columns: p3 is affine in p1 and p2 and the angles do not
+  // depend on them: one central difference each, exact to rounding relative
+  // to the step 1 + |p1|_inf + |p2|_inf.  The quotient of an affine map is the same
+  // around scaled translations: used where p +- h would overflow.
+  const double largest = std::max(t1.head<3>().cwiseAbs().maxCoeff(), t2.head<3>().cwiseAbs().maxCoeff());
+  const double scaling = largest > 0x1p1000 ? 0x1p-64 : 1;
+  Pose a = t1, b = t2;
+  a.head<3>() *= scaling;
+  b.head<3>() *= scaling;
+  const double h = 1 + a.head<3>().cwiseAbs().maxCoeff() + b.head<3>().cwiseAbs().maxCoeff();
+  for (int which = 1; which <= 2; ++which)
+    for (int j = 0; j < 3; ++j) {
+      Pose plus_a = a, minus_a = a, plus_b = b, minus_b = b;
+      (which == 1 ? plus_a : plus_b)[j] += h;
+      (which == 1 ? minus_a : minus_b)[j] -= h;
+      const double step = which == 1 ? plus_a[j] - minus_a[j] : plus_b[j] - minus_b[j];
+      (which == 1 ? K1 : K2).block<3, 1>(0, j) =
+          (compose_translation(plus_a, plus_b) - compose_translation(minus_a, minus_b)) / step;
+    }
+
+  // t1's angle columns, translation rows: the wide difference; p3 does not
+  // depend on t2's angles.
+  const Translation centre_translation = v.result.pose.head<3>();
+  for (int j = kRoll; j <= kYaw; ++j)
+    K1.block<3, 1>(0, j) = wide_difference(t1[j], [&](double at) {
+      Pose moved = t1;
+      moved[j] = at;
+      return Translation(compose_translation(moved, t2) - centre_translation);
+    });
+
+  // Angle columns, angle rows: Ridders, from a fraction of the output's
+  // distance delta3 = pi/2 - |theta3| to its lock.
+  if (v.result.status == Status::ok) {
+    const AngleVectors centre = angle_vectors(v.output);
+    const double lock_distance = std::atan2(v.output.pitch.c, std::abs(v.output.pitch.s));
+    const double angle_step = std::min(kMaxAngleStep, kLockStepFraction * lock_distance);
+    for (int which = 1; which <= 2; ++which)
+      for (int j = kRoll; j <= kYaw; ++j) {
+        const Pose& varied = which == 1 ? t1 : t2;
+        const std::array<double, 3> column = extrapolated_column(varied[j], angle_step, [&](double at, double offset) {
+          Pose moved1 = t1, moved2 = t2;
+          (which == 1 ? moved1 : moved2)[j] = at;
+          std::array<double, 3> change = angle_changes(angle_vectors(evaluate_compose(moved1, moved2).output), centre);
+          if (which == 2 && j == kRoll) change[0] += offset;  // roll3 = roll2 + (roll3 - roll2)
+          if (which == 1 && j == kYaw) change[2] += offset;   // yaw3 = yaw1 + (yaw3 - yaw1)
+          return change;
+        });
+        for (int k = 0; k < 3; ++k) (which == 1 ? K1 : K2)(k + 3, j) = column[static_cast<std::size_t>(k)];
+      }
+  } else {
+    K1.bottomRightCorner<3, 3>().setConstant(std::numeric_limits<double>::quiet_NaN());
+    K2.bottomRightCorner<3, 3>().setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
+  if (J1 != nullptr) *J1 = K1;
+  if (J2 != nullptr) *J2 = K2;
+  return v.result;
+}
+
 // The value function is analytic's, so is the rotation claim.  The Jacobian
 // (error model at the top): median 110 u, 99.9 % below 2.6e3 u over 185 000
 // draws of the properties' pose mix with c' >= 1e-13, the same at every c';
@@ -253,11 +372,28 @@ constexpr AccuracyClaim kAccuracy{.rotation_ulps = 16,
                                   .jacobian_lock_power = 0,
                                   .min_cos_pitch = 1e-13};
 
+// (+): the value function is analytic's (rotation at most 9.1 u measured).
+// The Jacobian, against the oracle on 1e5 pairs of the properties'
+// generator: at most 2.2e3 u where c3 > 0.45, 6e6 u at c3 ~ 1e-5 and 4.7e8 u
+// at c3 ~ 1e-10 (short rows of inputs at their own lock), 2.5e5 u at
+// c3 ~ 1e-13: at most 1.5e3 u/c3 by output block in every decade.  The claim
+// is 11 times that; below c3 = 1e-13 the steps cannot shrink far enough, as
+// for (-) (errors of 1e-2 and more from 1 - |a_x| ~ 1e-28 down).
+constexpr AccuracyClaim kComposeAccuracy{.rotation_ulps = 16,
+                                         .rotation_lock_power = 0,
+                                         .jacobian_ulps = 0x1p14,
+                                         .jacobian_lock_power = 1,
+                                         .min_cos_pitch = 1e-13};
+
 }  // namespace
 
 extern const Implementation numeric;
-const Implementation numeric{"numeric",
-                             "central differences of analytic's value function, Ridders-extrapolated where not exact",
-                             numeric_inverse, kAccuracy};
+const Implementation numeric{
+    .name = "numeric",
+    .summary = "central differences of analytic's value functions, Ridders-extrapolated where not exact",
+    .inverse = numeric_inverse,
+    .accuracy = kAccuracy,
+    .compose = numeric_compose,
+    .compose_accuracy = kComposeAccuracy};
 
 }  // namespace ominus::impl
