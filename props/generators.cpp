@@ -175,6 +175,43 @@ rc::Gen<PosePair> near_inverse_pair() {
       rc::gen::oneOf(generic_pose(), output_near_lock_pose(), input_lock_pose()), offset(), offset(), offset());
 }
 
+// The output's lock from pitches that sum to +-pi/2: s fl(pi/2) in one
+// input, s (pi/2 - fl(pi/2)) + delta in the other, with the roll of t1 and the
+// yaw of t2 (which sit between the two pitch rotations) off 0 by e1, e2:
+// c3 ~ |(delta, e1, e2)|, approached along pitch, roll and yaw, at both
+// poles; yaw1 and roll2 (the output's yaw and roll) at random.  |delta| >=
+// 1e-18 keeps c3 >= ~1e-18 (1 - |a_x| >= ~1e-36), as deep as one rounded
+// angle reaches; two doubles reach c3 ~ 1e-33, where analytic's 113-bit
+// entries no longer hold its claim (not drawn yet).
+rc::Gen<PosePair> pitch_sum_lock_pair() {
+  constexpr double half_pi_remainder = 6.123233995736766e-17;  // pi/2 - fl(pi/2), rounded
+  const auto signed_small = rc::gen::apply([](double s, double m) { return s * m; }, sign(), log_uniform_small(1, 18));
+  const auto small_or_zero = rc::gen::weightedOneOf<double>({{1, rc::gen::just(0.0)}, {3, signed_small}});
+  return rc::gen::apply(
+      [](double s, bool lock_first, double delta, double e1, double e2, double yaw1, double roll2) {
+        const double at_lock = s * half_pi, rest = s * half_pi_remainder + delta;
+        return PosePair{make_pose(Eigen::Vector3d::Zero(), e1, lock_first ? at_lock : rest, yaw1),
+                        make_pose(Eigen::Vector3d::Zero(), roll2, lock_first ? rest : at_lock, e2)};
+      },
+      sign(), rc::gen::arbitrary<bool>(), signed_small, small_or_zero, small_or_zero, symmetric_real(pi),
+      symmetric_real(pi));
+}
+
+// Translations of every scale for (+): those of any_translation() and 1e150
+// (as far as the error model's norms, squares summed, stay finite).
+rc::Gen<Eigen::Vector3d> compose_translation() {
+  return rc::gen::weightedOneOf<Eigen::Vector3d>({{9, any_translation()}, {1, translation(1e150)}});
+}
+
+// wrap_amount(), or 2 pi k with k up to 1e12 (angles of ~6e12 rad, where a
+// double's spacing is 1e-3 rad).
+rc::Gen<double> compose_wrap_amount() {
+  return rc::gen::weightedOneOf<double>(
+      {{9, wrap_amount()},
+       {1, rc::gen::map(rc::gen::inRange<std::int64_t>(-1000000000000, 1000000000001),
+                        [](std::int64_t k) { return 2 * pi * static_cast<double>(k); })}});
+}
+
 rc::Gen<PosePair> pair_of(const rc::Gen<Pose>& gen) {
   return rc::gen::apply([](const Pose& t1, const Pose& t2) { return PosePair{t1, t2}; }, gen, gen);
 }
@@ -191,6 +228,7 @@ Pose rescaled(Pose t, const Eigen::Vector3d& p, double wrap_roll, double wrap_pi
 
 rc::Gen<PosePair> compose_pair() {
   const auto shape = rc::gen::weightedOneOf<PosePair>({{6, output_near_lock_pair()},
+                                                       {2, pitch_sum_lock_pair()},
                                                        {2, input_lock_pair()},
                                                        {2, pair_of(generic_pose())},
                                                        {1, pair_of(tiny_angle_pose())}});
@@ -200,12 +238,13 @@ rc::Gen<PosePair> compose_pair() {
         w << a, b, c, d, e, f;
         return w;
       },
-      wrap_amount(), wrap_amount(), wrap_amount(), wrap_amount(), wrap_amount(), wrap_amount());
+      compose_wrap_amount(), compose_wrap_amount(), compose_wrap_amount(), compose_wrap_amount(),
+      compose_wrap_amount(), compose_wrap_amount());
   const auto rescaled_shape = rc::gen::apply(
       [](const PosePair& pair, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Pose& w) {
         return PosePair{rescaled(pair.first, p1, w[0], w[1], w[2]), rescaled(pair.second, p2, w[3], w[4], w[5])};
       },
-      shape, any_translation(), any_translation(), six_wraps);
+      shape, compose_translation(), compose_translation(), six_wraps);
   // Near-inverse pairs keep their translations (t2's is -R1^T p1).
   return rc::gen::weightedOneOf<PosePair>({{10, rescaled_shape}, {1, near_inverse_pair()}});
 }

@@ -50,11 +50,13 @@ rc::Gen<Pose> any_pose();
 
 // A pair (t1, t2) for (+), concentrated on the lock of t1 (+) t2: output
 // pitch +-(pi/2 - delta), delta log-uniform in [1e-17, 0.3] (1 - |a_x| from
-// 5e-2 down to what doubles express), both poles, from every direction (the
-// output's roll and yaw and t1 at random, t2 the angles of R1^T R3); inputs at
-// their own lock (the other also at lock, generic or tiny); near-inverse pairs
+// 5e-2 down to what one rounded angle expresses), both poles, from every
+// direction (the output's roll and yaw and t1 at random, t2 the angles of
+// R1^T R3); pitches summing to +-pi/2 with c3 log-uniform down to 1e-18,
+// approached along pitch, roll and yaw; inputs at their
+// own lock (the other also at lock, generic or tiny); near-inverse pairs
 // t (+) ((-)t + small); generic and tiny pairs; translations of every scale
-// and angles wrapped by multiples of 2 pi.
+// (0, 1e-300 to 1e150) and angles wrapped by multiples of 2 pi (up to 6e12 rad).
 rc::Gen<std::pair<Pose, Pose>> compose_pair();
 
 // 1 - |a_x| of the output, its distance to gimbal lock, from c' = cos(theta'):
