@@ -5,7 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <tuple>
 
+#include "ominus/angular_rates.hpp"
 #include "ominus/compose.hpp"
 #include "ominus/euler.hpp"
 #include "ominus/reference.hpp"
@@ -128,6 +130,10 @@ std::vector<Subject> make_reference_mutants() {
                        if (r.status != Status::invalid_input)
                          r.pose.head<3>() += rotation_of(t1) * t1.head<3>() - t1.head<3>();
                      }),
+      mutate_compose(reference, "compose_translation_not_rotated",  // p3 = p2 + p1
+                     [](const Pose& t1, const Pose& t2, PoseResult& r, Jacobian*, Jacobian*) {
+                       if (r.status != Status::invalid_input) r.pose.head<3>() = t2.head<3>() + t1.head<3>();
+                     }),
       mutate_compose(reference, "compose_yaw_offset",
                      [](const Pose&, const Pose&, PoseResult& r, Jacobian*, Jacobian*) { r.pose[kYaw] += 1e-9; }),
       mutate_compose(reference, "compose_yaw_not_canonical",  // the same rotation, yaw3 outside (-pi, pi]
@@ -187,6 +193,69 @@ std::vector<Subject> make_analytic_mutants() {
   return m;
 }
 
+// The mutation set of analytic's (+): every sign flip of J1(+) and J2(+)
+// (those of its structurally zero entries are equivalent), terms of the
+// derivation dropped, entries perturbed by 1e-6, wrong statuses.
+std::vector<Subject> make_analytic_compose_mutants() {
+  const Subject analytic = analytic_subject();
+  std::vector<Subject> m;
+  for (int which = 1; which <= 2; ++which)
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        m.push_back(flip_compose_entry(analytic,
+                                       "analytic_compose_sign_J" + std::to_string(which) + "_" + std::to_string(i + 1) +
+                                           std::to_string(j + 1),
+                                       which, i, j));
+  // d yaw3 / d roll1 = (s3 c1 C1 - c3 s1) / c3 without - c3 s1.
+  m.push_back(mutate_compose(analytic, "analytic_compose_dropped_s1_term_J1_64",
+                             [](const Pose& t1, const Pose&, PoseResult&, Jacobian* J1, Jacobian*) {
+                               if (J1 != nullptr) (*J1)(kYaw, kRoll) += std::sin(t1[kPitch]);
+                             }));
+  // d roll3 / d yaw2 = (s3 c2 C2 - c3 s2) / c3 without - c3 s2.
+  m.push_back(mutate_compose(analytic, "analytic_compose_dropped_s2_term_J2_46",
+                             [](const Pose&, const Pose& t2, PoseResult&, Jacobian*, Jacobian* J2) {
+                               if (J2 != nullptr) (*J2)(kRoll, kYaw) += std::sin(t2[kPitch]);
+                             }));
+  // d p3 / d a1 = -[R1 p2]x E_s(a1) with p2 for R1 p2.
+  m.push_back(mutate_compose(analytic, "analytic_compose_dropped_R1_in_J1_translation",
+                             [](const Pose& t1, const Pose& t2, PoseResult&, Jacobian* J1, Jacobian*) {
+                               if (J1 == nullptr) return;
+                               J1->block<3, 3>(0, 3) = -skew(t2.head<3>()) * euler_rates_to_space_velocity(
+                                                                                 sin_cos(t1[kPitch]), sin_cos(t1[kYaw]));
+                             }));
+  m.push_back(mutate_compose(analytic, "analytic_compose_dropped_p1",  // p3 = R1 p2
+                             [](const Pose& t1, const Pose&, PoseResult& r, Jacobian*, Jacobian*) {
+                               if (r.status != Status::invalid_input) r.pose.head<3>() -= t1.head<3>();
+                             }));
+  for (const auto& [name, which, i, j] : {std::tuple{"analytic_compose_perturbed_1e-6_J1_15", 1, 0, 4},
+                                          {"analytic_compose_perturbed_1e-6_J1_44", 1, 3, 3},
+                                          {"analytic_compose_perturbed_1e-6_J2_12", 2, 0, 1},
+                                          {"analytic_compose_perturbed_1e-6_J2_66", 2, 5, 5}})
+    m.push_back(mutate_compose(analytic, name,
+                               [which = which, i = i, j = j](const Pose&, const Pose&, PoseResult&, Jacobian* J1,
+                                                             Jacobian* J2) {
+                                 Jacobian* J = which == 1 ? J1 : J2;
+                                 if (J != nullptr) (*J)(i, j) *= 1 + 1e-6;
+                               }));
+  // Claims J does not exist where it does.
+  m.push_back(mutate_compose(analytic, "analytic_compose_singular_next_to_lock",
+                             [](const Pose&, const Pose&, PoseResult& r, Jacobian* J1, Jacobian* J2) {
+                               if (r.cos_pitch >= 1e-9 || r.status != Status::ok) return;
+                               r.status = Status::singular;
+                               for (Jacobian* J : {J1, J2})
+                                 if (J != nullptr) J->bottomRows<3>().setConstant(std::numeric_limits<double>::quiet_NaN());
+                             }));
+  m.push_back(mutate_compose(analytic, "analytic_compose_ok_status_with_nan_jacobian",
+                             [](const Pose&, const Pose&, PoseResult& r, Jacobian* J1, Jacobian*) {
+                               if (r.cos_pitch < 1e-9 && J1 != nullptr) (*J1)(kRoll, kRoll) = std::numeric_limits<double>::quiet_NaN();
+                             }));
+  m.push_back(mutate_compose(analytic, "analytic_compose_nonfinite_reported_ok",
+                             [](const Pose&, const Pose&, PoseResult& r, Jacobian*, Jacobian*) {
+                               if (r.status == Status::invalid_input) r.status = Status::ok;
+                             }));
+  return m;
+}
+
 }  // namespace
 
 double printed_n32_difference(const Pose& t) {
@@ -221,8 +290,13 @@ const std::vector<Subject>& analytic_mutants() {
   return mutants;
 }
 
+const std::vector<Subject>& analytic_compose_mutants() {
+  static const std::vector<Subject> mutants = make_analytic_compose_mutants();
+  return mutants;
+}
+
 const Subject* find_mutant(std::string_view name) {
-  for (const auto* set : {&reference_mutants(), &analytic_mutants()})
+  for (const auto* set : {&reference_mutants(), &analytic_mutants(), &analytic_compose_mutants()})
     for (const Subject& s : *set)
       if (s.name == name) return &s;
   return nullptr;

@@ -1,9 +1,10 @@
 #include "properties.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <tuple>
 
 #include "canonical.hpp"
 #include "error_model.hpp"
@@ -138,14 +139,8 @@ void compose_and_inverse_jacobians_cancel(const Subject& s) {
   RC_ASSERT(residual <= tolerance);
 }
 
-// J delta = (-)(t + delta) - (-)t + O(|delta|^2), row by row (manif's check).
-// The angle outputs curve as 1/c'^2, so the angle step is 1e-5 c': the
-// remainder is then ~1e-5 of the first-order term; a wrong entry larger than
-// 1 % of its row shows.  Angle differences are taken modulo 2 pi.
-void first_order_taylor(const Subject& s) {
-  const Case c = draw_case();
-  const double cp = c.truth.cos_pitch;
-  RC_PRE(in_domain(s, cp) && cp >= 1e-8);
+// A unit direction in pose space.
+Pose draw_direction() {
   const Pose direction = *rc::gen::apply(
       [](double a, double b, double c3, double d, double e, double f) {
         Pose v;
@@ -154,7 +149,18 @@ void first_order_taylor(const Subject& s) {
       },
       symmetric_real(1), symmetric_real(1), symmetric_real(1), symmetric_real(1), symmetric_real(1), symmetric_real(1));
   RC_PRE(direction.norm() > 0.1);
-  Pose delta = direction.normalized();
+  return direction.normalized();
+}
+
+// J delta = (-)(t + delta) - (-)t + O(|delta|^2), row by row (manif's check).
+// The angle outputs curve as 1/c'^2, so the angle step is 1e-5 c': the
+// remainder is then ~1e-5 of the first-order term; a wrong entry larger than
+// 1 % of its row shows.  Angle differences are taken modulo 2 pi.
+void first_order_taylor(const Subject& s) {
+  const Case c = draw_case();
+  const double cp = c.truth.cos_pitch;
+  RC_PRE(in_domain(s, cp) && cp >= 1e-8);
+  Pose delta = draw_direction();
   delta.head<3>() *= 1e-5 * (1 + c.t.head<3>().norm());
   delta.tail<3>() *= 1e-5 * cp;
   Jacobian J;
@@ -288,6 +294,121 @@ void compose_is_associative(const Subject& s) {
   RC_ASSERT(translation <= 4 * kTranslationUlps * u + rotation_tolerance);
 }
 
+// c' of (-)t's output, c' of t's own pitch (what (+) returns for t's rotation).
+double inverse_cos_pitch(const Pose& t) { return oracle::inverse(t).cos_pitch; }
+double own_cos_pitch(const Pose& t) { return std::abs(std::cos(t[kPitch])); }
+
+// The subject's own (+) and (-) undo each other: (t1 (+) t2) (+) (-)t2 = t1,
+// (-)t (+) t = 0 and t (+) (-)t = 0 (compose_with_inverse_is_identity is the
+// last two on (-)'s poses, with whichever (+) the subject has).  Each step
+// within its claim at its own output's c'; a rotation error carries over, and
+// moves the translation by as much times the |p| it rotates.
+void compose_and_inverse_undo_each_other(const Subject& s) {
+  const ComposeCase c = draw_compose_case();
+  const double c12 = c.truth.cos_pitch, c1 = own_cos_pitch(c.t1);
+  const double c_inverse1 = inverse_cos_pitch(c.t1), c_inverse2 = inverse_cos_pitch(c.t2);
+  RC_PRE(in_compose_domain(s, c12) && in_compose_domain(s, c1) && in_domain(s, c_inverse1) &&
+         in_domain(s, c_inverse2));
+  const AccuracyClaim &plus = s.compose_accuracy, &minus = s.accuracy;
+  const Pose inverse1 = s.inverse(c.t1, nullptr).pose, inverse2 = s.inverse(c.t2, nullptr).pose;
+  const Pose t12 = s.compose(c.t1, c.t2, nullptr, nullptr).pose;
+  const Pose back = s.compose(t12, inverse2, nullptr, nullptr).pose;
+  const double back_rotation_tolerance =
+      plus.rotation_tolerance(c12) + minus.rotation_tolerance(c_inverse2) + plus.rotation_tolerance(c1);
+  const double rotation = rotation_error(back, c.t1), translation = translation_error(back, c.t1, c.scale);
+  RC_LOG() << "(t1 (+) t2) (+) (-)t2 vs t1: rotation " << rotation << " rad (tolerance " << back_rotation_tolerance
+           << "), translation " << translation << "\n";
+  RC_ASSERT(rotation <= back_rotation_tolerance);
+  RC_ASSERT(translation <= 4 * kTranslationUlps * u + back_rotation_tolerance);
+  for (const auto& [t, inverse, c_inverse] : {std::tuple{c.t1, inverse1, c_inverse1}, {c.t2, inverse2, c_inverse2}}) {
+    const double tolerance = minus.rotation_tolerance(c_inverse) + plus.rotation_tolerance(1);
+    for (const Pose& identity : {s.compose(inverse, t, nullptr, nullptr).pose, s.compose(t, inverse, nullptr, nullptr).pose}) {
+      const double r = rotation_error(identity, Pose::Zero());
+      const double p = translation_error(identity, Pose::Zero(), t.head<3>().norm());
+      RC_LOG() << "distance to identity: rotation " << r << " rad (tolerance " << tolerance << "), translation " << p
+               << "\n";
+      RC_ASSERT(r <= tolerance);
+      RC_ASSERT(p <= 2 * kTranslationUlps * u + tolerance);
+    }
+  }
+}
+
+// (-)(t1 (+) t2) = (-)t2 (+) (-)t1 for all t1, t2, differentiated by t1 and
+// by t2: J(-)(t12) J1(+)(t1, t2) = J2(+)((-)t2, (-)t1) J(-)(t1) and
+// J(-)(t12) J2(+)(t1, t2) = J1(+)((-)t2, (-)t1) J(-)(t2).  Each factor
+// carries its claimed error (by output block, against 1 + |p| for the
+// translation rows), amplified by the other's size; those at a computed pose
+// also inherit its error, amplified by their sensitivity ~ (1 + |angles|) / c.
+// "Away from lock": every output and input c' >= 1e-3, where c' in double
+// (no oracle needed: most pairs of the generator are rejected) is accurate
+// to 1e-13.
+void jacobian_of_inverse_across_compose(const Subject& s) {
+  const auto [t1, t2] = *compose_pair();
+  const Rotation R1 = rotation_of(t1), R2 = rotation_of(t2), R12 = R1 * R2;
+  // c' of the output of (+) is |(n3x, n3y)| of R1 R2, that of (-)t |(n_x, o_x)| of R.
+  const double c12 = R12.col(0).head<2>().norm(), c_inverse12 = R12.row(0).head<2>().norm();
+  const double c_inverse1 = R1.row(0).head<2>().norm(), c_inverse2 = R2.row(0).head<2>().norm();
+  RC_TAG(lock_decade_tag(c12));
+  const double smallest = std::min({c12, c_inverse12, c_inverse1, c_inverse2});
+  RC_PRE(smallest >= 1e-3 && in_compose_domain(s, smallest) && in_domain(s, smallest));
+  const ComposeCase c{t1, t2, {}, t1.head<3>().norm() + t2.head<3>().norm()};
+  const AccuracyClaim &plus = s.compose_accuracy, &minus = s.accuracy;
+  Jacobian J1, J2, J_inverse12, J_inverse1, J_inverse2, K1, K2;
+  const Pose t12 = s.compose(c.t1, c.t2, &J1, &J2).pose;
+  s.inverse(t12, &J_inverse12);
+  const Pose inverse1 = s.inverse(c.t1, &J_inverse1).pose, inverse2 = s.inverse(c.t2, &J_inverse2).pose;
+  s.compose(inverse2, inverse1, &K1, &K2);
+  const double size = 1 + c.scale;  // what a translation row's error is relative to
+  const auto norm = [size](const Jacobian& J) { return J.norm() + size; };
+  // The claims at each factor's point, and the propagated error of the computed poses.
+  const double e12 = minus.jacobian_tolerance(c_inverse12) + plus.jacobian_tolerance(c12) +
+                     plus.rotation_tolerance(c12) * jacobian_condition(t12, smallest);
+  const double e_inverses = plus.jacobian_tolerance(c_inverse12) + minus.jacobian_tolerance(smallest) +
+                            minus.rotation_tolerance(smallest) * jacobian_condition(inverse1, smallest) +
+                            minus.rotation_tolerance(smallest) * jacobian_condition(inverse2, smallest);
+  for (const auto& [which, left, right, J_inverse] :
+       {std::tuple{1, &J1, &K2, &J_inverse1}, std::tuple{2, &J2, &K1, &J_inverse2}}) {
+    const double residual = (J_inverse12 * *left - *right * *J_inverse).norm();
+    const double tolerance =
+        4 * (e12 * norm(J_inverse12) * norm(*left) + e_inverses * norm(*right) * norm(*J_inverse));
+    RC_LOG() << "by t" << which << ": |J(-)(t12) J" << which << "(+) - J" << 3 - which
+             << "(+)((-)t2, (-)t1) J(-)(t" << which << ")|_F = " << residual << ", tolerance " << tolerance << "\n";
+    RC_ASSERT(residual <= tolerance);
+  }
+}
+
+// J1 d1 + J2 d2 = (t1 + d1) (+) (t2 + d2) - t1 (+) t2 + O(|d|^2), row by
+// row, for d along t1 only, t2 only and both: first_order_taylor for (+).
+// The output angles curve as 1/c'^2 in the input angles, so the angle steps
+// are 1e-5 c': the remainder is then ~1e-5 of the first-order term.  The
+// steps are taken as the doubles move (an angle of many turns rounds them).
+void compose_first_order_taylor(const Subject& s) {
+  const ComposeCase c = draw_compose_case();
+  const double cp = c.truth.cos_pitch;
+  RC_PRE(in_compose_domain(s, cp) && cp >= 1e-8);
+  Pose d1 = draw_direction(), d2 = draw_direction();
+  for (Pose* d : {&d1, &d2}) {
+    d->head<3>() *= 1e-5 * (1 + c.scale);
+    d->tail<3>() *= 1e-5 * cp;
+  }
+  Jacobian J1, J2;
+  const Pose base = s.compose(c.t1, c.t2, &J1, &J2).pose;
+  for (const auto& [name, move1, move2] : {std::tuple{"t1", true, false}, {"t2", false, true}, {"both", true, true}}) {
+    const Pose t1 = move1 ? Pose(c.t1 + d1) : c.t1, t2 = move2 ? Pose(c.t2 + d2) : c.t2;
+    const Pose step1 = t1 - c.t1, step2 = t2 - c.t2;
+    Pose difference = s.compose(t1, t2, nullptr, nullptr).pose - base;
+    for (int i = kRoll; i <= kYaw; ++i) difference[i] = std::remainder(difference[i], 2 * std::numbers::pi);
+    const Pose predicted = J1 * step1 + J2 * step2;
+    const double step = std::hypot(step1.norm(), step2.norm());
+    for (int i = 0; i < 6; ++i) {
+      const double scale = std::hypot(J1.row(i).norm(), J2.row(i).norm()) * step;
+      RC_LOG() << "along " << name << ", row " << i + 1 << ": change " << difference[i] << ", J d " << predicted[i]
+               << "\n";
+      RC_ASSERT(std::abs(difference[i] - predicted[i]) <= 1e-2 * scale);
+    }
+  }
+}
+
 const std::vector<Property>& catalogue() {
   static const std::vector<Property> all = {
       {"inverse_matches_oracle",
@@ -349,6 +470,24 @@ const std::vector<Property>& catalogue() {
        compose_is_associative,
        {"compose_p1_rotated", "compose_yaw_offset"},
        Judges::compose},
+      {"compose_and_inverse_undo_each_other",
+       "the subject's own (+) and (-): (t1 (+) t2) (+) (-)t2 = t1, (-)t (+) t = 0 and t (+) (-)t = 0, compared as "
+       "rotation and translation",
+       compose_and_inverse_undo_each_other,
+       {"compose_p1_rotated", "compose_yaw_offset", "compose_translation_not_rotated", "rotation_not_inverted"},
+       Judges::compose},
+      {"jacobian_of_inverse_across_compose",
+       "(-)(t1 (+) t2) = (-)t2 (+) (-)t1 differentiated: J(-)(t1 (+) t2) J1(+) = J2(+)((-)t2, (-)t1) J(-)(t1) and "
+       "J(-)(t1 (+) t2) J2(+) = J1(+)((-)t2, (-)t1) J(-)(t2), away from gimbal lock",
+       jacobian_of_inverse_across_compose,
+       {"compose_J1_entry_flipped", "compose_J2_entry_flipped", "compose_J1_angle_entry_flipped",
+        "jacobian_entry_flipped", "seed_as_printed"},
+       Judges::compose_jacobian},
+      {"compose_first_order_taylor",
+       "J1(+) d1 + J2(+) d2 = (t1 + d1) (+) (t2 + d2) - t1 (+) t2 to first order, row by row, along t1, t2 and both",
+       compose_first_order_taylor,
+       {"compose_J1_entry_flipped", "compose_J2_entry_flipped", "compose_J1_angle_entry_flipped"},
+       Judges::compose_jacobian},
   };
   return all;
 }
@@ -358,7 +497,9 @@ const std::vector<Property>& catalogue() {
 std::span<const Property> properties() { return catalogue(); }
 
 std::optional<std::string_view> not_applicable(const Property& property, const Subject& subject) {
-  if (property.judges == Judges::compose && !subject.provides_compose) return "provides no (+) to judge";
+  if ((property.judges == Judges::compose || property.judges == Judges::compose_jacobian) && !subject.provides_compose)
+    return "provides no (+) to judge";
+  if (property.judges == Judges::compose_jacobian && !subject.has_jacobian) return "value only: no Jacobian to judge";
   if (property.judges == Judges::jacobian && !subject.has_jacobian) return "value only: no Jacobian to judge";
   return std::nullopt;
 }

@@ -17,9 +17,10 @@ namespace ominus::props {
 // (Subject::has_jacobian false: value-only code) gets the `inverse`
 // properties with their Jacobian assertions skipped, and none of the
 // `jacobian` ones; `compose` properties judge the subject's own (+), under its
-// own claim for (+): they run exactly on the subjects that provide one.
-// applies() is that rule, for every runner.
-enum class Judges { inverse, jacobian, compose };
+// own claim for (+): they run exactly on the subjects that provide one;
+// `compose_jacobian` ones judge its J1(+) and J2(+) too (with its (-) and J(-)),
+// on those that also have a Jacobian.  applies() is that rule, for every runner.
+enum class Judges { inverse, jacobian, compose, compose_jacobian };
 
 struct Property {
   std::string_view name;

@@ -39,9 +39,11 @@ const std::vector<Subject>& registered_subjects();
 const std::vector<Subject>& in_tree_subjects();
 
 // Deliberately wrong subjects: mutants of the reference (each property lists
-// those it must reject) and the mutation set of the analytic implementation.
+// those it must reject) and the mutation sets of the analytic implementation.
 const std::vector<Subject>& reference_mutants();
 const std::vector<Subject>& analytic_mutants();
+// The mutation set of analytic's (+) (J1(+), J2(+), its value and statuses).
+const std::vector<Subject>& analytic_compose_mutants();
 const Subject* find_mutant(std::string_view name);
 
 // What the seed's printed N(3,2) adds to the correct one: 2 a_z x cos(phi),
