@@ -24,6 +24,7 @@ CheckOutcome run_property(const Property& property, const Subject& subject, cons
   TestParams params = configuration().testParams;
   if (options.seed) params.seed = *options.seed;
   if (!options.shrink) params.disableShrinking = true;
+  if (options.max_success) params.maxSuccess = *options.max_success;
   // After the first failure every evaluation is a shrink candidate; past the
   // budget the candidates count as passing, which ends the shrink with the
   // last case that really failed.

@@ -31,6 +31,8 @@ struct CheckOptions {
   // 332 bits): the counterexample is then the smallest failing case found so
   // far.  Without a bound, a case next to lock can take many minutes to shrink.
   int shrink_evaluations = 300;
+  // Cases to pass, otherwise RC_PARAMS's max_success.
+  std::optional<int> max_success = std::nullopt;
 };
 
 // Case count and (unless given) seed come from RC_PARAMS.

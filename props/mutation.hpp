@@ -1,9 +1,11 @@
-// Mutation analysis: the whole property catalogue against each mutant.  A
-// mutant is killed when some property fails on it; a survivor is equivalent
-// when it returns exactly what the original returns on every sampled pose.
+// Mutation analysis: the property catalogue against each mutant.  A mutant is
+// killed when some property fails on it; a survivor is equivalent when it
+// returns exactly what the original returns on every sampled pose (and, for
+// a subject with its own (+), on every sampled pair).
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,10 +26,26 @@ struct MutationScore {
 };
 MutationScore score(const std::vector<MutantVerdict>& verdicts);
 
-// `original` is the subject the mutants were made from.  With
-// `every_property` false, each mutant stops at the first property that kills it.
-// `shrink` false: a failure is enough, its counterexample is left unshrunk.
+struct MutationOptions {
+  std::uint64_t seed = 1;
+  // false: each mutant stops at the first property that kills it.
+  bool every_property = true;
+  // false: a failure is enough, its counterexample is left unshrunk.
+  bool shrink = true;
+  // Only the properties that judge this (e.g. Judges::compose for mutants of
+  // (+), which no other property sees); null: the whole catalogue.
+  bool (*selects)(const Property&) = nullptr;
+  // Cases per property, otherwise RC_PARAMS's max_success.
+  std::optional<int> cases = std::nullopt;
+};
+
+// `original` is the subject the mutants were made from.
 std::vector<MutantVerdict> mutation_analysis(const std::vector<Subject>& mutants, const Subject& original,
-                                             std::uint64_t seed, bool every_property = true, bool shrink = true);
+                                             const MutationOptions& options);
+inline std::vector<MutantVerdict> mutation_analysis(const std::vector<Subject>& mutants, const Subject& original,
+                                                    std::uint64_t seed, bool every_property = true,
+                                                    bool shrink = true) {
+  return mutation_analysis(mutants, original, {.seed = seed, .every_property = every_property, .shrink = shrink});
+}
 
 }  // namespace ominus::props
