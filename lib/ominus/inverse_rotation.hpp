@@ -23,6 +23,7 @@
 
 #include "ominus/angular_rates.hpp"
 #include "ominus/lanes.hpp"
+#include "ominus/transcendentals.hpp"
 
 namespace ominus {
 
@@ -69,7 +70,7 @@ Sum<S> two_sum(const S& a, const S& b) {
 // whose cancellation costs u^2 |x + y| absolute.  Where x + y overflows, the
 // angle-addition formula: absolute errors of a few u (no accuracy is claimed
 // for angles beyond 2^50 rad anyway).
-template <class S>
+template <class Math, class S>
 SinCosOf<S> sincos_of_exact_sum(const S& x, const S& y) {
   using std::abs;
   const Sum<S> sum = two_sum(x, y);
@@ -84,15 +85,15 @@ SinCosOf<S> sincos_of_exact_sum(const S& x, const S& y) {
   r += compensation;
   const auto k_odd = round_to_integer(k * 0.5) != k * 0.5;
   // (r of a lane that is not reducible is not used: 0 spares a vector sine the work.)
-  const SinCosOf<S> reduced = sin_cos(select(reducible, r, S(0.0)));
+  const SinCosOf<S> reduced = Math::sin_cos_of(select(reducible, r, S(0.0)));
   SinCosOf<S> result{select(k_odd, -reduced.s, reduced.s), select(k_odd, -reduced.c, reduced.c)};
   if (all_lanes(reducible)) return result;
   const auto finite_sum = abs(sum.value) <= std::numeric_limits<double>::max();
-  const SinCosOf<S> of_value = sin_cos(select(finite_sum, sum.value, S(0.0)));
-  const SinCosOf<S> of_error = sin_cos(select(finite_sum, sum.error, S(0.0)));
+  const SinCosOf<S> of_value = Math::sin_cos_of(select(finite_sum, sum.value, S(0.0)));
+  const SinCosOf<S> of_error = Math::sin_cos_of(select(finite_sum, sum.error, S(0.0)));
   SinCosOf<S> large{of_value.s * of_error.c + of_value.c * of_error.s, of_value.c * of_error.c - of_value.s * of_error.s};
   if (!all_lanes(finite_sum)) {  // x + y overflows (both near the largest double): angle addition
-    const SinCosOf<S> of_x = sin_cos(x), of_y = sin_cos(y);
+    const SinCosOf<S> of_x = Math::sin_cos_of(x), of_y = Math::sin_cos_of(y);
     large.s = select(finite_sum, large.s, of_x.s * of_y.c + of_x.c * of_y.s);
     large.c = select(finite_sum, large.c, of_x.c * of_y.c - of_x.s * of_y.s);
   }
@@ -102,8 +103,9 @@ SinCosOf<S> sincos_of_exact_sum(const S& x, const S& y) {
 }
 }  // namespace rotation_detail
 
-// R's entries from the angles and their sines and cosines.
-template <class S>
+// R's entries from the angles and their sines and cosines (Math: the
+// transcendentals of the rare cancellation-free form).
+template <class Math = OneAtATime, class S>
 RotationEntriesOf<S> rotation_entries(const S& roll, const S& yaw, SinCosOf<S> r, SinCosOf<S> p, SinCosOf<S> y) {
   using std::abs;
   RotationEntriesOf<S> e;
@@ -118,8 +120,8 @@ RotationEntriesOf<S> rotation_entries(const S& roll, const S& yaw, SinCosOf<S> r
   e.ay = y.s * p.s * r.c - y.c * r.s;
   const auto plain = abs(e.ax) <= kNearLockAx;
   if (all_lanes(plain)) return e;
-  const SinCosOf<S> plus = rotation_detail::sincos_of_exact_sum(roll, yaw);
-  const SinCosOf<S> minus = rotation_detail::sincos_of_exact_sum(roll, -yaw);
+  const SinCosOf<S> plus = rotation_detail::sincos_of_exact_sum<Math>(roll, yaw);
+  const SinCosOf<S> minus = rotation_detail::sincos_of_exact_sum<Math>(roll, -yaw);
   const S c2 = p.c * p.c;
   const auto north = p.s >= 0;
   const S P = select(north, (1 + p.s) / 2, c2 / (2 * (1 - p.s)));

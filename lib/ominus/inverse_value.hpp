@@ -4,11 +4,13 @@
 // p' = -R^T p (eq. 3).  Written once for the implementations that share it.
 #pragma once
 
+#include <array>
 #include <cmath>
 
 #include "ominus/inverse_rotation.hpp"
 #include "ominus/lock_angles.hpp"
 #include "ominus/pose.hpp"
+#include "ominus/transcendentals.hpp"
 
 namespace ominus {
 
@@ -35,9 +37,11 @@ struct InverseValue {
 // angle computes only that pair again).
 // (Each member is initialised once, from its value: a value-initialised
 // InverseValue filled in afterwards was zeroed first, a measurable cost.)
-inline InverseValue evaluate_inverse(const Pose& t, SinCos roll, SinCos pitch, SinCos yaw) {
-  const RotationEntries R = rotation_entries(t[kRoll], t[kYaw], roll, pitch, yaw);
-  return {roll, pitch, yaw, R, inverse_angles(R), inverse_translation_of(R, t[kX], t[kY], t[kZ])};
+// Math: how sines, cosines and atan2s are taken (transcendentals.hpp).
+template <class Math = OneAtATime>
+InverseValue evaluate_inverse(const Pose& t, SinCos roll, SinCos pitch, SinCos yaw) {
+  const RotationEntries R = rotation_entries<Math>(t[kRoll], t[kYaw], roll, pitch, yaw);
+  return {roll, pitch, yaw, R, inverse_angles<Math>(R), inverse_translation_of(R, t[kX], t[kY], t[kZ])};
 }
 
 // The result an implementation returns for this value: singular exactly where
@@ -52,8 +56,11 @@ inline PoseResult pose_result(const InverseValue& v) {
   return r;
 }
 
-inline InverseValue evaluate_inverse(const Pose& t) {
-  return evaluate_inverse(t, sin_cos(t[kRoll]), sin_cos(t[kPitch]), sin_cos(t[kYaw]));
+// The three sine-cosine pairs together (transcendentals.hpp).
+template <class Math = OneAtATime>
+InverseValue evaluate_inverse(const Pose& t) {
+  const std::array<SinCos, 3> angle = Math::sin_cos_of(t[kRoll], t[kPitch], t[kYaw]);
+  return evaluate_inverse<Math>(t, angle[0], angle[1], angle[2]);
 }
 
 }  // namespace ominus

@@ -80,9 +80,10 @@ template <class V>
     L::store(row + i, all_finite ? value : select(finite, value, nan), n);
   };
 
-  const SinCosOf<V> r = sin_cos(t[kRoll]), p = sin_cos(t[kPitch]), y = sin_cos(t[kYaw]);
-  const RotationEntriesOf<V> e = rotation_entries(t[kRoll], t[kYaw], r, p, y);
-  const InverseAnglesOf<V> a = inverse_angles(e);
+  // One vector call per angle (OneAtATime, transcendentals.hpp): a lane per pose.
+  const auto [r, p, y] = OneAtATime::sin_cos_of(t[kRoll], t[kPitch], t[kYaw]);
+  const RotationEntriesOf<V> e = rotation_entries<OneAtATime>(t[kRoll], t[kYaw], r, p, y);
+  const InverseAnglesOf<V> a = inverse_angles<OneAtATime>(e);
   const Vector3<V> translation = inverse_translation_of(e, t[kX], t[kY], t[kZ]);
   const std::array<V, 6> pose{translation[0], translation[1], translation[2], a.roll, a.pitch, a.yaw};
   for (std::size_t k = 0; k < 6; ++k) store(rows.pose[k], pose[k]);
