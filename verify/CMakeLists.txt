@@ -34,6 +34,13 @@ gtest_discover_tests(ominus_catalogue_test DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 # ... and once more on simd at AVX2 (the best level runs above).
 add_test(NAME simd.properties_avx2 COMMAND ominus_catalogue_test --gtest_filter=*__simd)
 set_tests_properties(simd.properties_avx2 PROPERTIES ENVIRONMENT OMINUS_SIMD_LEVEL=avx2 LABELS simd)
+# analytic's one-pose entry has two paths (SLEEF's 4-lane calls where the CPU
+# has AVX2, glibc's functions one at a time): each on its own, whatever the
+# best level (on a CPU without AVX2, avx2 falls back to the best level).
+add_test(NAME analytic.properties_avx2 COMMAND ominus_catalogue_test --gtest_filter=*__analytic)
+set_tests_properties(analytic.properties_avx2 PROPERTIES ENVIRONMENT OMINUS_SIMD_LEVEL=avx2 LABELS "props;simd")
+add_test(NAME analytic.properties_scalar COMMAND ominus_catalogue_test --gtest_filter=*__analytic)
+set_tests_properties(analytic.properties_scalar PROPERTIES ENVIRONMENT OMINUS_SIMD_LEVEL=scalar LABELS "props;simd")
 
 # Soak runs split across machines (scripts/soak): two GoogleTest shards of
 # the property catalogue together run every test exactly once.

@@ -7,14 +7,16 @@
 #include "ominus/inverse_jacobian.hpp"
 #include "ominus/inverse_value.hpp"
 #include "ominus/nonfinite.hpp"
+#include "ominus/vector_math.hpp"
 
 namespace ominus::impl {
 namespace {
 
-PoseResult analytic_inverse(const Pose& t, Jacobian* J_inv_t) {
+template <class Math>
+PoseResult inverse_with(const Pose& t, Jacobian* J_inv_t) {
   if (!all_finite(t)) return invalid_input_result(J_inv_t);
   // Eq. 3: p' = -R^T p; the angles of R^T.
-  const InverseValue v = evaluate_inverse(t);
+  const InverseValue v = evaluate_inverse<Math>(t);
   if (J_inv_t != nullptr) {
     // Eqs. 6-7 (inverse_jacobian.hpp).
     Jacobian& J = *J_inv_t;
@@ -31,6 +33,16 @@ PoseResult analytic_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobi
 }
 
 }  // namespace
+
+// The three sine-cosine pairs in one 4-lane call and the three atan2s in
+// another where the CPU has AVX2 and FMA (vector_math.hpp), 1 ulp as glibc's;
+// glibc's one at a time otherwise or when OMINUS_SIMD_LEVEL=scalar.  The
+// same values as one lane of simd's batch at either level.  Also simd's
+// scalar entry.
+PoseResult analytic_inverse(const Pose& t, Jacobian* J_inv_t);
+PoseResult analytic_inverse(const Pose& t, Jacobian* J_inv_t) {
+  return vector_math::available() ? inverse_with<FourLanes>(t, J_inv_t) : inverse_with<OneAtATime>(t, J_inv_t);
+}
 
 extern const Implementation analytic;
 const Implementation analytic{

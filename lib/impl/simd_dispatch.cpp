@@ -65,11 +65,6 @@ Level initial_level() {
   return best_level();
 }
 
-std::atomic<Level>& active() {
-  static std::atomic<Level> level{initial_level()};
-  return level;
-}
-
 }  // namespace
 
 std::string_view to_string(Level level) {
@@ -103,11 +98,20 @@ Level best_level() {
   return Level::scalar;
 }
 
-Level active_level() { return active().load(std::memory_order_relaxed); }
+namespace detail {
+std::atomic<std::uint8_t> active_level{kLevelUnset};
+
+Level first_active_level() {
+  // (A level set by use_level in the meantime is kept.)
+  std::uint8_t expected = kLevelUnset;
+  active_level.compare_exchange_strong(expected, static_cast<std::uint8_t>(initial_level()), std::memory_order_relaxed);
+  return static_cast<Level>(active_level.load(std::memory_order_relaxed));
+}
+}  // namespace detail
 
 bool use_level(Level level) {
   if (!supported(level)) return false;
-  active().store(level, std::memory_order_relaxed);
+  detail::active_level.store(static_cast<std::uint8_t>(level), std::memory_order_relaxed);
   return true;
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -22,9 +23,21 @@ enum class Level : std::uint8_t { scalar, avx2, avx512 };
 std::string_view to_string(Level level);
 bool supported(Level level);  // by this CPU and operating system
 Level best_level();           // the widest supported
+namespace detail {
+inline constexpr std::uint8_t kLevelUnset = 0xFF;
+// The active level, kLevelUnset until first asked for (constant-initialised:
+// valid before any constructor runs).
+extern std::atomic<std::uint8_t> active_level;
+Level first_active_level();  // sets it from the environment or the CPU
+}  // namespace detail
+
 // The level the kernels use: best_level(), or OMINUS_SIMD_LEVEL=scalar|avx2|avx512
-// from the environment when that is supported.
-Level active_level();
+// from the environment when that is supported.  Inline, as the one-pose
+// entries ask on every call (vector_math.hpp): a load and a predictable branch.
+inline Level active_level() {
+  const std::uint8_t level = detail::active_level.load(std::memory_order_relaxed);
+  return level != detail::kLevelUnset ? static_cast<Level>(level) : detail::first_active_level();
+}
 // Makes a supported level the active one (for all threads); false, and no
 // change, when the CPU does not support it.
 bool use_level(Level level);
