@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
+#include <utility>
 
 #include "ominus/compose.hpp"
 #include "ominus/euler.hpp"
@@ -22,6 +24,7 @@ PoseResult library_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobia
 // A defect applied to a correct result.
 using Defect = std::function<void(const Pose& t, PoseResult& result, Jacobian* J)>;
 
+// (Its batch entry is its scalar entry in a loop, defect included.)
 Subject mutate(const Subject& base, std::string name, Defect defect) {
   Subject m = base;
   m.name = std::move(name);
@@ -29,6 +32,22 @@ Subject mutate(const Subject& base, std::string name, Defect defect) {
     PoseResult r = inverse(t, J);
     defect(t, r, J);
     return r;
+  };
+  m.inverse_many = nullptr;
+  return m;
+}
+
+// A defect applied to a correct batch: the scalar entry stays right, so only
+// a property that calls the batch entry can see it.
+using BatchDefect = std::function<void(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J)>;
+
+Subject mutate_batch(const Subject& base, std::string name, BatchDefect defect) {
+  Subject m = base;
+  m.name = std::move(name);
+  m.inverse_many = [base, defect = std::move(defect)](std::span<const Pose> poses, std::span<PoseResult> out,
+                                                      std::span<Jacobian> J) {
+    inverse_many(base, poses, out, J);
+    defect(poses, out, J);
   };
   return m;
 }
@@ -60,8 +79,19 @@ Subject flip_compose_entry(const Subject& base, std::string name, int which, int
 
 Subject subject_of(const Implementation& impl) {
   const bool own = impl.compose != nullptr;
+  // (A copy: the Implementation may be a temporary.)
+  const InverseBatchFn batch = [impl](std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J) {
+    impl.inverse_many(poses, out, J);
+  };
   return {std::string(impl.name), impl.inverse, impl.accuracy,
-          own ? ComposeFn(impl.compose) : ComposeFn(library_compose), impl.has_jacobian, own, impl.compose_accuracy};
+          own ? ComposeFn(impl.compose) : ComposeFn(library_compose), impl.has_jacobian, own, impl.compose_accuracy,
+          batch};
+}
+
+void inverse_many(const Subject& s, std::span<const Pose> poses, std::span<PoseResult> out,
+                  std::span<Jacobian> J_inv_t) {
+  if (s.inverse_many) return s.inverse_many(poses, out, J_inv_t);
+  for (std::size_t i = 0; i < poses.size(); ++i) out[i] = s.inverse(poses[i], J_inv_t.empty() ? nullptr : &J_inv_t[i]);
 }
 
 namespace {
@@ -148,6 +178,21 @@ std::vector<Subject> make_reference_mutants() {
                          if (J != nullptr) J->bottomRows<3>().setConstant(std::numeric_limits<double>::quiet_NaN());
                      }),
       double_path_everywhere(),
+      // Right one pose at a time, wrong in batches: two lanes' results
+      // exchanged, as a kernel that mixes up its lanes would.
+      mutate_batch(reference, "batch_lanes_swapped",
+                   [](std::span<const Pose>, std::span<PoseResult> out, std::span<Jacobian> J) {
+                     if (out.size() < 3) return;
+                     std::swap(out[1], out[2]);
+                     if (!J.empty()) std::swap(J[1], J[2]);
+                   }),
+      // ... and its pose-only path (no J asked for) with p' = -p.
+      mutate_batch(reference, "batch_pose_only_translation_not_rotated",
+                   [](std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J) {
+                     if (!J.empty()) return;
+                     for (std::size_t i = 0; i < poses.size(); ++i)
+                       if (out[i].status != Status::invalid_input) out[i].pose.head<3>() = -poses[i].head<3>();
+                   }),
   };
 }
 

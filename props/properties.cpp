@@ -4,6 +4,7 @@
 #include <limits>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "canonical.hpp"
 #include "error_model.hpp"
@@ -32,15 +33,13 @@ Case draw_case() {
   return c;
 }
 
-void inverse_matches_oracle(const Subject& s) {
-  const Case c = draw_case();
-  const double cp = c.truth.cos_pitch;
-  RC_PRE(in_domain(s, cp));
-  Jacobian J;
-  const PoseResult r = s.inverse(c.t, &J);
-  const double rotation = rotation_error(r.pose, c.truth.pose);
-  const double translation = translation_error(r.pose, c.truth.pose, c.t.head<3>().norm());
-  const double jacobian = relative_jacobian_error(J, c.truth.J_inv_t, c.t.head<3>().norm());
+// r (and J, when not null) judged against the oracle's truth for t, under s's claim.
+void assert_matches_oracle(const Subject& s, const Pose& t, const oracle::Inverse& truth, const PoseResult& r,
+                           const Jacobian* J) {
+  const double cp = truth.cos_pitch;
+  const double rotation = rotation_error(r.pose, truth.pose);
+  const double translation = translation_error(r.pose, truth.pose, t.head<3>().norm());
+  const double jacobian = J != nullptr ? relative_jacobian_error(*J, truth.J_inv_t, t.head<3>().norm()) : 0;
   RC_LOG() << "c' = " << cp << ": rotation error " << rotation << " rad (tolerance "
            << s.accuracy.rotation_tolerance(cp) << "), translation " << translation << " relative, Jacobian "
            << jacobian << " by output block (tolerance " << s.accuracy.jacobian_tolerance(cp) << ")\n";
@@ -48,7 +47,35 @@ void inverse_matches_oracle(const Subject& s) {
   RC_ASSERT(rotation <= s.accuracy.rotation_tolerance(cp));
   RC_ASSERT(translation <= kTranslationUlps * u);
   RC_ASSERT(std::abs(r.cos_pitch - cp) <= s.accuracy.rotation_tolerance(cp));
-  if (s.has_jacobian) RC_ASSERT(jacobian <= s.accuracy.jacobian_tolerance(cp));
+  if (s.has_jacobian && J != nullptr) RC_ASSERT(jacobian <= s.accuracy.jacobian_tolerance(cp));
+}
+
+void inverse_matches_oracle(const Subject& s) {
+  const Case c = draw_case();
+  RC_PRE(in_domain(s, c.truth.cos_pitch));
+  Jacobian J;
+  const PoseResult r = s.inverse(c.t, &J);
+  assert_matches_oracle(s, c.t, c.truth, r, &J);
+}
+
+// The batch entry judged as the scalar entry is, pose by pose, with J and
+// without: on batches of 1 to 19 poses (two vectors of 8 lanes and every
+// tail) from the mixed generator, so that an implementation's own kernel
+// (simd's) meets poses next to and at lock in every lane.
+void batch_entry_matches_oracle(const Subject& s) {
+  const int length = *rc::gen::inRange(1, 20);
+  const std::vector<Pose> poses = *rc::gen::container<std::vector<Pose>>(static_cast<std::size_t>(length), any_pose());
+  std::vector<PoseResult> out(poses.size()), out_pose_only(poses.size());
+  std::vector<Jacobian> J(poses.size());
+  inverse_many(s, poses, out, J);
+  inverse_many(s, poses, out_pose_only, {});
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const oracle::Inverse truth = oracle::inverse(poses[i]);
+    if (!in_domain(s, truth.cos_pitch)) continue;
+    RC_LOG() << "pose " << i << " of " << poses.size() << "\n";
+    assert_matches_oracle(s, poses[i], truth, out[i], &J[i]);
+    assert_matches_oracle(s, poses[i], truth, out_pose_only[i], nullptr);
+  }
 }
 
 // Design notes §2, everywhere (inside the claimed domain or not).
@@ -295,6 +322,11 @@ const std::vector<Property>& catalogue() {
        "block",
        inverse_matches_oracle,
        {"seed_as_printed", "jacobian_entry_flipped", "rotation_not_inverted", "translation_not_rotated", "yaw_offset"}},
+      {"batch_entry_matches_oracle",
+       "the batch entry's (-)t and J(-), with J and without, agree with the oracle pose by pose within the "
+       "implementation's claim, on batches of every length up to 19 that mix every kind of pose",
+       batch_entry_matches_oracle,
+       {"batch_lanes_swapped", "batch_pose_only_translation_not_rotated"}},
       {"singularity_contract",
        "finite canonical pose, status ok inside the claimed domain, finite J whenever the status is ok",
        singularity_contract,

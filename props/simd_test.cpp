@@ -3,9 +3,10 @@
 // scalar entry gives, pose by pose, whatever the other poses of the batch
 // (near lock, at lock, non-finite, angles of 1e300: lanes do not leak into each
 // other); the one-lane level is analytic; the non-finite and huge-angle
-// contract holds.  The properties of the catalogue check the scalar entry, and
-// so the vector code, against the oracle (run at the best level, and at AVX2
-// by the test simd.properties_avx2).
+// contract holds.  The scalar entry is analytic's (one pose through 4-lane
+// calls, or glibc's at the one-lane level); the catalogue's
+// batch_entry_matches_oracle checks the vector code against the oracle (at
+// the best level, and at AVX2 by the test simd.properties_avx2).
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>

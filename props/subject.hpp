@@ -14,6 +14,8 @@
 namespace ominus::props {
 
 using InverseFn = std::function<PoseResult(const Pose& t, Jacobian* J_inv_t)>;
+using InverseBatchFn =
+    std::function<void(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t)>;
 using ComposeFn =
     std::function<PoseResult(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacobian* J_compose_t2)>;
 
@@ -27,7 +29,14 @@ struct Subject {
   // under compose_accuracy; false: the recommended (+), judged elsewhere.
   bool provides_compose = false;
   AccuracyClaim compose_accuracy = {};
+  // The batch entry (Implementation::inverse_many): the implementation's own
+  // kernel, or the scalar entry in a loop; empty: the scalar entry in a loop.
+  InverseBatchFn inverse_many;
 };
+
+// s.inverse_many, or s.inverse pose by pose when it has none.
+void inverse_many(const Subject& s, std::span<const Pose> poses, std::span<PoseResult> out,
+                  std::span<Jacobian> J_inv_t);
 
 // The subject of an implementation: its inverse and claim, its (+) and claim
 // (or the recommended (+), not judged here, when it has none).
