@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <vector>
 
 #include "generators.hpp"
@@ -158,16 +159,19 @@ TEST(Simd, StructureOfArraysEntryAgreesBitwiseWithScalarEntryAtEveryLevel) {
   }
 }
 
-// The one-lane level is analytic's arithmetic with glibc's functions.
+// The one-lane level's kernel is analytic's arithmetic with glibc's functions
+// (the batch entry: the scalar entry is analytic's own).
 RC_GTEST_PROP(Simd, OneLaneLevelIsAnalyticBitForBit, ()) {
   const AtLevel at(Level::scalar);
   const Pose t =
       *rc::gen::weightedOneOf<Pose>({{4, any_pose()}, {2, output_lock_family_pose()}, {1, huge_angle_pose()}});
-  Jacobian J_simd, J_analytic;
-  const PoseResult simd = simd_impl().inverse(t, &J_simd);
+  std::vector<PoseResult> simd(1);
+  std::vector<Jacobian> J_simd(1);
+  simd_impl().inverse_many(std::span(&t, 1), simd, J_simd);
+  Jacobian J_analytic;
   const PoseResult analytic = find_implementation("analytic")->inverse(t, &J_analytic);
-  RC_ASSERT(same_bits(simd, analytic));
-  RC_ASSERT(same_bits(J_simd, J_analytic));
+  RC_ASSERT(same_bits(simd[0], analytic));
+  RC_ASSERT(same_bits(J_simd[0], J_analytic));
 }
 
 TEST(Simd, NonFiniteInputGivesInvalidInputAndNaNEverywhereAtEveryLevel) {
