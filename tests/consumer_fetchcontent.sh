@@ -6,7 +6,10 @@
 set -eu
 source=$1 work=$2
 rm -rf "$work"
-cmake -S "$source/examples/consumer" -B "$work" -DOMINUS_SOURCE_DIR="$source" -DCMAKE_BUILD_TYPE=Release > "$work.configure.log"
+# -O1: ominus is compiled again here; its consumer's tests take under a
+# second, and -O1 compiles it in about 3/4 of the time of -O3.
+cmake -S "$source/examples/consumer" -B "$work" -DOMINUS_SOURCE_DIR="$source" -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_FLAGS=-O1 \
+  > "$work.configure.log"
 cmake --build "$work" -j "${CMAKE_BUILD_PARALLEL_LEVEL:-2}" > "$work.build.log" 2>&1 || { cat "$work.build.log"; exit 1; }
 ctest --test-dir "$work" --output-on-failure -j 2 > "$work.ctest.log" 2>&1 || { cat "$work.ctest.log"; exit 1; }
 tail -n 3 "$work.ctest.log"

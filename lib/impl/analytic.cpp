@@ -27,9 +27,15 @@ PoseResult inverse_with(const Pose& t, Jacobian* J_inv_t) {
 }
 
 // (+) with the output angles and J's angle rows accurate at any distance to
-// the output's lock (compose_lock.hpp).
+// the output's lock (compose_lock.hpp); its six sine-cosine pairs in two
+// 4-lane calls and its three atan2 in one where the CPU allows, as for (-)t.
+template <class Math>
+PoseResult analytic_compose_with(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
+  return compose_closed_form<Math>(t1, t2, J1, J2, accurate_compose_output<Math>);
+}
 PoseResult analytic_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
-  return compose_closed_form(t1, t2, J1, J2, accurate_compose_output);
+  return vector_math::available() ? analytic_compose_with<FourLanes>(t1, t2, J1, J2)
+                                  : analytic_compose_with<OneAtATime>(t1, t2, J1, J2);
 }
 
 }  // namespace

@@ -278,7 +278,7 @@ struct ComposeValue {
 ComposeValue evaluate_compose(const Pose& t1, const Pose& t2) {
   ComposeOutput output;
   const PoseResult result = compose_closed_form(t1, t2, nullptr, nullptr, [&output](const auto&... arguments) {
-    return output = accurate_compose_output(arguments...);
+    return output = accurate_compose_output<>(arguments...);
   });
   return {result, output};
 }

@@ -26,6 +26,7 @@
 #include "ominus/nonfinite.hpp"
 #include "ominus/pose.hpp"
 #include "ominus/rotation.hpp"
+#include "ominus/transcendentals.hpp"
 
 namespace ominus {
 
@@ -43,20 +44,25 @@ struct ComposeOutput {
 struct AngleSinCos {
   SinCos roll, pitch, yaw;
 };
-inline AngleSinCos sin_cos_of_angles(const Pose& t) { return {sin_cos(t[kRoll]), sin_cos(t[kPitch]), sin_cos(t[kYaw])}; }
+// Math: how the sines and cosines are taken (transcendentals.hpp), three at a time.
+template <class Math = OneAtATime>
+AngleSinCos sin_cos_of_angles(const Pose& t) {
+  const auto [roll, pitch, yaw] = Math::sin_cos_of(t[kRoll], t[kPitch], t[kYaw]);
+  return {roll, pitch, yaw};
+}
 inline Rotation rotation_of(const AngleSinCos& a) {
   return to_eigen(rotation_from_sines_cosines(a.roll.s, a.roll.c, a.pitch.s, a.pitch.c, a.yaw.s, a.yaw.c));
 }
 
 // output(t1, t2, R3, a1, a2) -> ComposeOutput, R3 = R1 R2 as plain double
-// products, a1 and a2 the inputs' sines and cosines.
-template <class Output>
+// products, a1 and a2 the inputs' sines and cosines, taken through Math.
+template <class Math = OneAtATime, class Output>
 PoseResult compose_closed_form(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2, Output&& output) {
   if (!all_finite(t1) || !all_finite(t2)) {
     if (J2 != nullptr) invalid_input_result(J2);
     return invalid_input_result(J1);
   }
-  const AngleSinCos a1 = sin_cos_of_angles(t1), a2 = sin_cos_of_angles(t2);
+  const AngleSinCos a1 = sin_cos_of_angles<Math>(t1), a2 = sin_cos_of_angles<Math>(t2);
   const Rotation R1 = rotation_of(a1);
   const Translation R1p2 = R1 * t2.head<3>();
   const ComposeOutput out = output(t1, t2, Rotation(R1 * rotation_of(a2)), a1, a2);

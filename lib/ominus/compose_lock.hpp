@@ -5,25 +5,29 @@
 // n3y, o3z, a3z) are O(c3) but sums of O(1) products of R1's and R2's entries:
 // in double they carry absolute errors ~u, relative ~u / c3.  Where the double
 // estimate of c3 is small they are therefore evaluated again from the input
-// angles in 113-bit floating point (compose_lock.cpp), whose absolute error
-// ~1e-34 leaves them accurate to u down to c3 ~ 1e-18 (1 - |a_x| ~ 1e-36, below
-// what the rounding of doubles reaches).  The angles are then atan2 of the
+// angles with more bits (compose_lock.cpp): in double-double, whose absolute
+// error ~2^-72 leaves them accurate to u / 16 down to c3 ~ 2^-16, and below
+// that in 113-bit floating point, absolute error ~1e-34, accurate to u down to
+// c3 ~ 1e-18 (1 - |a_x| ~ 1e-36).  The angles are then atan2 of the
 // rounded entries, and J's sines and cosines are ratios of entries, never
 // sines and cosines of rounded angles (whose cos(theta3) is off by u / c3, and
 // whose sin(yaw3 - yaw1) is off by u where it should be O(c3)).
 #pragma once
 
+#include <array>
 #include <cmath>
 
 #include "ominus/compose_form.hpp"
 
 namespace ominus {
 
-// c3 (double estimate) below which the 113-bit entries are used.  Above it the
-// double entries' rotation error stays within 13 u (measured: ~2.7 u / c3, 18 u
-// at c3 = 0.2); 3.1 % of uniformly random pairs fall below, and the 113-bit
-// path (six sincosq, ~1 us each) costs ~8 us against ~0.4 us for the rest.
+// c3 (double estimate) below which the entries are evaluated again.  Above it
+// the double entries' rotation error stays within 13 u (measured: ~2.7 u / c3,
+// 18 u at c3 = 0.2); 3.1 % of uniformly random pairs fall below.
 inline constexpr double kComposeExtendedBelowCosPitch = 0.25;
+// c3 (double-double estimate) below which the 113-bit entries are used; and
+// for angles beyond the double-double table (|angle| > 4).
+inline constexpr double kComposeQuadBelowCosPitch = 0x1p-16;
 
 // What the output is taken from: n3z, and the rest relative to c3.
 struct OutputEntries {
@@ -53,20 +57,20 @@ OutputEntries output_entries_of(const S& nx, const S& ny, const S& nz, const S& 
           {d(c_roll2 * oz - s_roll2 * az) / c_roll, d(c_roll2 * az + s_roll2 * oz) / c_roll}};
 }
 
-// Those of R1 R2, in 113 bits.
+// Those of R1 R2, in double-double or 113 bits.
 OutputEntries extended_output_entries(const Pose& t1, const Pose& t2);
 
-inline ComposeOutput accurate_compose_output(const Pose& t1, const Pose& t2, const Rotation& R3, const AngleSinCos& a1,
-                                             const AngleSinCos& a2) {
+// The output's three atan2 through Math (transcendentals.hpp), in one call.
+template <class Math = OneAtATime>
+ComposeOutput accurate_compose_output(const Pose& t1, const Pose& t2, const Rotation& R3, const AngleSinCos& a1,
+                                      const AngleSinCos& a2) {
   const SinCos yaw1 = a1.yaw, roll2 = a2.roll;
   OutputEntries e = output_entries_of(R3(0, 0), R3(1, 0), R3(2, 0), R3(2, 1), R3(2, 2), yaw1.s, yaw1.c, roll2.s, roll2.c);
   if (e.cos_pitch < kComposeExtendedBelowCosPitch) e = extended_output_entries(t1, t2);
   const double c = e.cos_pitch;
-  return {{canonical_angle(std::atan2(e.oz, e.az)), std::atan2(-e.nz, c), canonical_angle(std::atan2(e.ny, e.nx))},
-          {-e.nz, c},
-          e.yaw_from_yaw1,
-          e.roll_from_roll2,
-          c};
+  const auto [roll, pitch, yaw] =
+      Math::atan2_of(std::array<double, 3>{e.oz, -e.nz, e.ny}, std::array<double, 3>{e.az, c, e.nx});
+  return {{canonical_angle(roll), pitch, canonical_angle(yaw)}, {-e.nz, c}, e.yaw_from_yaw1, e.roll_from_roll2, c};
 }
 
 }  // namespace ominus
