@@ -63,6 +63,12 @@ add_executable(ominus_simd_test simd_test.cpp)
 target_link_libraries(ominus_simd_test PRIVATE ominus_props rapidcheck_gtest GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_simd_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS simd)
 
+# The double-double primitives of analytic's (+) next to lock, against libquadmath.
+add_executable(ominus_double_double_test double_double_test.cpp)
+target_link_libraries(ominus_double_double_test PRIVATE ominus_core rapidcheck_gtest GTest::gtest GTest::gtest_main
+                                                        quadmath ominus_warnings)
+gtest_discover_tests(ominus_double_double_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
+
 # The convention adapters: right declarations pass the catalogue, wrong ones fail it.
 add_executable(ominus_adapters_test adapters_test.cpp)
 target_link_libraries(ominus_adapters_test PRIVATE ominus_props GTest::gtest GTest::gtest_main ominus_warnings)

@@ -179,21 +179,24 @@ rc::Gen<PosePair> near_inverse_pair() {
 // input, s (pi/2 - fl(pi/2)) + delta in the other, with the roll of t1 and the
 // yaw of t2 (which sit between the two pitch rotations) off 0 by e1, e2:
 // c3 ~ |(delta, e1, e2)|, approached along pitch, roll and yaw, at both
-// poles; yaw1 and roll2 (the output's yaw and roll) at random.  |delta| >=
-// 1e-18 keeps c3 >= ~1e-18 (1 - |a_x| >= ~1e-36), as deep as one rounded
-// angle reaches; two doubles reach c3 ~ 1e-33, where analytic's 113-bit
-// entries no longer hold its claim (not drawn yet).
+// poles; yaw1 and roll2 (the output's yaw and roll) at random.  |delta| down
+// to 1e-40, and 0: with e1 = e2 = 0 then c3 = |fl(pi/2) + fl(pi/2 - fl(pi/2))
+// - pi/2| ~ 1e-33 (1 - |a_x| ~ 1e-67), as near as two doubles' sum comes.
 rc::Gen<PosePair> pitch_sum_lock_pair() {
   constexpr double half_pi_remainder = 6.123233995736766e-17;  // pi/2 - fl(pi/2), rounded
   const auto signed_small = rc::gen::apply([](double s, double m) { return s * m; }, sign(), log_uniform_small(1, 18));
   const auto small_or_zero = rc::gen::weightedOneOf<double>({{1, rc::gen::just(0.0)}, {3, signed_small}});
+  const auto pitch_offset = rc::gen::weightedOneOf<double>(
+      {{6, signed_small},
+       {2, rc::gen::apply([](double s, double m) { return s * m; }, sign(), log_uniform_small(18, 40))},
+       {1, rc::gen::just(0.0)}});
   return rc::gen::apply(
       [](double s, bool lock_first, double delta, double e1, double e2, double yaw1, double roll2) {
         const double at_lock = s * half_pi, rest = s * half_pi_remainder + delta;
         return PosePair{make_pose(Eigen::Vector3d::Zero(), e1, lock_first ? at_lock : rest, yaw1),
                         make_pose(Eigen::Vector3d::Zero(), roll2, lock_first ? rest : at_lock, e2)};
       },
-      sign(), rc::gen::arbitrary<bool>(), signed_small, small_or_zero, small_or_zero, symmetric_real(pi),
+      sign(), rc::gen::arbitrary<bool>(), pitch_offset, small_or_zero, small_or_zero, symmetric_real(pi),
       symmetric_real(pi));
 }
 

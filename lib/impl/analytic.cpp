@@ -58,10 +58,13 @@ const Implementation analytic{
     // Every entry is a short sum of accurate products: a few ulps, at any c'.
     .accuracy = {.rotation_ulps = 16, .rotation_lock_power = 0, .jacobian_ulps = 32, .jacobian_lock_power = 0, .min_cos_pitch = 0},
     .compose = analytic_compose,
+    // The same for (+) down to c' = 1e-17 (1 - |a_x| ~ 5e-35), where its
+    // 113-bit entries' absolute error ~1e-34 is still ~u of c' squared; two
+    // doubles' pitches can sum to within ~1e-33 of pi/2, below that reach.
     .compose_accuracy = {.rotation_ulps = 16,
                          .rotation_lock_power = 0,
                          .jacobian_ulps = 32,
                          .jacobian_lock_power = 0,
-                         .min_cos_pitch = 0}};
+                         .min_cos_pitch = 1e-17}};
 
 }  // namespace ominus::impl
