@@ -1,10 +1,13 @@
 find_package(benchmark REQUIRED)
-add_executable(ominus_bench main.cpp registration.cpp inverse_bench.cpp compose_bench.cpp markdown_reporter.cpp)
+add_executable(ominus_bench main.cpp registration.cpp inverse_bench.cpp compose_bench.cpp big_batch_bench.cpp
+                            markdown_reporter.cpp)
 target_link_libraries(ominus_bench PRIVATE ominus_core benchmark::benchmark ominus_warnings)
 # A run of every benchmark on 1 and 2 threads, as short as Google Benchmark
-# allows: the 2-thread path under ThreadSanitizer (preset tsan).
+# allows: the 2-thread path under ThreadSanitizer (preset tsan).  Not the
+# 10^6-pose ones: 0.4 GB under TSan's shadow memory, for the same batch
+# entries on disjoint halves that the others run.
 if(OMINUS_BUILD_TESTS)
-  add_test(NAME bench.threads COMMAND ominus_bench --benchmark_min_time=0.001)
+  add_test(NAME bench.threads COMMAND ominus_bench --benchmark_min_time=0.001 "--benchmark_filter=-^big/|^floor/memory")
   set_tests_properties(bench.threads PROPERTIES LABELS threads)
 endif()
 

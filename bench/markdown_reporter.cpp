@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ominus/implementation.hpp"
+#include "ominus/pose.hpp"
 #include "ominus/inverse_rotation.hpp"
 
 namespace ominus::bench {
@@ -154,6 +155,30 @@ void MarkdownReporter::compose_markdown(std::ostream& md) const {
         "each call waiting for the one before.\n\n";
 }
 
+void MarkdownReporter::big_batch_markdown(std::ostream& md) const {
+  const double floor1 = ns_per_pose("floor/memory/pose+J", 1), floor2 = ns_per_pose("floor/memory/pose+J", 2);
+  if (floor1 <= 0) return;
+  constexpr double bytes = sizeof(Pose) + sizeof(PoseResult) + sizeof(Jacobian);
+  const auto gbs = [&](double ns) { return ns > 0 ? number(bytes / ns, 1) : std::string("-"); };
+  const double simd2 = ns_per_pose("big/simd/pose+J", 2);
+  md << "## 10^6 poses: the memory floor\n\n"
+     << "One batch of 10^6 poses with J through the registry's spans (" << number(bytes, 0)
+     << " bytes a pose: Pose in, PoseResult and Jacobian out, " << number(bytes, 0)
+     << " MB a batch), each thread its half. Floor in the same run: the same bytes read and written, nothing "
+        "computed. GB/s counts bytes in + out.\n\n"
+     << "| target | wanted | measured | |\n|---|---|---|---|\n"
+     << "| simd, 10^6 poses with J / memory floor, 2 threads | <= 1.25x | " << ratio(simd2, floor2) << "x | "
+     << (simd2 > 0 && floor2 > 0 ? (simd2 / floor2 <= 1.25 ? "met" : "**not met**") : "not measured") << " |\n\n"
+     << "| code | ns/pose, 1 thread | GB/s | ns/pose, 2 threads | GB/s | / floor, 1 thread | / floor, 2 threads |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (const char* base : {"floor/memory", "big/analytic", "big/simd"}) {
+    const double one = ns_per_pose(std::string(base) + "/pose+J", 1), two = ns_per_pose(std::string(base) + "/pose+J", 2);
+    md << "| " << base << " | " << number(one) << " | " << gbs(one) << " | " << number(two) << " | " << gbs(two) << " | "
+       << ratio(one, floor1) << " | " << ratio(two, floor2) << " |\n";
+  }
+  md << "\n";
+}
+
 void MarkdownReporter::Finalize() {
   ConsoleReporter::Finalize();
   const auto get = [&](const std::string& name, std::int64_t threads) { return ns_per_pose(name, threads); };
@@ -177,6 +202,7 @@ void MarkdownReporter::Finalize() {
   targets_markdown(md, analytic_j, scalar_floor, reference, soa_j, target);
 
   compose_markdown(md);
+  big_batch_markdown(md);
 
   md << "## Batch throughput\n\n"
      << "| implementation | layout | pose, 1 thread | pose, 2 threads | pose + J, 1 thread | pose + J, 2 threads | "

@@ -39,6 +39,8 @@ class MarkdownReporter : public benchmark::ConsoleReporter {
                         double simd_target) const;
   // The section of (+): its floor, targets, batches and latency.
   void compose_markdown(std::ostream& md) const;
+  // 10^6 poses against the memory floor.
+  void big_batch_markdown(std::ostream& md) const;
 
   std::string path_;
   Machine machine_;

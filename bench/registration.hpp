@@ -82,8 +82,10 @@ void add(const std::string& name, Function function, Args... args) {
   add_on(1, 2, name, function, args...);
 }
 
-// The benchmarks of each operation (inverse_bench.cpp, compose_bench.cpp).
+// The benchmarks of each operation (inverse_bench.cpp, compose_bench.cpp),
+// and of 10^6 poses against the memory floor (big_batch_bench.cpp).
 void register_inverse_benchmarks();
 void register_compose_benchmarks();
+void register_big_batch_benchmarks();
 
 }  // namespace ominus::bench
