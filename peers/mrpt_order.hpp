@@ -24,4 +24,14 @@ inline Pose from_mrpt(const mrpt::poses::CPose3D& p) {
   return t;
 }
 
+// A 6x6 Jacobian of MRPT's (rows and columns x y z yaw pitch roll) in our order.
+template <class MrptMatrix66>
+Jacobian from_mrpt_order(const MrptMatrix66& J_mrpt) {
+  Jacobian J;
+  for (std::size_t i = 0; i < 6; ++i)
+    for (std::size_t j = 0; j < 6; ++j)
+      J(static_cast<int>(i), static_cast<int>(j)) = J_mrpt(kMrptIndex[i], kMrptIndex[j]);
+  return J;
+}
+
 }  // namespace ominus::peer

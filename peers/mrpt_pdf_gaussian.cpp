@@ -6,6 +6,12 @@
 // is never handed out; jacobian_from_covariance.hpp recovers it from the
 // linear map Sigma -> J Sigma J^T (11 calls), sign fixed by the top-left
 // block -R^T.
+//
+// Its (+) is what CPose3DPDFGaussian's += does: the mean by CPose3D's
+// composition (R1 R2 and R1 p2 + p1 from the rotation matrices, the angles by
+// getYawPitchRoll), J1 and J2 by CPose3DPDF::jacobiansPoseComposition, also
+// through quaternions (Euler -> quaternion, quaternion product, back with
+// rpy_and_jacobian).
 #include <mrpt/poses/CPose3DPDFGaussian.h>
 
 #include "jacobian_from_covariance.hpp"
@@ -29,12 +35,21 @@ PoseResult mrpt_pdf_gaussian_inverse(const Pose& t, Jacobian* J_inv_t) {
   const mrpt::poses::CPose3D mean = to_mrpt(t);
   const PoseResult result = peer_result(from_mrpt(inverse_pdf(mean, Covariance::Zero()).mean));
   if (J_inv_t == nullptr) return result;
-  const Jacobian J_mrpt = jacobian_from_covariance_map(
+  *J_inv_t = from_mrpt_order(jacobian_from_covariance_map(
       [&](const Covariance& Sigma) { return Covariance(inverse_pdf(mean, Sigma).cov.asEigen()); },
-      -rotation_of(result.pose));
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j)
-      (*J_inv_t)(i, j) = J_mrpt(kMrptIndex[static_cast<std::size_t>(i)], kMrptIndex[static_cast<std::size_t>(j)]);
+      -rotation_of(result.pose)));
+  return result;
+}
+
+PoseResult mrpt_pdf_gaussian_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
+  if (!all_finite(t1) || !all_finite(t2)) return invalid_compose_input_result(J1, J2);
+  const mrpt::poses::CPose3D x = to_mrpt(t1), u = to_mrpt(t2);
+  const PoseResult result = peer_result(from_mrpt(x + u));
+  if (J1 == nullptr && J2 == nullptr) return result;
+  mrpt::math::CMatrixDouble66 df_dx, df_du;
+  mrpt::poses::CPose3DPDF::jacobiansPoseComposition(x, u, df_dx, df_du);
+  if (J1 != nullptr) *J1 = from_mrpt_order(df_dx);
+  if (J2 != nullptr) *J2 = from_mrpt_order(df_du);
   return result;
 }
 
@@ -43,8 +58,11 @@ PoseResult mrpt_pdf_gaussian_inverse(const Pose& t, Jacobian* J_inv_t) {
 extern const Implementation mrpt_pdf_gaussian;
 const Implementation mrpt_pdf_gaussian{
     .name = "mrpt_pdf_gaussian",
-    .summary = "MRPT CPose3DPDFGaussian::inverse (through quaternions); J recovered from its J Sigma J^T",
+    .summary = "MRPT CPose3DPDFGaussian::inverse (through quaternions), J recovered from its J Sigma J^T; (+): "
+               "CPose3D composition, J1 and J2 by CPose3DPDF::jacobiansPoseComposition",
     .inverse = mrpt_pdf_gaussian_inverse,
-    .accuracy = kPeerClaim};
+    .accuracy = kPeerClaim,
+    .compose = mrpt_pdf_gaussian_compose,
+    .compose_accuracy = kPeerComposeClaim};
 
 }  // namespace ominus::peer

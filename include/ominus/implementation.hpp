@@ -46,6 +46,12 @@ struct AccuracyClaim {
 inline constexpr AccuracyClaim kClosedFormClaim{
     .rotation_ulps = 16, .rotation_lock_power = 1, .jacobian_ulps = 8, .jacobian_lock_power = 2, .min_cos_pitch = 1e-7};
 
+// The same for (+): what the closed form of t1 (+) t2 achieves (rotation 32 u
+// / c', J1 and J2 32 u / c' by output block, for c' >= 1e-7, c' that of the
+// output): the reference's claim for (+) and the peers' yardstick for it.
+inline constexpr AccuracyClaim kClosedFormComposeClaim{
+    .rotation_ulps = 32, .rotation_lock_power = 1, .jacobian_ulps = 32, .jacobian_lock_power = 1, .min_cos_pitch = 1e-7};
+
 struct Implementation {
   std::string_view name;
   std::string_view summary;  // one line: what the implementation is

@@ -98,9 +98,5 @@ const Implementation reference{
     .compose = reference_compose,
     // R3's vanishing entries carry absolute errors ~u: roll3 and yaw3 off by
     // ~u/c3, and cos(fl(theta3)) in J's angle rows relatively wrong by as much.
-    .compose_accuracy = {.rotation_ulps = 32,
-                         .rotation_lock_power = 1,
-                         .jacobian_ulps = 32,
-                         .jacobian_lock_power = 1,
-                         .min_cos_pitch = 1e-7}};
+    .compose_accuracy = kClosedFormComposeClaim};
 }  // namespace ominus::impl
