@@ -521,7 +521,8 @@ int peers_report(const PeersReportOptions& options) {
       md << "This run is the baseline (" << (*options.baseline / "peers.csv").string() << ").\n";
     } else if (options.baseline) {
       const std::vector<Finding> changes = compare_watch(read_watch_csv(*options.baseline / "peers.csv"), watch);
-      md << "Each peer's verdict on each property and the size of its errors on generic poses, against "
+      md << "Each peer's verdict on each property and the size of its errors on generic poses (and of its (+) "
+         << "on generic pairs), against "
          << (*options.baseline / "peers.csv").string() << ": information about the libraries (an upgrade that "
          << "fixed or broke something), never a failure.\n\n";
       if (changes.empty()) md << "None.\n";

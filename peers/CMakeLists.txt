@@ -1,4 +1,4 @@
-# The peers: implementations of (-)t from other libraries, each built when its
+# The peers: implementations of (-)t (and (+)) from other libraries, each built when its
 # Debian package is found (scripts/setup installs them for the main job).
 find_package(mrpt-poses QUIET)      # libmrpt-poses-dev: target mrpt::poses
 find_package(Ceres 2.1 QUIET)       # libceres-dev: only its headers (Jet, rotation.h) are used

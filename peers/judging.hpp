@@ -1,6 +1,6 @@
 // How the peers are judged: every property of the catalogue that says
 // something about them, on the subject of each peer (its inverse and claim,
-// the recommended compose for the properties that use one).  Shared by peers_test.cpp and `ominus peers`.
+// its own (+) and claim where it has one, else the recommended (+)).  Shared by peers_test.cpp and `ominus peers`.
 #pragma once
 
 #include <optional>

@@ -1,4 +1,4 @@
-// The peers: implementations of (-)t from other libraries (MRPT, Ceres,
+// The peers: implementations of (-)t (and of (+), where the library has one) from other libraries (MRPT, Ceres,
 // Orocos KDL, tf2, Bullet, urdfdom_headers, Eigen), each behind the one interface (include/ominus/implementation.hpp)
 // and built when its Debian package is found (peers/CMakeLists.txt).  They go
 // through the same properties as ours; their failures are findings
