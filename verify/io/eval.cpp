@@ -92,7 +92,7 @@ int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOp
   if (compose_op && !compose_fn) {
     std::string providers;
     for (const Implementation* i : registry())
-      if (i->compose != nullptr) providers += "`" + std::string(i->name) + "`, ";
+      if (i->compose != nullptr) providers.append("`").append(i->name).append("`, ");
     errors << "ominus eval: " << options.implementation << " provides no compose; --op compose is provided by "
            << providers << "and `oracle`\n";
     return 2;
