@@ -85,7 +85,7 @@ std::string near_lock_markdown(const ReportRun& run, const std::filesystem::path
       md << " " << decade_label(decade) << ": " << a.cases << ";";
   md << " The same for (+), by decade of t1 (+) t2's distance to its lock, below it.\n\n";
   if (std::filesystem::exists(directory / "sweep" / "sweep-jacobian.png"))
-    md << "Walked toward the lock along four families of approach, both poles, several directions "
+    md << "Walked toward the lock along four families of approach for (-)t and two for (+), both poles, several directions "
           "(`ominus sweep`; numbers in [sweep/sweep.md](sweep/sweep.md), every point in [sweep/sweep.csv]"
           "(sweep/sweep.csv)):\n\n"
        << "![Jacobian error vs distance to lock](sweep/sweep-jacobian.png)\n\n"

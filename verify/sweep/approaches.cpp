@@ -94,6 +94,50 @@ std::vector<Approach> make_approaches() {
       input.directions.push_back({"psi=" + angle_text(r) + " phi=" + angle_text(y),
                                   [s, r, y](double delta) { return make_pose(r, s * (half_pi - delta), y); }});
   approaches.push_back(std::move(input));
+
+  // (+): t1 fixed (generic, or at its own lock), t2 = the angles of R1^T R'
+  // with R' at theta' = s (pi/2 - delta), its roll and yaw fixed.
+  Approach compose_output{{"compose_output_lock",
+                           "(+): t1 (+) t2's pitch -> +-pi/2 with its roll and yaw fixed (2 pairs), t1 generic or at "
+                           "its own lock, t2 = angles of R1^T R'"},
+                          false,
+                          {},
+                          true};
+  const std::pair<std::string, double> first_pitches[] = {{"t1 generic", -0.7}, {"t1 at lock", half_pi}};
+  const std::pair<double, double> composed_roll_yaw[] = {{0.3, -1.1}, {2.5, 0.9}};
+  for (double s : {1.0, -1.0})
+    for (const auto& [which, pitch1] : first_pitches)
+      for (const auto& [roll3, yaw3] : composed_roll_yaw) {
+        Direction d{which + " psi'=" + angle_text(roll3) + " phi'=" + angle_text(yaw3), nullptr};
+        d.pair_at = [s, pitch1, roll3, yaw3](double delta) {
+          const Pose t1 = make_pose(0.4, pitch1, 1.2);
+          const Matrix3<double> R1 = rotation_from_euler(t1[kRoll], t1[kPitch], t1[kYaw]);
+          const EulerAngles<double> a2 =
+              euler_from_rotation(multiply(transpose(R1), rotation_from_euler(roll3, s * (half_pi - delta), yaw3)));
+          return std::pair{t1, make_pose(a2.roll, a2.pitch, a2.yaw)};
+        };
+        compose_output.directions.push_back(std::move(d));
+      }
+  approaches.push_back(std::move(compose_output));
+
+  // (+): pitches that sum to s (pi/2 - delta), t1's share w of it; roll1 = 0
+  // and yaw2 = 0 keep them about the same axis, yaw1 and roll2 at random.
+  Approach pitch_sum{{"compose_pitch_sum",
+                      "(+): theta1 + theta2 = +-(pi/2 - delta), t1's share w = 1/2, 1/4 or 1 (t2's pitch 0), roll1 = "
+                      "yaw2 = 0"},
+                     false,
+                     {},
+                     true};
+  for (double s : {1.0, -1.0})
+    for (double w : {0.5, 0.25, 1.0}) {
+      Direction d{"w=" + angle_text(w), nullptr};
+      d.pair_at = [s, w](double delta) {
+        const double sum = s * (half_pi - delta);
+        return std::pair{make_pose(0.0, w * sum, 0.7), make_pose(-1.3, sum - w * sum, 0.0)};
+      };
+      pitch_sum.directions.push_back(std::move(d));
+    }
+  approaches.push_back(std::move(pitch_sum));
   return approaches;
 }
 

@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "ominus/pose.hpp"
@@ -19,19 +20,23 @@ struct ApproachInfo {
   std::string_view description;
 };
 
-// One direction of approach: the pose at angle offset delta from the lock.
+// One direction of approach: the pose at angle offset delta from the lock,
+// or for (+) the pair whose t1 (+) t2 is there.
 struct Direction {
   std::string label;  // no commas: it is a CSV field
   std::function<Pose(double delta)> pose_at;
+  std::function<std::pair<Pose, Pose>(double delta)> pair_at = nullptr;
 };
 
 struct Approach {
   ApproachInfo info;
   bool input_lock;  // the lock is the input's own (its pitch), not the output's
   std::vector<Direction> directions;
+  bool compose = false;  // the directions give pairs, and t1 (+) t2 approaches its lock
 };
 
-// output_lock, pitch_family, roll_yaw_family, input_lock, in that order.
+// output_lock, pitch_family, roll_yaw_family, input_lock (of (-)t), then
+// compose_output_lock, compose_pitch_sum (of (+)), in that order.
 const std::vector<Approach>& lock_approaches();
 
 // The approach of that name, or null.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -25,64 +26,87 @@
 namespace ominus::verify {
 namespace {
 
-// One point of the sweep.
+// One point of the sweep: the input pose, or for (+) the pair (pose, pose2).
 struct SweepPoint {
   const Approach* approach;
   const Direction* direction;
   int step;
   double target;
   Pose pose;
+  Pose pose2 = Pose::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
-// What the oracle says about a point.
+// What the oracle says about a point: (-)t and J, or t1 (+) t2, J1 and J2.
 struct Truth {
-  oracle::Inverse inverse;
+  Pose pose;
+  Jacobian J, J2;
+  double cos_pitch;
   double distance;  // of the lock approached
   int pole;         // sign of the pitch that approaches +-pi/2
-  double condition;
-  double jacobian_norm;
+  double condition;  // of J(-); NaN for (+), which has none derived
+  double jacobian_norm;  // |J|_F, or |[J1 J2]|_F
 };
 
 // One implementation at one point.
 struct Measured {
+  bool applies = true;  // false: a (+) point and an implementation without (+)
   Status status;
   double cos_pitch;
   bool finite;
+  // For (+) the worse of J1's and J2's errors, and the norm of [J1 J2].
   double jacobian_error, jacobian_frobenius_error, jacobian_norm, rotation_ulps, translation_ulps;
 };
 
 Truth truth_at(const SweepPoint& point) {
   Truth t;
-  t.inverse = oracle::inverse(point.pose);
+  if (point.approach->compose) {
+    const oracle::Compose c = oracle::compose(point.pose, point.pose2);
+    t.pose = c.pose, t.J = c.J_compose_t1, t.J2 = c.J_compose_t2, t.cos_pitch = c.cos_pitch;
+    t.condition = std::numeric_limits<double>::quiet_NaN();
+    t.jacobian_norm = std::hypot(t.J.norm(), t.J2.norm());
+  } else {
+    const oracle::Inverse i = oracle::inverse(point.pose);
+    t.pose = i.pose, t.J = i.J_inv_t, t.cos_pitch = i.cos_pitch;
+    t.condition = props::jacobian_condition(point.pose, t.cos_pitch);
+    t.jacobian_norm = t.J.norm();
+  }
   if (point.approach->input_lock) {
     using std::abs;
     const double cos_input = static_cast<double>(abs(cos(oracle::Real(point.pose[kPitch]))));
     t.distance = props::lock_distance(cos_input);
     t.pole = point.pose[kPitch] > 0 ? 1 : -1;
   } else {
-    t.distance = props::lock_distance(t.inverse.cos_pitch);
-    t.pole = t.inverse.pose[kPitch] > 0 ? 1 : -1;
+    t.distance = props::lock_distance(t.cos_pitch);
+    t.pole = t.pose[kPitch] > 0 ? 1 : -1;
   }
-  t.condition = props::jacobian_condition(point.pose, t.inverse.cos_pitch);
-  t.jacobian_norm = t.inverse.J_inv_t.norm();
   return t;
 }
 
 Measured measure(const Implementation& impl, const SweepPoint& point, const Truth& truth) {
-  Jacobian J;
-  const PoseResult r = impl.inverse(point.pose, &J);
   Measured m;
+  const bool compose = point.approach->compose;
+  if (compose && impl.compose == nullptr) {
+    m.applies = false;
+    return m;
+  }
+  Jacobian J, J2 = Jacobian::Zero();
+  const PoseResult r = compose ? impl.compose(point.pose, point.pose2, &J, &J2) : impl.inverse(point.pose, &J);
   m.status = r.status;
   m.cos_pitch = r.cos_pitch;
   // A value-only implementation (a peer) is judged on its pose: its J columns are NaN.
-  m.finite = r.pose.allFinite() && (J.allFinite() || !impl.has_jacobian);
+  m.finite = r.pose.allFinite() && ((J.allFinite() && J2.allFinite()) || !impl.has_jacobian);
   const double u = props::kUnitRoundoff;
-  const double translation_norm = point.pose.head<3>().norm();
-  m.jacobian_error = props::relative_jacobian_error(J, truth.inverse.J_inv_t, translation_norm);
-  m.jacobian_frobenius_error = props::relative_frobenius_error(J, truth.inverse.J_inv_t);
+  const double translation_norm = point.pose.head<3>().norm() + (compose ? point.pose2.head<3>().norm() : 0.0);
+  m.jacobian_error = props::relative_jacobian_error(J, truth.J, translation_norm);
+  m.jacobian_frobenius_error = props::relative_frobenius_error(J, truth.J);
   m.jacobian_norm = J.norm();
-  m.rotation_ulps = props::rotation_error(r.pose, truth.inverse.pose) / u;
-  m.translation_ulps = props::translation_error(r.pose, truth.inverse.pose, translation_norm) / u;
+  if (compose) {
+    m.jacobian_error = std::max(m.jacobian_error, props::relative_jacobian_error(J2, truth.J2, translation_norm));
+    m.jacobian_frobenius_error = std::max(m.jacobian_frobenius_error, props::relative_frobenius_error(J2, truth.J2));
+    m.jacobian_norm = std::hypot(m.jacobian_norm, J2.norm());
+  }
+  m.rotation_ulps = props::rotation_error(r.pose, truth.pose) / u;
+  m.translation_ulps = props::translation_error(r.pose, truth.pose, translation_norm) / u;
   return m;
 }
 
@@ -117,6 +141,7 @@ struct Tally {
   int rows = 0, singular = 0, non_finite = 0, non_finite_singular = 0, non_finite_pose = 0;
   double max_jacobian_error = 0, at_distance = 0, max_rotation_ulps = 0;
   void add(const Measured& m, double distance) {
+    if (!m.applies) return;
     ++rows;
     if (m.status == Status::singular) ++singular;
     if (std::isfinite(m.rotation_ulps))
@@ -164,6 +189,19 @@ struct Selection {
   std::vector<const Approach*> approaches;
   std::vector<double> targets;  // the grid of 1 - |a_x|, from far to near
 };
+
+// Whether implementation j is measured on approach a: every one on (-)t, those with a (+) on (+).
+bool applies(const Selection& s, std::size_t a, std::size_t j) {
+  return !s.approaches[a]->compose || s.impls[j]->compose != nullptr;
+}
+
+// The rows of sweep.csv: a point times the implementations measured there.
+std::size_t row_count(const Selection& s, const std::vector<SweepPoint>& points) {
+  std::size_t rows = 0;
+  for (const SweepPoint& p : points)
+    for (const Implementation* impl : s.impls) rows += !p.approach->compose || impl->compose != nullptr;
+  return rows;
+}
 
 // The selection, or a message on `errors` and nothing.
 std::optional<Selection> select(const SweepOptions& options, std::ostream& errors) {
@@ -223,8 +261,15 @@ Results run(const Selection& s, const SweepOptions& options, std::ostream& error
   Results r;
   for (const Approach* a : s.approaches)
     for (const Direction& d : a->directions)
-      for (std::size_t k = 0; k < s.targets.size(); ++k)
-        r.points.push_back({a, &d, static_cast<int>(k), s.targets[k], d.pose_at(angle_for_distance(s.targets[k]))});
+      for (std::size_t k = 0; k < s.targets.size(); ++k) {
+        const double delta = angle_for_distance(s.targets[k]);
+        if (a->compose) {
+          const auto [t1, t2] = d.pair_at(delta);
+          r.points.push_back({a, &d, static_cast<int>(k), s.targets[k], t1, t2});
+        } else {
+          r.points.push_back({a, &d, static_cast<int>(k), s.targets[k], d.pose_at(delta)});
+        }
+      }
   r.truths.resize(r.points.size());
   r.measured.resize(r.points.size());
   std::atomic<std::size_t> next{0}, done{0};
@@ -267,7 +312,7 @@ bool write_csv(const Selection& s, const Results& r, const std::filesystem::path
     const Truth& t = r.truths[i];
     std::string prefix = std::string(p.approach->info.name) + "," + p.direction->label + "," +
                          (t.pole > 0 ? "+1" : "-1") + "," + std::to_string(p.step);
-    for (double v : {p.target, t.distance, t.inverse.cos_pitch}) {
+    for (double v : {p.target, t.distance, t.cos_pitch}) {
       prefix += ',';
       append_short(prefix, v);
     }
@@ -277,6 +322,7 @@ bool write_csv(const Selection& s, const Results& r, const std::filesystem::path
     }
     for (std::size_t j = 0; j < s.impls.size(); ++j) {
       const Measured& m = r.measured[i][j];
+      if (!m.applies) continue;
       line = prefix;
       line += ',';
       line += s.impls[j]->name;
@@ -288,6 +334,10 @@ bool write_csv(const Selection& s, const Results& r, const std::filesystem::path
                        m.rotation_ulps, m.translation_ulps, m.cos_pitch}) {
         line += ',';
         append_short(line, v);
+      }
+      for (int c = 0; c < 6; ++c) {  // t2 of (+), empty for (-)t
+        line += ',';
+        if (p.approach->compose) append_exact(line, p.pose2[c]);
       }
       csv_file << line << '\n';
     }
@@ -323,6 +373,7 @@ bool write_plot_data(const Selection& s, const Results& r, const std::filesystem
           if (r.points[i].approach != approach || r.points[i].step != static_cast<int>(k)) continue;
           const Measured& m = r.measured[i][j];
           const Truth& t = r.truths[i];
+          if (!m.applies) continue;
           if (std::isnan(x_first)) {  // the approach's first direction
             x_first = t.distance;
             norm_first = m.finite ? m.jacobian_norm : std::nan("");
@@ -399,7 +450,7 @@ Plots draw_plots(const Selection& s, const Results& r, const SweepOptions& optio
       "relative error of J, worst output block  (0 drawn at 10^{-18})", kErrorFloor,
       [&](std::size_t a, std::vector<Curve>& curves) {
         for (std::size_t j = 0; j < s.impls.size(); ++j)
-          curves.push_back({impl_title(a, j), index(a, j), 2, 3, style(j)});
+          if (applies(s, a, j)) curves.push_back({impl_title(a, j), index(a, j), 2, 3, style(j)});
         curves.push_back({"{/Symbol k} u (first direction)", index(a, 0), 6, 9, "lines dt 2 lw 1.5 lc rgb '#444444'"});
       });
   const Figure rotation = figure(
@@ -408,14 +459,14 @@ Plots draw_plots(const Selection& s, const Results& r, const SweepOptions& optio
       "geodesic angle to the exact rotation, units of u = 2^{-53}  (0 drawn at 0.1)", kUlpsFloor,
       [&](std::size_t a, std::vector<Curve>& curves) {
         for (std::size_t j = 0; j < s.impls.size(); ++j)
-          curves.push_back({impl_title(a, j, true), index(a, j), 4, 5, style(j)});
+          if (applies(s, a, j)) curves.push_back({impl_title(a, j, true), index(a, j), 4, 5, style(j)});
       });
   const Figure norm =
       figure("Frobenius norm of J vs distance to gimbal lock (first direction of each approach)",
              "Frobenius norm of the Jacobian (no units)", 0, [&](std::size_t a, std::vector<Curve>& curves) {
                curves.push_back({"oracle", index(a, 0), 6, 8, "lines lw 5 lc rgb '#bbbbbb'"});
                for (std::size_t j = 0; j < s.impls.size(); ++j)
-                 curves.push_back({impl_title(a, j), index(a, j), 6, 7, style(j)});
+                 if (applies(s, a, j)) curves.push_back({impl_title(a, j), index(a, j), 6, 7, style(j)});
              });
   Plots plots;
   for (const auto& [f, name] : {std::pair{&jacobian, "sweep-jacobian.png"}, std::pair{&norm, "sweep-norm.png"},
@@ -434,7 +485,7 @@ std::string summary_markdown(const Selection& s, const Results& r, const SweepOp
   std::vector<std::string> impl_names, approach_names;
   for (const Implementation* i : s.impls) impl_names.emplace_back(i->name);
   for (const Approach* a : s.approaches) approach_names.emplace_back(a->info.name);
-  const std::size_t rows = r.points.size() * s.impls.size();
+  const std::size_t rows = row_count(s, r.points);
   std::ostringstream md;
   md << "# Sweep toward gimbal lock\n\n"
      << "Generated " << now_utc() << " by `ominus sweep --impl " << join(impl_names, ",") << " --approach "
@@ -461,7 +512,8 @@ std::string summary_markdown(const Selection& s, const Results& r, const SweepOp
     md << "\n";
     for (std::size_t a = 0; a < s.approaches.size(); ++a) {
       md << "| " << s.approaches[a]->info.name << " |";
-      for (std::size_t j = 0; j < s.impls.size(); ++j) md << " " << cell(r.tallies[a][j], *s.impls[j]) << " |";
+      for (std::size_t j = 0; j < s.impls.size(); ++j)
+        md << " " << (applies(s, a, j) ? cell(r.tallies[a][j], *s.impls[j]) : std::string("no (+)")) << " |";
       md << "\n";
     }
   };
@@ -470,7 +522,7 @@ std::string summary_markdown(const Selection& s, const Results& r, const SweepOp
     return t.rows > t.non_finite ? sci(t.max_jacobian_error, 1) + " (" + sci(t.at_distance, 0) + ")" : "-";
   });
   table("Worst rotation error of the returned pose, in u", [](const Tally& t, const Implementation&) {
-    return t.rows > t.non_finite_pose ? fixed(t.max_rotation_ulps, 1) : "-";
+    return t.rows > t.non_finite_pose ? ulps_text(t.max_rotation_ulps) : "-";
   });
   table("Non-finite results (of them flagged singular) / status singular", [](const Tally& t, const Implementation&) {
     return std::to_string(t.non_finite) + " (" + std::to_string(t.non_finite_singular) + ") / " +
@@ -488,7 +540,7 @@ std::string summary_markdown(const Selection& s, const Results& r, const SweepOp
 void print_summary(const Selection& s, const Results& r, const SweepOptions& options, const Plots& plots,
                    double seconds, std::ostream& out) {
   out << "ominus sweep: " << r.points.size() << " poses x " << s.impls.size()
-      << " implementations = " << r.points.size() * s.impls.size() << " rows in "
+      << " implementations (those with a (+) on its approaches) = " << row_count(s, r.points) << " rows in "
       << (options.directory / "sweep.csv").string() << " (" << fixed(seconds, 1) << " s)\n";
   for (std::size_t j = 0; j < s.impls.size(); ++j) {
     Tally all;
@@ -497,7 +549,7 @@ void print_summary(const Selection& s, const Results& r, const SweepOptions& opt
         << (s.impls[j]->has_jacobian
                 ? "worst J error " + sci(all.max_jacobian_error, 1) + " (at 1-|a_x| " + sci(all.at_distance, 0) + ")"
                 : std::string("value only (no J)"))
-        << ", worst rotation " << fixed(all.max_rotation_ulps, 1) << " u, "
+        << ", worst rotation " << ulps_text(all.max_rotation_ulps) << " u, "
         << all.non_finite << " non-finite (" << all.non_finite_singular << " flagged singular), " << all.singular
         << " singular\n";
   }
@@ -510,7 +562,9 @@ void print_summary(const Selection& s, const Results& r, const SweepOptions& opt
 
 const std::vector<std::pair<std::string_view, std::string_view>>& sweep_columns() {
   static const std::vector<std::pair<std::string_view, std::string_view>> columns = {
-      {"approach", "family of approach (output_lock, pitch_family, roll_yaw_family, input_lock)"},
+      {"approach",
+       "family of approach (output_lock, pitch_family, roll_yaw_family, input_lock; (+): compose_output_lock, "
+       "compose_pitch_sum)"},
       {"direction", "direction of approach within the family"},
       {"pole", "+1 or -1: the sign of the pitch that tends to +-pi/2 (the output's; the input's for input_lock)"},
       {"step", "index on the grid, 0 at --from"},
@@ -518,7 +572,7 @@ const std::vector<std::pair<std::string_view, std::string_view>>& sweep_columns(
       {"distance",
        "exact 1 - |a_x| of the lock approached, from the oracle (the input's 1 - |sin theta| for "
        "input_lock)"},
-      {"cos_pitch", "exact c' = cos(theta') of the output, from the oracle"},
+      {"cos_pitch", "exact c' = cos(theta') of the output ((-)t or t1 (+) t2), from the oracle"},
       {"x", "x, y, z, psi, theta, phi: the input pose, 17 significant digits (it round-trips into `ominus eval`)"},
       {"y", ""},
       {"z", ""},
@@ -538,6 +592,13 @@ const std::vector<std::pair<std::string_view, std::string_view>>& sweep_columns(
       {"rotation_error_ulps", "geodesic angle between the returned and the exact rotation, in u"},
       {"translation_error_ulps", "|p' - p'_oracle| / (u |p|)"},
       {"impl_cos_pitch", "c' as the implementation reports it"},
+      {"x2", "x2, y2, z2, psi2, theta2, phi2: t2 of the (+) approaches (then x..phi are t1, the errors the worse of "
+             "J1's and J2's, condition nan); empty for (-)t"},
+      {"y2", ""},
+      {"z2", ""},
+      {"psi2", ""},
+      {"theta2", ""},
+      {"phi2", ""},
   };
   return columns;
 }

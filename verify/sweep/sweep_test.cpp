@@ -157,6 +157,37 @@ TEST_F(Sweep, AnalyticStaysAccurateWhileTheReferenceDegradesTowardLock) {
   EXPECT_GT(reference_singular, 0);
 }
 
+// (+): t1 (+) t2 walked to its lock; only implementations with a (+) have
+// rows there, each with t2; analytic's (+) stays within its claim while the
+// closed form's loses u / c'.
+TEST_F(Sweep, ComposeApproachesMeasureEachImplementationsOwnCompose) {
+  SweepOptions o = small("compose");
+  o.implementations = {"analytic", "reference", "kinematic"};
+  o.approaches = {"compose_output_lock", "compose_pitch_sum"};
+  const SweepRun r = run(o);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Table t = read_csv(o.directory / "sweep.csv");
+  // 8 + 6 directions at 19 grid points; kinematic has no (+).
+  EXPECT_EQ(t.rows.size(), 14u * 19 * 2);
+  double reference_near = 0;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& row = t.rows[i];
+    EXPECT_NE(row.at("impl"), "kinematic");
+    EXPECT_FALSE(row.at("theta2").empty()) << i;
+    const double distance = t.number(i, "distance"), error = t.number(i, "jacobian_error");
+    if (row.at("impl") == "analytic") {
+      EXPECT_LT(error, 32 * 0x1p-53) << "at 1 - |a_x| = " << distance;
+      EXPECT_LT(t.number(i, "rotation_error_ulps"), 16) << "at 1 - |a_x| = " << distance;
+    } else if (distance >= 1e-13 && distance <= 1e-11 && row.at("status") == "ok") {
+      reference_near = std::max(reference_near, error);
+    }
+  }
+  EXPECT_GT(reference_near, 1e-11);  // the closed form's J, ~ u / c' (c' ~ 1.4e-6 there)
+  std::ifstream md(o.directory / "sweep.md");
+  const std::string summary((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(summary.find("no (+)"), std::string::npos);
+}
+
 TEST_F(Sweep, CountsNonFiniteResultsInTheSummary) {
   const SweepOptions o = small("count");
   const SweepRun r = run(o);
