@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(ominus_bench main.cpp registration.cpp inverse_bench.cpp compose_bench.cpp big_batch_bench.cpp
+add_executable(ominus_bench main.cpp registration.cpp inputs.cpp inverse_bench.cpp compose_bench.cpp big_batch_bench.cpp
                             markdown_reporter.cpp)
 target_link_libraries(ominus_bench PRIVATE ominus_core benchmark::benchmark ominus_warnings)
 # A run of every benchmark on 1 and 2 threads, as short as Google Benchmark

@@ -39,13 +39,7 @@ int main(int argc, char** argv) {
       continue;
     }
     if (std::strncmp(argv[i], "--slow-down=", 12) == 0) {
-      const std::string spec = argv[i] + 12;
-      const auto colon = spec.find(':');
-      bench::slow_down() = {spec.substr(0, colon), colon == std::string::npos ? 1.0 : std::stod(spec.substr(colon + 1))};
-      if (!(bench::slow_down().factor >= 1 && bench::slow_down().factor <= 2)) {
-        std::fprintf(stderr, "--slow-down=NAME:FACTOR needs 1 <= FACTOR <= 2\n");
-        return 1;
-      }
+      if (!bench::parse_slow_down(argv[i] + 12)) return 1;
       continue;
     }
     if (std::strncmp(argv[i], "--benchmark_min_time", 20) == 0) bench::min_time_given() = true;

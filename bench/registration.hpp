@@ -1,6 +1,6 @@
-// What every benchmark file shares: the generic inputs, the counters, the
-// pairing of a code with a floor (the gate's measure), registration on 1 and
-// 2 threads, and the --slow-down switch that the gate's speed test injects.
+// What every benchmark file shares: the generic inputs and the --slow-down
+// switch (inputs.hpp), the counters, the pairing of a code with a floor (the
+// gate's measure), registration on 1 and 2 threads.
 #pragma once
 
 #include <benchmark/benchmark.h>
@@ -9,28 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "inputs.hpp"
 #include "ominus/implementation.hpp"
 
 namespace ominus::bench {
 
-inline constexpr std::size_t kBatch = 4096;
-
-// kBatch generic poses (|pitch| <= 1.3, other angles within +-3.14), the
-// same every run; `stream` picks an independent sequence (a second operand).
-std::vector<Pose> generic_poses(unsigned stream = 0);
-
 // Counters poses/s and ns/pose (on 2 threads, both threads' poses over the wall time).
 void count_poses(benchmark::State& state, std::size_t poses_per_iteration);
-
-// --slow-down=NAME:FACTOR: NAME's batch benchmarks do FACTOR times the work
-// for the same count of poses (a real slowdown, for the gate's test).
-struct SlowDown {
-  std::string implementation;
-  double factor = 1;
-};
-SlowDown& slow_down();
-// The extra inputs NAME's batch processes under --slow-down, at most kBatch.
-std::size_t extra_poses(const Implementation* impl);
 
 // --benchmark_min_time given on the command line: it replaces ours.
 bool& min_time_given();
