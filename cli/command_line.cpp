@@ -97,7 +97,8 @@ int run(int argc, char** argv, const Extensions& extensions) {
       "gate",
       "The regression gate: the checks of `report`, then accuracy per implementation and decade of distance\n"
       "  to lock against the committed baseline, and speed (time ratios of the paired benchmarks, paired/*)\n"
-      "  against the baseline's ratios.  Writes gate.md and the reports (and JUnit XML with --junit).\n"
+      "  against the baseline's ratios, and instructions per pose (--instructions, counted under valgrind)\n"
+      "  against the baseline's counts.  Writes gate.md and the reports (and JUnit XML with --junit).\n"
       "  Exit status: 0 pass; 1 a regression or a failed check; 2 it could not run (bad or missing\n"
       "  baseline, unknown implementation, bad option).");
   verify::GateOptions gate_options;
@@ -109,12 +110,17 @@ int run(int argc, char** argv, const Extensions& extensions) {
   gate->add_option("--samples", gate_options.report.accuracy_samples,
                    "Poses in the accuracy sample (at most the baseline's)")
       ->capture_default_str();
-  gate->add_option("--baseline", gate_options.baseline, "Directory of accuracy.csv and speed.csv")
+  gate->add_option("--baseline", gate_options.baseline, "Directory of accuracy.csv, speed.csv and instructions.csv")
       ->capture_default_str();
   gate->add_option("--bench", gate_options.bench_json, "Google Benchmark JSON of this run (ominus_bench)");
   gate->add_option("--baseline-runs", gate_options.baseline_runs,
                    "With --update-baseline: more runs' JSON; each ratio's baseline is its highest over all runs");
   gate->add_option("--speed-tolerance", gate_options.speed_tolerance, "Allowed growth of a time ratio (0.1 = 10 %)")
+      ->capture_default_str();
+  gate->add_option("--instructions", gate_options.instructions_csv,
+                   "Instructions per pose of this run (bench/instruction_counts.sh), against instructions.csv");
+  gate->add_option("--instruction-tolerance", gate_options.instruction_tolerance,
+                   "Allowed growth of a count per pose (0.02 = 2 %)")
       ->capture_default_str();
   gate->add_flag("--update-baseline", gate_options.update_baseline, "Record this run as the baseline");
   gate->add_flag("!--no-mutation", gate_options.report.mutation_analysis, "Skip the analytic mutation analysis");

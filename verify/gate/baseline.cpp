@@ -125,6 +125,36 @@ SpeedBaseline read_speed_csv(const std::filesystem::path& file) {
   return s;
 }
 
+void write_instructions_csv(const std::filesystem::path& file, const InstructionCounts& counts) {
+  std::ofstream out(file);
+  out << "# cpu=" << counts.cpu << "\n# tool=" << counts.tool << "\n# simd_level=" << counts.simd_level
+      << "\nimplementation,operation,poses,instructions,instructions_per_pose\n";
+  for (const auto& [key, count] : counts.counts) {
+    std::string line = key.first + "," + key.second + "," + std::to_string(count.poses) + ",";
+    csv::append_number(line, count.instructions);
+    line += ",";
+    csv::append_number(line, count.per_pose());
+    out << line << "\n";
+  }
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+InstructionCounts read_instructions_csv(const std::filesystem::path& file) {
+  const CsvFile csv = read_csv(file, 5);
+  const auto meta = [&](const std::string& key) { return csv.meta.count(key) ? csv.meta.at(key) : ""; };
+  InstructionCounts counts{meta("cpu"), meta("tool"), meta("simd_level"), {}};
+  for (const auto& f : csv.rows) {
+    const double poses = number(f[2]);
+    if (!(poses >= 1)) throw std::runtime_error(file.string() + ": " + f[0] + " " + f[1] + ": no poses");
+    counts.counts[{f[0], f[1]}] = {static_cast<std::size_t>(poses), number(f[3])};
+  }
+  return counts;
+}
+
+std::string instruction_subject(const std::string& implementation, const std::string& operation) {
+  return "instructions/" + implementation + "/" + operation + (operation == "compose" ? "+J1,J2" : "+J");
+}
+
 std::vector<Finding> compare_accuracy(const AccuracyBaseline& baseline, const AccuracyTable& current) {
   std::vector<Finding> findings;
   for (const auto& [key, now] : current) {
@@ -171,6 +201,35 @@ std::vector<Finding> compare_speed(const SpeedBaseline& baseline, const std::map
     std::ostringstream what;
     what << "time ratio " << fixed(it->second, 3) << " -> " << fixed(now, 3) << " (" << (change >= 0 ? "+" : "")
          << fixed(100 * change, 1) << " %)";
+    if (change > tolerance)
+      findings.push_back({Finding::Kind::regression, subject, what.str()});
+    else if (change < -tolerance)
+      findings.push_back({Finding::Kind::improvement, subject, what.str()});
+  }
+  return findings;
+}
+
+std::vector<Finding> compare_instructions(const InstructionCounts& baseline, const InstructionCounts& current,
+                                          double tolerance) {
+  std::vector<Finding> findings;
+  for (const auto& [key, now] : current.counts) {
+    const std::string subject = instruction_subject(key.first, key.second);
+    const auto it = baseline.counts.find(key);
+    if (it == baseline.counts.end()) {
+      findings.push_back({Finding::Kind::unbaselined, subject, "no baseline"});
+      continue;
+    }
+    const InstructionCount& was = it->second;
+    if (was.poses != now.poses) {
+      findings.push_back({Finding::Kind::unbaselined, subject,
+                          "counted on " + std::to_string(now.poses) + " poses, the baseline on " +
+                              std::to_string(was.poses) + ": not compared"});
+      continue;
+    }
+    const double change = now.per_pose() / was.per_pose() - 1;
+    std::ostringstream what;
+    what << "instructions per pose " << fixed(was.per_pose(), 1) << " -> " << fixed(now.per_pose(), 1) << " ("
+         << (change >= 0 ? "+" : "") << fixed(100 * change, 2) << " %)";
     if (change > tolerance)
       findings.push_back({Finding::Kind::regression, subject, what.str()});
     else if (change < -tolerance)

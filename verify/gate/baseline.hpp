@@ -1,7 +1,7 @@
 // The committed baseline the gate compares a run with (reports/baseline/):
 // accuracy per implementation and decade of distance to gimbal lock (of (-)t,
-// and of (+) as "NAME (+)"), and speed
-// as the time ratios of the paired benchmarks.  Both are plain CSV so that a change to them reads
+// and of (+) as "NAME (+)"), speed as the time ratios of the paired
+// benchmarks, and instructions per pose counted under valgrind.  Both are plain CSV so that a change to them reads
 // as a diff in review.
 #pragma once
 
@@ -48,6 +48,27 @@ struct SpeedBaseline {
 void write_speed_csv(const std::filesystem::path& file, const SpeedBaseline& speed);
 SpeedBaseline read_speed_csv(const std::filesystem::path& file);
 
+// Instructions per pose of each implementation's (-)t with J ("inverse") and
+// (+) with J1, J2 ("compose"), counted by callgrind over a fixed set of
+// poses (bench/instruction_counts.sh): the same on every run of the same
+// binary, however loaded the machine.  The measured run and the baseline
+// share this format.
+struct InstructionCount {
+  std::size_t poses = 0;  // the per-pose count depends on which poses: compared only at equal counts
+  double instructions = 0;
+  double per_pose() const { return instructions / static_cast<double>(poses); }
+};
+struct InstructionCounts {
+  std::string cpu;     // the code paths taken (glibc's, the SIMD level) depend on it
+  std::string tool;    // "valgrind-3.19.0"
+  std::string simd_level;
+  std::map<std::pair<std::string, std::string>, InstructionCount> counts;  // (implementation, operation)
+};
+void write_instructions_csv(const std::filesystem::path& file, const InstructionCounts& counts);
+InstructionCounts read_instructions_csv(const std::filesystem::path& file);
+// "instructions/analytic/inverse+J": the subject of a count in findings and JUnit.
+std::string instruction_subject(const std::string& implementation, const std::string& operation);
+
 // One line of the gate's verdict.
 struct Finding {
   enum class Kind { regression, improvement, unbaselined } kind;
@@ -84,5 +105,11 @@ std::vector<Finding> compare_accuracy(const AccuracyBaseline& baseline, const Ac
 // (0.10 = 10 %) over its baseline.
 std::vector<Finding> compare_speed(const SpeedBaseline& baseline, const std::map<BenchKey, double>& current,
                                    double tolerance);
+
+// Instructions: a regression when a count per pose grew by more than
+// `tolerance` (0.02 = 2 %), an improvement when it fell by more; a count on
+// another number of poses than its baseline's is shown, not judged.
+std::vector<Finding> compare_instructions(const InstructionCounts& baseline, const InstructionCounts& current,
+                                          double tolerance);
 
 }  // namespace ominus::verify

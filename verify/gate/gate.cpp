@@ -38,9 +38,10 @@ std::vector<Finding> property_findings(const ReportRun& run, const GateOptions& 
 
 // Every check as a JUnit test case: each property on each implementation and
 // seed, each mutant a property must reject, each accuracy cell, each paired
-// benchmark; the failures are the gate's regressions.
+// benchmark, each instruction count; the failures are the gate's regressions.
 std::vector<JunitSuite> junit_suites(const ReportRun& run, const GateOptions& options, const AccuracyTable& accuracy,
-                                     const std::map<BenchKey, double>& speed, const std::vector<Finding>& findings) {
+                                     const std::map<BenchKey, double>& speed, const InstructionCounts& instructions,
+                                     const std::vector<Finding>& findings) {
   const auto failure_of = [&](const std::string& subject) -> std::optional<JunitFailure> {
     std::optional<JunitFailure> failure;
     for (const Finding& f : findings)
@@ -75,8 +76,14 @@ std::vector<JunitSuite> junit_suites(const ReportRun& run, const GateOptions& op
     const std::string subject = key.name + ", " + std::to_string(key.threads) + " thread(s)";
     benchmarks.cases.push_back({subject, failure_of(subject)});
   }
+  JunitSuite counts{"instructions", {}};
+  for (const auto& [key, count] : instructions.counts) {
+    const std::string subject = instruction_subject(key.first, key.second);
+    counts.cases.push_back({subject, failure_of(subject)});
+  }
   std::vector<JunitSuite> suites = {properties, mutants, cells};
   if (!speed.empty()) suites.push_back(benchmarks);
+  if (!counts.cases.empty()) suites.push_back(counts);
   if (!run.verdicts.empty())  // the analytic mutation analysis ran
     suites.push_back({"mutation", {{"analytic mutation set", failure_of("analytic mutation set")}}});
   return suites;
@@ -109,6 +116,7 @@ int gate(const GateOptions& options) {
   ReportOptions report_options = options.report;
   AccuracyBaseline accuracy_baseline;
   SpeedBaseline speed_baseline;
+  InstructionCounts instructions, instruction_baseline;
   std::map<BenchKey, double> speed, throughput;  // the paired ratios; medians for the report
   try {
     report_options.subjects = select_subjects(options.implementations, options.inject);
@@ -127,6 +135,12 @@ int gate(const GateOptions& options) {
       if (speed.empty())
         throw std::invalid_argument(options.bench_json->string() + ": no paired benchmark (paired/*, time_ratio)");
       if (!options.update_baseline) speed_baseline = read_speed_csv(options.baseline / "speed.csv");
+    }
+    if (options.instructions_csv) {
+      instructions = read_instructions_csv(*options.instructions_csv);
+      if (instructions.counts.empty())
+        throw std::invalid_argument(options.instructions_csv->string() + ": no instruction counts");
+      if (!options.update_baseline) instruction_baseline = read_instructions_csv(options.baseline / "instructions.csv");
     }
     if (!options.baseline_runs.empty() && !(options.update_baseline && options.bench_json))
       throw std::invalid_argument("--baseline-runs goes with --update-baseline and --bench");
@@ -150,6 +164,7 @@ int gate(const GateOptions& options) {
           if (highest.count(key)) highest[key] = std::max(highest[key], ratio);
       write_speed_csv(options.baseline / "speed.csv", {cpu_model(), highest, 1 + options.baseline_runs.size()});
     }
+    if (options.instructions_csv) write_instructions_csv(options.baseline / "instructions.csv", instructions);
     std::cerr << "ominus gate: wrote the baseline in " << options.baseline.string() << "\n";
   }
 
@@ -166,6 +181,17 @@ int gate(const GateOptions& options) {
       for (Finding& f : speed_findings)
         if (f.kind == Finding::Kind::regression) f.kind = Finding::Kind::improvement, f.what += " (other CPU: not judged)";
     findings.insert(findings.end(), speed_findings.begin(), speed_findings.end());
+  }
+  const bool same_paths = instruction_baseline.cpu == instructions.cpu &&
+                          instruction_baseline.simd_level == instructions.simd_level;
+  if (options.instructions_csv && !options.update_baseline) {
+    std::vector<Finding> count_findings =
+        compare_instructions(instruction_baseline, instructions, options.instruction_tolerance);
+    // Another CPU or SIMD level takes other code paths (glibc's, SLEEF's): shown, not judged.
+    if (!same_paths)
+      for (Finding& f : count_findings)
+        if (f.kind == Finding::Kind::regression) f.kind = Finding::Kind::improvement, f.what += " (other CPU or SIMD level: not judged)";
+    findings.insert(findings.end(), count_findings.begin(), count_findings.end());
   }
 
   const int regressions = count(findings, Finding::Kind::regression);
@@ -196,6 +222,15 @@ int gate(const GateOptions& options) {
        << ".\n";
   else
     md << "- Speed: not checked (no benchmark results given).\n";
+  if (options.instructions_csv)
+    md << "- Instructions: " << instructions.counts.size() << " counts per pose of " << options.instructions_csv->string()
+       << " ((-)t with J, (+) with J1 and J2, per implementation; " << instructions.tool << ", SIMD level "
+       << instructions.simd_level << "), deterministic; a regression is a count more than "
+       << fixed(100 * options.instruction_tolerance, 1) << " % above "
+       << (options.baseline / "instructions.csv").string()
+       << (same_paths || options.update_baseline ? "" : " (counted on " + instruction_baseline.cpu + ", level " +
+                                                             instruction_baseline.simd_level + ": not judged here)")
+       << ".\n";
   for (const std::string& spec : options.inject) md << "- Injected on purpose: `" << spec << "`.\n";
   md << "\n";
   table(md, "Regressions", findings, Finding::Kind::regression);
@@ -210,7 +245,7 @@ int gate(const GateOptions& options) {
   summary << "**Regression gate: " << (pass ? "PASS" : "FAIL") << "** - " << regressions
           << " regression(s) against the baseline; details in [gate.md](gate.md).\n\n";
   write_reports(run, report_options, {summary.str(), throughput});
-  if (options.junit && !write_junit(*options.junit, "ominus.gate", junit_suites(run, options, accuracy, speed, findings))) {
+  if (options.junit && !write_junit(*options.junit, "ominus.gate", junit_suites(run, options, accuracy, speed, instructions, findings))) {
     std::cerr << "ominus gate: cannot write " << options.junit->string() << "\n";
     return 2;
   }

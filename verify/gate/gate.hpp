@@ -3,7 +3,9 @@
 // the oracle), compares accuracy per implementation and decade of distance to
 // gimbal lock with the committed baseline, compares speed -- time ratios of
 // paired benchmarks, each implementation against a floor in one run --
-// with the baseline's, and writes gate.md beside the other reports.
+// with the baseline's, and instructions per pose counted under valgrind
+// (deterministic: what wall clock on a shared machine cannot give), and
+// writes gate.md beside the other reports.
 #pragma once
 
 #include <filesystem>
@@ -24,6 +26,9 @@ struct GateOptions {
   // ratios have levels (what shares the core comes and goes), the upper level.
   std::vector<std::filesystem::path> baseline_runs;
   double speed_tolerance = 0.10;                     // a ratio may grow by this much
+  // Instructions per pose of this run (bench/instruction_counts.sh); no count check without.
+  std::optional<std::filesystem::path> instructions_csv;
+  double instruction_tolerance = 0.02;  // a count per pose may grow by this much
   bool update_baseline = false;                      // write this run as the new baseline instead of comparing
   // "implementation=mutant": run the checks on a mutant (props/mutants.cpp) in
   // place of the implementation, to show that the gate catches it.

@@ -136,6 +136,48 @@ TEST(SpeedGate, BaselineRoundTripsThroughCsv) {
   EXPECT_EQ(read.runs, 6u);
 }
 
+InstructionCounts instruction_counts() {
+  return {"a CPU", "valgrind-3.19.0", "avx2",
+          {{{"analytic", "inverse"}, {4096, 4096 * 1000.0}}, {{"analytic", "compose"}, {4096, 4096 * 1500.0}}}};
+}
+
+TEST(InstructionGate, FivePercentMoreIsARegressionOnePercentIsNot) {
+  const InstructionCounts b = instruction_counts();
+  InstructionCounts now = b;
+  now.counts[{"analytic", "inverse"}].instructions *= 1.05;
+  now.counts[{"analytic", "compose"}].instructions *= 1.01;
+  const auto findings = compare_instructions(b, now, 0.02);
+  ASSERT_EQ(findings.size(), 1u);
+  EXPECT_EQ(regressions(findings), 1);
+  EXPECT_EQ(findings[0].subject, "instructions/analytic/inverse+J");
+}
+
+TEST(InstructionGate, FewerAreAnImprovementNewAndOtherPoseCountsAreNotJudged) {
+  const InstructionCounts b = instruction_counts();
+  InstructionCounts now = b;
+  now.counts[{"analytic", "inverse"}].instructions *= 0.9;
+  now.counts[{"analytic", "compose"}] = {256, 256 * 3000.0};  // another sample: not comparable
+  now.counts[{"simd", "inverse"}] = {4096, 4096 * 700.0};
+  const auto findings = compare_instructions(b, now, 0.02);
+  ASSERT_EQ(findings.size(), 3u);
+  EXPECT_EQ(regressions(findings), 0);
+  EXPECT_EQ(findings[0].kind, Finding::Kind::unbaselined);  // compose on 256 poses
+  EXPECT_EQ(findings[1].kind, Finding::Kind::improvement);
+  EXPECT_EQ(findings[2].kind, Finding::Kind::unbaselined);  // simd: new
+}
+
+TEST(InstructionGate, CountsRoundTripThroughCsv) {
+  const auto file = std::filesystem::temp_directory_path() / "ominus_gate_test_instructions.csv";
+  write_instructions_csv(file, instruction_counts());
+  const InstructionCounts read = read_instructions_csv(file);
+  EXPECT_EQ(read.cpu, "a CPU");
+  EXPECT_EQ(read.tool, "valgrind-3.19.0");
+  EXPECT_EQ(read.simd_level, "avx2");
+  ASSERT_EQ(read.counts.size(), 2u);
+  EXPECT_EQ(read.counts.at({"analytic", "compose"}).poses, 4096u);
+  EXPECT_DOUBLE_EQ(read.counts.at({"analytic", "compose"}).per_pose(), 1500.0);
+}
+
 // The watch on the peers: a verdict that flips or a size that moves by more
 // than 2x is reported, either way; a size within 2x is not; it round-trips.
 TEST(PeerWatch, ChangesAreReportedBothWays) {
