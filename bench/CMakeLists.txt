@@ -1,7 +1,30 @@
+# What the benchmarks and the instruction-count driver share (no Google Benchmark).
+add_library(ominus_bench_inputs STATIC inputs.cpp)
+target_link_libraries(ominus_bench_inputs PUBLIC ominus_core PRIVATE ominus_warnings)
+
+# The driver of the gate's instruction counts (instruction_counts.sh): small,
+# built in the test preset too, for its test.
+add_executable(ominus_instruction_counts instruction_counts.cpp)
+target_link_libraries(ominus_instruction_counts PRIVATE ominus_bench_inputs ominus_warnings)
+
+# The instruction half of the speed gate, end to end under valgrind: an
+# unchanged rerun passes, 5 % more work in analytic fails (skipped without valgrind).
+if(OMINUS_BUILD_TESTS AND TARGET ominus)
+  add_test(NAME gate.instructions_catch_5_percent
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_instructions_test.sh $<TARGET_FILE:ominus>
+                   $<TARGET_FILE:ominus_instruction_counts> ${PROJECT_SOURCE_DIR}/reports/baseline/accuracy.csv
+                   ${CMAKE_CURRENT_BINARY_DIR}/gate-instructions)
+  set_tests_properties(gate.instructions_catch_5_percent PROPERTIES LABELS gate SKIP_RETURN_CODE 77
+                       ENVIRONMENT "RC_PARAMS=max_success=30")
+endif()
+
+if(NOT OMINUS_BUILD_BENCHMARKS)
+  return()
+endif()
 find_package(benchmark REQUIRED)
-add_executable(ominus_bench main.cpp registration.cpp inputs.cpp inverse_bench.cpp compose_bench.cpp big_batch_bench.cpp
+add_executable(ominus_bench main.cpp registration.cpp inverse_bench.cpp compose_bench.cpp big_batch_bench.cpp
                             markdown_reporter.cpp)
-target_link_libraries(ominus_bench PRIVATE ominus_core benchmark::benchmark ominus_warnings)
+target_link_libraries(ominus_bench PRIVATE ominus_bench_inputs benchmark::benchmark ominus_warnings)
 # A run of every benchmark on 1 and 2 threads, as short as Google Benchmark
 # allows: the 2-thread path under ThreadSanitizer (preset tsan).  Not the
 # 10^6-pose ones: 0.4 GB under TSan's shadow memory, for the same batch
