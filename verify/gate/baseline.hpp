@@ -59,8 +59,8 @@ struct InstructionCount {
   double per_pose() const { return instructions / static_cast<double>(poses); }
 };
 struct InstructionCounts {
-  std::string cpu;     // the code paths taken (glibc's, the SIMD level) depend on it
-  std::string tool;    // "valgrind-3.19.0"
+  std::string cpu;   // the code paths taken (glibc's, the SIMD level) depend on it
+  std::string tool;  // "valgrind-3.19.0"
   std::string simd_level;
   std::map<std::pair<std::string, std::string>, InstructionCount> counts;  // (implementation, operation)
 };

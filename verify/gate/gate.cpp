@@ -182,15 +182,16 @@ int gate(const GateOptions& options) {
         if (f.kind == Finding::Kind::regression) f.kind = Finding::Kind::improvement, f.what += " (other CPU: not judged)";
     findings.insert(findings.end(), speed_findings.begin(), speed_findings.end());
   }
-  const bool same_paths = instruction_baseline.cpu == instructions.cpu &&
-                          instruction_baseline.simd_level == instructions.simd_level;
+  const bool same_paths =
+      instruction_baseline.cpu == instructions.cpu && instruction_baseline.simd_level == instructions.simd_level;
   if (options.instructions_csv && !options.update_baseline) {
     std::vector<Finding> count_findings =
         compare_instructions(instruction_baseline, instructions, options.instruction_tolerance);
     // Another CPU or SIMD level takes other code paths (glibc's, SLEEF's): shown, not judged.
     if (!same_paths)
       for (Finding& f : count_findings)
-        if (f.kind == Finding::Kind::regression) f.kind = Finding::Kind::improvement, f.what += " (other CPU or SIMD level: not judged)";
+        if (f.kind == Finding::Kind::regression)
+          f.kind = Finding::Kind::improvement, f.what += " (other CPU or SIMD level: not judged)";
     findings.insert(findings.end(), count_findings.begin(), count_findings.end());
   }
 
@@ -223,13 +224,14 @@ int gate(const GateOptions& options) {
   else
     md << "- Speed: not checked (no benchmark results given).\n";
   if (options.instructions_csv)
-    md << "- Instructions: " << instructions.counts.size() << " counts per pose of " << options.instructions_csv->string()
-       << " ((-)t with J, (+) with J1 and J2, per implementation; " << instructions.tool << ", SIMD level "
-       << instructions.simd_level << "), deterministic; a regression is a count more than "
-       << fixed(100 * options.instruction_tolerance, 1) << " % above "
-       << (options.baseline / "instructions.csv").string()
-       << (same_paths || options.update_baseline ? "" : " (counted on " + instruction_baseline.cpu + ", level " +
-                                                             instruction_baseline.simd_level + ": not judged here)")
+    md << "- Instructions: " << instructions.counts.size() << " counts per pose of "
+       << options.instructions_csv->string() << " ((-)t with J, (+) with J1 and J2, per implementation; "
+       << instructions.tool << ", SIMD level " << instructions.simd_level
+       << "), deterministic; a regression is a count more than " << fixed(100 * options.instruction_tolerance, 1)
+       << " % above " << (options.baseline / "instructions.csv").string()
+       << (same_paths || options.update_baseline ? ""
+                                                 : " (counted on " + instruction_baseline.cpu + ", level " +
+                                                       instruction_baseline.simd_level + ": not judged here)")
        << ".\n";
   for (const std::string& spec : options.inject) md << "- Injected on purpose: `" << spec << "`.\n";
   md << "\n";
@@ -245,7 +247,8 @@ int gate(const GateOptions& options) {
   summary << "**Regression gate: " << (pass ? "PASS" : "FAIL") << "** - " << regressions
           << " regression(s) against the baseline; details in [gate.md](gate.md).\n\n";
   write_reports(run, report_options, {summary.str(), throughput});
-  if (options.junit && !write_junit(*options.junit, "ominus.gate", junit_suites(run, options, accuracy, speed, instructions, findings))) {
+  if (options.junit && !write_junit(*options.junit, "ominus.gate",
+                                    junit_suites(run, options, accuracy, speed, instructions, findings))) {
     std::cerr << "ominus gate: cannot write " << options.junit->string() << "\n";
     return 2;
   }

@@ -29,7 +29,7 @@ struct GateOptions {
   // Instructions per pose of this run (bench/instruction_counts.sh); no count check without.
   std::optional<std::filesystem::path> instructions_csv;
   double instruction_tolerance = 0.02;  // a count per pose may grow by this much
-  bool update_baseline = false;                      // write this run as the new baseline instead of comparing
+  bool update_baseline = false;         // write this run as the new baseline instead of comparing
   // "implementation=mutant": run the checks on a mutant (props/mutants.cpp) in
   // place of the implementation, to show that the gate catches it.
   std::vector<std::string> inject;
