@@ -8,8 +8,9 @@ add_executable(ominus_instruction_counts instruction_counts.cpp)
 target_link_libraries(ominus_instruction_counts PRIVATE ominus_bench_inputs ominus_warnings)
 
 # The instruction half of the speed gate, end to end under valgrind: an
-# unchanged rerun passes, 5 % more work in analytic fails (skipped without valgrind).
-if(OMINUS_BUILD_TESTS AND TARGET ominus)
+# unchanged rerun passes, 5 % more work in analytic fails (skipped without
+# valgrind; not under the sanitizers, whose binaries valgrind cannot run).
+if(OMINUS_BUILD_TESTS AND TARGET ominus AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME gate.instructions_catch_5_percent
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_instructions_test.sh $<TARGET_FILE:ominus>
                    $<TARGET_FILE:ominus_instruction_counts> ${PROJECT_SOURCE_DIR}/reports/baseline/accuracy.csv
