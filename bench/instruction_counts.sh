@@ -43,15 +43,19 @@ while read -r impl op; do
   [[ -z $impls || ,$impls, == *,$impl,* ]] && pairs+=("$impl $op")
 done < <("$driver" --list)
 ((${#pairs[@]})) || { echo "instruction_counts.sh: no implementation matches '$impls'" >&2; exit 2; }
-running=0
+running=0 failed=0
 for pair in "${pairs[@]}"; do
   read -r impl op <<<"$pair"
   n=$poses
   [[ $impl == numeric ]] && n=$((poses < 256 ? poses : 256))
   count "$impl" "$op" "$n" &
-  if ((++running >= 2)); then wait -n; running=$((running - 1)); fi
+  if ((++running >= 2)); then
+    wait -n || failed=1
+    running=$((running - 1))
+  fi
 done
-wait
+while ((running--)); do wait -n || failed=1; done
+((!failed)) || exit 1
 {
   echo "# cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)"
   echo "# tool=$(valgrind --version)"
