@@ -451,7 +451,8 @@ Plots draw_plots(const Selection& s, const Results& r, const SweepOptions& optio
       [&](std::size_t a, std::vector<Curve>& curves) {
         for (std::size_t j = 0; j < s.impls.size(); ++j)
           if (applies(s, a, j)) curves.push_back({impl_title(a, j), index(a, j), 2, 3, style(j)});
-        curves.push_back({"{/Symbol k} u (first direction)", index(a, 0), 6, 9, "lines dt 2 lw 1.5 lc rgb '#444444'"});
+        if (!s.approaches[a]->compose)  // (+) has no condition number derived
+          curves.push_back({"{/Symbol k} u (first direction)", index(a, 0), 6, 9, "lines dt 2 lw 1.5 lc rgb '#444444'"});
       });
   const Figure rotation = figure(
       "Rotation error of the returned pose vs distance to gimbal lock (worst over "
