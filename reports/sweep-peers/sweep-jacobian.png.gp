@@ -1,5 +1,5 @@
 # Draws sweep-jacobian.png from sweep-plot.dat; run `gnuplot sweep-jacobian.png.gp` in this directory.
-set terminal pngcairo size 1280,1160 font 'DejaVu Sans,10' linewidth 1.2
+set terminal pngcairo size 1280,1700 font 'DejaVu Sans,10' linewidth 1.2
 set output 'sweep-jacobian.png'
 set datafile missing 'nan'
 set logscale xy
@@ -16,7 +16,7 @@ set x2range [0.3:3.33333e-34]
 set x2label 'cos {/Symbol q}  (c'' for the output)'
 set xtics nomirror
 set x2tics font ',8' ('10^{-1}' 0.00501256, '10^{-2}' 5.00013e-05, '10^{-3}' 5e-07, '10^{-4}' 5e-09, '10^{-5}' 5e-11, '10^{-6}' 5e-13, '10^{-7}' 5e-15, '10^{-8}' 5e-17, '10^{-9}' 5e-19, '10^{-10}' 5e-21, '10^{-11}' 5e-23, '10^{-12}' 5e-25, '10^{-13}' 5e-27, '10^{-14}' 5e-29, '10^{-15}' 5e-31, '10^{-16}' 5e-33)
-set multiplot layout 2,2 title 'Jacobian error vs distance to gimbal lock (worst over directions and poles; non-finite results not drawn)' font ',13'
+set multiplot layout 3,2 title 'Jacobian error vs distance to gimbal lock (worst over directions and poles; non-finite results not drawn)' font ',13'
 set title 'output\_lock: 8 directions'
 plot 'sweep-plot.dat' index 0 using 2:3 with linespoints lw 4.8 pt 4 ps 0.6 lc rgb '#1b9e77' title 'analytic', \
      'sweep-plot.dat' index 1 using 2:3 with linespoints lw 4.5 pt 6 ps 0.6 lc rgb '#d95f02' title 'mrpt\_cpose3d', \
@@ -73,4 +73,16 @@ plot 'sweep-plot.dat' index 36 using 2:3 with linespoints lw 4.8 pt 4 ps 0.6 lc 
      'sweep-plot.dat' index 46 using 2:3 with linespoints lw 1.4 pt 12 ps 0.6 lc rgb '#e7298a' title 'eigen\_euler\_angles', \
      'sweep-plot.dat' index 47 using 2:3 with linespoints lw 1.0 pt 14 ps 0.6 lc rgb '#66a61e' title 'eigen\_euler\_system', \
      'sweep-plot.dat' index 36 using 6:9 with lines dt 2 lw 1.5 lc rgb '#444444' title '{/Symbol k} u (first direction)'
+set title 'compose\_output\_lock: 8 directions'
+plot 'sweep-plot.dat' index 48 using 2:3 with linespoints lw 4.8 pt 4 ps 0.6 lc rgb '#1b9e77' title 'analytic', \
+     'sweep-plot.dat' index 50 using 2:3 with linespoints lw 4.2 pt 8 ps 0.6 lc rgb '#7570b3' title 'mrpt\_pdf\_gaussian', \
+     'sweep-plot.dat' index 51 using 2:3 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' title 'ceres\_jet\_value', \
+     'sweep-plot.dat' index 53 using 2:3 with linespoints lw 3.1 pt 14 ps 0.6 lc rgb '#e6ab02' title 'kdl\_frame', \
+     'sweep-plot.dat' index 48 using 6:9 with lines dt 2 lw 1.5 lc rgb '#444444' title '{/Symbol k} u (first direction)'
+set title 'compose\_pitch\_sum: 6 directions'
+plot 'sweep-plot.dat' index 60 using 2:3 with linespoints lw 4.8 pt 4 ps 0.6 lc rgb '#1b9e77' title 'analytic', \
+     'sweep-plot.dat' index 62 using 2:3 with linespoints lw 4.2 pt 8 ps 0.6 lc rgb '#7570b3' title 'mrpt\_pdf\_gaussian', \
+     'sweep-plot.dat' index 63 using 2:3 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' title 'ceres\_jet\_value', \
+     'sweep-plot.dat' index 65 using 2:3 with linespoints lw 3.1 pt 14 ps 0.6 lc rgb '#e6ab02' title 'kdl\_frame', \
+     'sweep-plot.dat' index 60 using 6:9 with lines dt 2 lw 1.5 lc rgb '#444444' title '{/Symbol k} u (first direction)'
 unset multiplot

@@ -1,5 +1,5 @@
 # Draws sweep-rotation.png from sweep-plot.dat; run `gnuplot sweep-rotation.png.gp` in this directory.
-set terminal pngcairo size 1280,1160 font 'DejaVu Sans,10' linewidth 1.2
+set terminal pngcairo size 1280,1700 font 'DejaVu Sans,10' linewidth 1.2
 set output 'sweep-rotation.png'
 set datafile missing 'nan'
 set logscale xy
@@ -16,7 +16,7 @@ set x2range [0.3:3.33333e-34]
 set x2label 'cos {/Symbol q}  (c'' for the output)'
 set xtics nomirror
 set x2tics font ',8' ('10^{-1}' 0.00501256, '10^{-2}' 5.00013e-05, '10^{-3}' 5e-07, '10^{-4}' 5e-09, '10^{-5}' 5e-11, '10^{-6}' 5e-13, '10^{-7}' 5e-15, '10^{-8}' 5e-17, '10^{-9}' 5e-19, '10^{-10}' 5e-21, '10^{-11}' 5e-23, '10^{-12}' 5e-25, '10^{-13}' 5e-27, '10^{-14}' 5e-29, '10^{-15}' 5e-31, '10^{-16}' 5e-33)
-set multiplot layout 2,2 title 'Rotation error of the returned pose vs distance to gimbal lock (worst over directions and poles; non-finite poses not drawn)' font ',13'
+set multiplot layout 3,2 title 'Rotation error of the returned pose vs distance to gimbal lock (worst over directions and poles; non-finite poses not drawn)' font ',13'
 set title 'output\_lock: 8 directions'
 plot 'sweep-plot.dat' index 0 using 4:5 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' title 'reference', \
      'sweep-plot.dat' index 1 using 4:5 with linespoints lw 2.8 pt 6 ps 0.6 lc rgb '#d95f02' title 'analytic', \
@@ -49,4 +49,16 @@ plot 'sweep-plot.dat' index 21 using 4:5 with linespoints lw 3.1 pt 4 ps 0.6 lc 
      'sweep-plot.dat' index 25 using 4:5 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' title 'numeric', \
      'sweep-plot.dat' index 26 using 4:5 with linespoints lw 1.4 pt 14 ps 0.6 lc rgb '#e6ab02' title 'quaternion', \
      'sweep-plot.dat' index 27 using 4:5 with linespoints lw 1.0 pt 4 ps 0.6 lc rgb '#a6761d' title 'simd'
+set title 'compose\_output\_lock: 8 directions'
+plot 'sweep-plot.dat' index 28 using 4:5 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' title 'reference', \
+     'sweep-plot.dat' index 29 using 4:5 with linespoints lw 2.8 pt 6 ps 0.6 lc rgb '#d95f02' title 'analytic', \
+     'sweep-plot.dat' index 30 using 4:5 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' title 'autodiff', \
+     'sweep-plot.dat' index 32 using 4:5 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' title 'numeric', \
+     'sweep-plot.dat' index 33 using 4:5 with linespoints lw 1.4 pt 14 ps 0.6 lc rgb '#e6ab02' title 'quaternion'
+set title 'compose\_pitch\_sum: 6 directions'
+plot 'sweep-plot.dat' index 35 using 4:5 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' title 'reference', \
+     'sweep-plot.dat' index 36 using 4:5 with linespoints lw 2.8 pt 6 ps 0.6 lc rgb '#d95f02' title 'analytic', \
+     'sweep-plot.dat' index 37 using 4:5 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' title 'autodiff', \
+     'sweep-plot.dat' index 39 using 4:5 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' title 'numeric', \
+     'sweep-plot.dat' index 40 using 4:5 with linespoints lw 1.4 pt 14 ps 0.6 lc rgb '#e6ab02' title 'quaternion'
 unset multiplot
