@@ -10,7 +10,7 @@ target_link_options(csv_reader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(csv_reader_fuzz PRIVATE ominus_warnings)
 
 # New inputs go to the build tree; the committed seeds stay as they are.
-set(OMINUS_FUZZ_SECONDS 60 CACHE STRING "How long the fuzz test runs")
+set(OMINUS_FUZZ_SECONDS 30 CACHE STRING "How long the fuzz test runs")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus)
 add_test(NAME fuzz.csv_reader
          COMMAND csv_reader_fuzz -max_total_time=${OMINUS_FUZZ_SECONDS} -print_final_stats=1

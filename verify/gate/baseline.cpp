@@ -58,6 +58,21 @@ std::string both(const std::string& what, double baseline, double current) {
   return what + " " + sci(baseline) + " -> " + sci(current);
 }
 
+// A measure that should not grow: a regression when it grew by more than
+// `tolerance` (relative), an improvement when it fell by as much.
+// Values with `digits` decimals, the change with `percent_digits`.
+void judge_change(std::vector<Finding>& findings, const std::string& subject, const std::string& measure, double was,
+                  double now, int digits, int percent_digits, double tolerance) {
+  const double change = now / was - 1;
+  std::ostringstream what;
+  what << measure << " " << fixed(was, digits) << " -> " << fixed(now, digits) << " (" << (change >= 0 ? "+" : "")
+       << fixed(100 * change, percent_digits) << " %)";
+  if (change > tolerance)
+    findings.push_back({Finding::Kind::regression, subject, what.str()});
+  else if (change < -tolerance)
+    findings.push_back({Finding::Kind::improvement, subject, what.str()});
+}
+
 }  // namespace
 
 std::string decade_name(const std::string& implementation, int decade) {
@@ -197,14 +212,7 @@ std::vector<Finding> compare_speed(const SpeedBaseline& baseline, const std::map
       findings.push_back({Finding::Kind::unbaselined, subject, "no baseline"});
       continue;
     }
-    const double change = now / it->second - 1;
-    std::ostringstream what;
-    what << "time ratio " << fixed(it->second, 3) << " -> " << fixed(now, 3) << " (" << (change >= 0 ? "+" : "")
-         << fixed(100 * change, 1) << " %)";
-    if (change > tolerance)
-      findings.push_back({Finding::Kind::regression, subject, what.str()});
-    else if (change < -tolerance)
-      findings.push_back({Finding::Kind::improvement, subject, what.str()});
+    judge_change(findings, subject, "time ratio", it->second, now, 3, 1, tolerance);
   }
   return findings;
 }
@@ -226,14 +234,7 @@ std::vector<Finding> compare_instructions(const InstructionCounts& baseline, con
                               std::to_string(was.poses) + ": not compared"});
       continue;
     }
-    const double change = now.per_pose() / was.per_pose() - 1;
-    std::ostringstream what;
-    what << "instructions per pose " << fixed(was.per_pose(), 1) << " -> " << fixed(now.per_pose(), 1) << " ("
-         << (change >= 0 ? "+" : "") << fixed(100 * change, 2) << " %)";
-    if (change > tolerance)
-      findings.push_back({Finding::Kind::regression, subject, what.str()});
-    else if (change < -tolerance)
-      findings.push_back({Finding::Kind::improvement, subject, what.str()});
+    judge_change(findings, subject, "instructions per pose", was.per_pose(), now.per_pose(), 1, 2, tolerance);
   }
   return findings;
 }
