@@ -47,6 +47,12 @@ struct Truth {
   double jacobian_norm;  // |J|_F, or |[J1 J2]|_F
 };
 
+// Whether an implementation is measured on an approach: every one on (-)t,
+// those with a (+) on (+).
+bool measured_on(const Approach& approach, const Implementation& impl) {
+  return !approach.compose || impl.compose != nullptr;
+}
+
 // One implementation at one point.
 struct Measured {
   bool applies = true;  // false: a (+) point and an implementation without (+)
@@ -85,7 +91,7 @@ Truth truth_at(const SweepPoint& point) {
 Measured measure(const Implementation& impl, const SweepPoint& point, const Truth& truth) {
   Measured m;
   const bool compose = point.approach->compose;
-  if (compose && impl.compose == nullptr) {
+  if (!measured_on(*point.approach, impl)) {
     m.applies = false;
     return m;
   }
@@ -190,16 +196,13 @@ struct Selection {
   std::vector<double> targets;  // the grid of 1 - |a_x|, from far to near
 };
 
-// Whether implementation j is measured on approach a: every one on (-)t, those with a (+) on (+).
-bool applies(const Selection& s, std::size_t a, std::size_t j) {
-  return !s.approaches[a]->compose || s.impls[j]->compose != nullptr;
-}
+bool applies(const Selection& s, std::size_t a, std::size_t j) { return measured_on(*s.approaches[a], *s.impls[j]); }
 
 // The rows of sweep.csv: a point times the implementations measured there.
 std::size_t row_count(const Selection& s, const std::vector<SweepPoint>& points) {
   std::size_t rows = 0;
   for (const SweepPoint& p : points)
-    for (const Implementation* impl : s.impls) rows += !p.approach->compose || impl->compose != nullptr;
+    for (const Implementation* impl : s.impls) rows += measured_on(*p.approach, *impl);
   return rows;
 }
 
