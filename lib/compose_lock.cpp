@@ -29,9 +29,10 @@ SinCosQ sin_cos_q(double angle) {
 
 // The entries in the precision of sin_cos_of's results.
 template <class SinCosOf>
-OutputEntries output_entries_from_angles(const Pose& t1, const Pose& t2, SinCosOf sin_cos_of) {
-  const auto roll1 = sin_cos_of(t1[kRoll]), pitch1 = sin_cos_of(t1[kPitch]), yaw1 = sin_cos_of(t1[kYaw]);
-  const auto roll2 = sin_cos_of(t2[kRoll]), pitch2 = sin_cos_of(t2[kPitch]), yaw2 = sin_cos_of(t2[kYaw]);
+OutputEntries output_entries_from_angles(const EulerAngles<double>& t1, const EulerAngles<double>& t2,
+                                         SinCosOf sin_cos_of) {
+  const auto roll1 = sin_cos_of(t1.roll), pitch1 = sin_cos_of(t1.pitch), yaw1 = sin_cos_of(t1.yaw);
+  const auto roll2 = sin_cos_of(t2.roll), pitch2 = sin_cos_of(t2.pitch), yaw2 = sin_cos_of(t2.yaw);
   const auto R1 = rotation_from_sines_cosines(roll1.s, roll1.c, pitch1.s, pitch1.c, yaw1.s, yaw1.c);
   const auto R2 = rotation_from_sines_cosines(roll2.s, roll2.c, pitch2.s, pitch2.c, yaw2.s, yaw2.c);
   // Only n3 = R1 n2 and the third row of R1 times o2, a2.
@@ -42,15 +43,15 @@ OutputEntries output_entries_from_angles(const Pose& t1, const Pose& t2, SinCosO
                            roll2.c);
 }
 
-bool in_double_double_range(const Pose& t1, const Pose& t2) {
-  return (t1.tail<3>().cwiseAbs().array() <= kDoubleDoubleSinCosRange).all() &&
-         (t2.tail<3>().cwiseAbs().array() <= kDoubleDoubleSinCosRange).all();
+bool in_double_double_range(const EulerAngles<double>& a) {
+  const auto in = [](double angle) { return std::abs(angle) <= kDoubleDoubleSinCosRange; };
+  return in(a.roll) && in(a.pitch) && in(a.yaw);
 }
 
 }  // namespace
 
-OutputEntries extended_output_entries(const Pose& t1, const Pose& t2) {
-  if (in_double_double_range(t1, t2)) {
+OutputEntries extended_output_entries(const EulerAngles<double>& t1, const EulerAngles<double>& t2) {
+  if (in_double_double_range(t1) && in_double_double_range(t2)) {
     const OutputEntries e = output_entries_from_angles(t1, t2, double_double_sin_cos);
     if (e.cos_pitch >= kComposeQuadBelowCosPitch) return e;
   }

@@ -289,7 +289,7 @@ AngleVectors angle_vectors(const ComposeOutput& o) {
 
 // p3 = R1 p2 + p1 as the value function forms it.
 Translation compose_translation(const Pose& t1, const Pose& t2) {
-  return rotation_of(sin_cos_of_angles(t1)) * t2.head<3>() + t1.head<3>();
+  return to_eigen(rotation_of(sin_cos_of_angles(t1))) * t2.head<3>() + t1.head<3>();
 }
 
 PoseResult numeric_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {

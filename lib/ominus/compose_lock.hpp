@@ -30,23 +30,27 @@ inline constexpr double kComposeExtendedBelowCosPitch = 0.25;
 inline constexpr double kComposeQuadBelowCosPitch = 0x1p-16;
 
 // What the output is taken from: n3z, and the rest relative to c3.
-struct OutputEntries {
-  double nx, ny, nz, oz, az;  // first column n3 and third row (n3z, o3z, a3z) of R3
-  double cos_pitch;           // c3 = |(n3x, n3y)| = |(o3z, a3z)|
-  SinCos yaw_from_yaw1;       // of yaw3 - yaw1: (cos, sin of yaw1) . (n3x, n3y) / c3
-  SinCos roll_from_roll2;     // of roll3 - roll2: (cos, sin of roll2) . (a3z, o3z) / c3
-};
-
-// From n3 and the third row in any precision S, and the sines and cosines
-// (in S) of yaw1 and roll2.  What cancels (the entries, and the numerators of
-// cos and sin of yaw3 - yaw1, roll3 - roll2) is formed in S and rounded once;
-// the rest (c3, the divisions) is accurate in double.
 template <class S>
-OutputEntries output_entries_of(const S& nx, const S& ny, const S& nz, const S& oz, const S& az, const S& s_yaw1,
-                                const S& c_yaw1, const S& s_roll2, const S& c_roll2) {
-  const auto d = [](const S& x) { return static_cast<double>(x); };
-  const double x = d(nx), y = d(ny), o = d(oz), a = d(az);
-  const double c = std::sqrt(x * x + y * y), c_roll = std::sqrt(o * o + a * a);
+struct OutputEntriesOf {
+  S nx, ny, nz, oz, az;     // first column n3 and third row (n3z, o3z, a3z) of R3
+  S cos_pitch;              // c3 = |(n3x, n3y)| = |(o3z, a3z)|
+  SinCosOf<S> yaw_from_yaw1;    // of yaw3 - yaw1: (cos, sin of yaw1) . (n3x, n3y) / c3
+  SinCosOf<S> roll_from_roll2;  // of roll3 - roll2: (cos, sin of roll2) . (a3z, o3z) / c3
+};
+using OutputEntries = OutputEntriesOf<double>;
+
+// From n3 and the third row in any precision E, and the sines and cosines
+// (in E) of yaw1 and roll2, to S (double, or a vector of lanes where E is
+// S).  What cancels (the entries, and the numerators of cos and sin of
+// yaw3 - yaw1, roll3 - roll2) is formed in E and rounded once; the rest (c3,
+// the divisions) is accurate in S.
+template <class S = double, class E>
+OutputEntriesOf<S> output_entries_of(const E& nx, const E& ny, const E& nz, const E& oz, const E& az,
+                                     const E& s_yaw1, const E& c_yaw1, const E& s_roll2, const E& c_roll2) {
+  using std::sqrt;
+  const auto d = [](const E& x) { return static_cast<S>(x); };
+  const S x = d(nx), y = d(ny), o = d(oz), a = d(az);
+  const S c = sqrt(x * x + y * y), c_roll = sqrt(o * o + a * a);
   return {x,
           y,
           d(nz),
@@ -57,20 +61,35 @@ OutputEntries output_entries_of(const S& nx, const S& ny, const S& nz, const S& 
           {d(c_roll2 * oz - s_roll2 * az) / c_roll, d(c_roll2 * az + s_roll2 * oz) / c_roll}};
 }
 
-// Those of R1 R2, in double-double or 113 bits.
-OutputEntries extended_output_entries(const Pose& t1, const Pose& t2);
+// Those of R3 in S, from the products of the closed form.
+template <class S>
+OutputEntriesOf<S> output_entries_of(const ComposeProductsOf<S>& f) {
+  const SinCosOf<S> yaw1 = f.a1.yaw, roll2 = f.a2.roll;
+  return output_entries_of<S>(f.R3[0][0], f.R3[1][0], f.R3[2][0], f.R3[2][1], f.R3[2][2], yaw1.s, yaw1.c, roll2.s,
+                              roll2.c);
+}
+
+// Those of R1 R2 in double-double or 113 bits, from the input angles (roll,
+// pitch, yaw of t1, then of t2).
+OutputEntries extended_output_entries(const EulerAngles<double>& angles1, const EulerAngles<double>& angles2);
 
 // The output's three atan2 through Math (transcendentals.hpp), in one call.
-template <class Math = OneAtATime>
-ComposeOutput accurate_compose_output(const Pose& t1, const Pose& t2, const Rotation& R3, const AngleSinCos& a1,
-                                      const AngleSinCos& a2) {
-  const SinCos yaw1 = a1.yaw, roll2 = a2.roll;
-  OutputEntries e = output_entries_of(R3(0, 0), R3(1, 0), R3(2, 0), R3(2, 1), R3(2, 2), yaw1.s, yaw1.c, roll2.s, roll2.c);
-  if (e.cos_pitch < kComposeExtendedBelowCosPitch) e = extended_output_entries(t1, t2);
-  const double c = e.cos_pitch;
-  const auto [roll, pitch, yaw] =
-      Math::atan2_of(std::array<double, 3>{e.oz, -e.nz, e.ny}, std::array<double, 3>{e.az, c, e.nx});
+template <class Math = OneAtATime, class S>
+ComposeOutputOf<S> compose_output_from_entries(const OutputEntriesOf<S>& e) {
+  const S c = e.cos_pitch;
+  const auto [roll, pitch, yaw] = Math::atan2_of(std::array<S, 3>{e.oz, -e.nz, e.ny}, std::array<S, 3>{e.az, c, e.nx});
   return {{canonical_angle(roll), pitch, canonical_angle(yaw)}, {-e.nz, c}, e.yaw_from_yaw1, e.roll_from_roll2, c};
+}
+
+inline EulerAngles<double> angles_of(const Pose& t) { return {t[kRoll], t[kPitch], t[kYaw]}; }
+
+// The output of the recommended (+) for one pose: the double entries, or
+// where c3 is small the extended ones.
+template <class Math = OneAtATime>
+ComposeOutput accurate_compose_output(const Pose& t1, const Pose& t2, const ComposeProducts& f) {
+  OutputEntries e = output_entries_of(f);
+  if (e.cos_pitch < kComposeExtendedBelowCosPitch) e = extended_output_entries(angles_of(t1), angles_of(t2));
+  return compose_output_from_entries<Math>(e);
 }
 
 }  // namespace ominus
