@@ -71,6 +71,18 @@ void Implementation::inverse_many(std::span<const Pose> poses, std::span<PoseRes
     ::new (static_cast<void*>(&out[i])) PoseResult(inverse(poses[i], with_jacobian ? &J_inv_t[i] : nullptr));
 }
 
+void Implementation::compose_many(std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
+                                  std::span<Jacobian> J1, std::span<Jacobian> J2) const {
+  if (compose_batch != nullptr) {
+    compose_batch(t1, t2, out, J1, J2);
+    return;
+  }
+  // In place, as inverse_many.
+  for (std::size_t i = 0; i < t1.size(); ++i)
+    ::new (static_cast<void*>(&out[i]))
+        PoseResult(compose(t1[i], t2[i], J1.empty() ? nullptr : &J1[i], J2.empty() ? nullptr : &J2[i]));
+}
+
 namespace {
 constexpr double kUnitRoundoff = 0x1p-53;
 double lock_growth(double cos_pitch, int power) { return std::pow(cos_pitch, -power); }

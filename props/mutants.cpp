@@ -54,6 +54,22 @@ Subject mutate_batch(const Subject& base, std::string name, BatchDefect defect) 
   return m;
 }
 
+// A defect applied to correct results of the batch (+) entry.
+using ComposeBatchDefect = std::function<void(std::span<const Pose> t1, std::span<const Pose> t2,
+                                              std::span<PoseResult> out, std::span<Jacobian> J1, std::span<Jacobian> J2)>;
+
+Subject mutate_compose_batch(const Subject& base, std::string name, ComposeBatchDefect defect) {
+  Subject m = base;
+  m.name = std::move(name);
+  m.compose_many = [base, defect = std::move(defect)](std::span<const Pose> t1, std::span<const Pose> t2,
+                                                      std::span<PoseResult> out, std::span<Jacobian> J1,
+                                                      std::span<Jacobian> J2) {
+    compose_many(base, t1, t2, out, J1, J2);
+    defect(t1, t2, out, J1, J2);
+  };
+  return m;
+}
+
 // A defect applied to a correct result of (+).
 using ComposeDefect = std::function<void(const Pose& t1, const Pose& t2, PoseResult& r, Jacobian* J1, Jacobian* J2)>;
 
@@ -85,9 +101,19 @@ Subject subject_of(const Implementation& impl) {
   const InverseBatchFn batch = [impl](std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J) {
     impl.inverse_many(poses, out, J);
   };
+  const ComposeBatchFn compose_batch = [impl](std::span<const Pose> t1, std::span<const Pose> t2,
+                                              std::span<PoseResult> out, std::span<Jacobian> J1,
+                                              std::span<Jacobian> J2) { impl.compose_many(t1, t2, out, J1, J2); };
   return {std::string(impl.name), impl.inverse, impl.accuracy,
           own ? ComposeFn(impl.compose) : ComposeFn(library_compose), impl.has_jacobian, own, impl.compose_accuracy,
-          batch};
+          batch, own ? compose_batch : ComposeBatchFn()};
+}
+
+void compose_many(const Subject& s, std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
+                  std::span<Jacobian> J1, std::span<Jacobian> J2) {
+  if (s.compose_many) return s.compose_many(t1, t2, out, J1, J2);
+  for (std::size_t i = 0; i < t1.size(); ++i)
+    out[i] = s.compose(t1[i], t2[i], J1.empty() ? nullptr : &J1[i], J2.empty() ? nullptr : &J2[i]);
 }
 
 void inverse_many(const Subject& s, std::span<const Pose> poses, std::span<PoseResult> out,
@@ -199,6 +225,22 @@ std::vector<Subject> make_reference_mutants() {
                      for (std::size_t i = 0; i < poses.size(); ++i)
                        if (out[i].status != Status::invalid_input) out[i].pose.head<3>() = -poses[i].head<3>();
                    }),
+      // The same two for the batch (+) entry: lanes exchanged, and p3 = R1 p2
+      // on the path without J.
+      mutate_compose_batch(reference, "compose_batch_lanes_swapped",
+                           [](std::span<const Pose>, std::span<const Pose>, std::span<PoseResult> out,
+                              std::span<Jacobian> J1, std::span<Jacobian> J2) {
+                             if (out.size() < 3) return;
+                             std::swap(out[1], out[2]);
+                             if (!J1.empty()) std::swap(J1[1], J1[2]);
+                             if (!J2.empty()) std::swap(J2[1], J2[2]);
+                           }),
+      mutate_compose_batch(reference, "compose_batch_pose_only_p1_dropped",
+                           [](std::span<const Pose> t1, std::span<const Pose>, std::span<PoseResult> out,
+                              std::span<Jacobian> J1, std::span<Jacobian>) {
+                             if (!J1.empty()) return;
+                             for (std::size_t i = 0; i < t1.size(); ++i) out[i].pose.head<3>() -= t1[i].head<3>();
+                           }),
   };
 }
 

@@ -241,27 +241,55 @@ ComposeCase draw_compose_case() {
 
 bool in_compose_domain(const Subject& s, double cos_pitch) { return cos_pitch >= s.compose_accuracy.min_cos_pitch; }
 
-void compose_matches_oracle(const Subject& s) {
-  const ComposeCase c = draw_compose_case();
+// r (with J1, J2 unless null) against the oracle under s's claim for (+).
+void assert_compose_matches_oracle(const Subject& s, const ComposeCase& c, const PoseResult& r, const Jacobian* J1,
+                                   const Jacobian* J2) {
   const double cp = c.truth.cos_pitch;
   const AccuracyClaim& claim = s.compose_accuracy;
-  RC_PRE(in_compose_domain(s, cp));
-  Jacobian J1, J2;
-  const PoseResult r = s.compose(c.t1, c.t2, &J1, &J2);
   const double rotation = rotation_error(r.pose, c.truth.pose);
   const double translation = translation_error(r.pose, c.truth.pose, c.scale);
-  const double jacobian1 = relative_jacobian_error(J1, c.truth.J_compose_t1, c.scale);
-  const double jacobian2 = relative_jacobian_error(J2, c.truth.J_compose_t2, c.scale);
   RC_LOG() << "c' = " << cp << ": rotation " << rotation << " rad (tolerance " << claim.rotation_tolerance(cp)
-           << "), translation " << translation << " relative, J1 " << jacobian1 << ", J2 " << jacobian2
-           << " by output block (tolerance " << claim.jacobian_tolerance(cp) << ")\n";
+           << "), translation " << translation << " relative\n";
   RC_ASSERT(r.status == Status::ok);
   RC_ASSERT(rotation <= claim.rotation_tolerance(cp));
   RC_ASSERT(translation <= 2 * kTranslationUlps * u);
   RC_ASSERT(std::abs(r.cos_pitch - cp) <= claim.rotation_tolerance(cp));
-  if (s.has_jacobian) {
-    RC_ASSERT(jacobian1 <= claim.jacobian_tolerance(cp));
-    RC_ASSERT(jacobian2 <= claim.jacobian_tolerance(cp));
+  if (!s.has_jacobian || J1 == nullptr) return;
+  const double jacobian1 = relative_jacobian_error(*J1, c.truth.J_compose_t1, c.scale);
+  const double jacobian2 = relative_jacobian_error(*J2, c.truth.J_compose_t2, c.scale);
+  RC_LOG() << "J1 " << jacobian1 << ", J2 " << jacobian2 << " by output block (tolerance "
+           << claim.jacobian_tolerance(cp) << ")\n";
+  RC_ASSERT(jacobian1 <= claim.jacobian_tolerance(cp));
+  RC_ASSERT(jacobian2 <= claim.jacobian_tolerance(cp));
+}
+
+void compose_matches_oracle(const Subject& s) {
+  const ComposeCase c = draw_compose_case();
+  RC_PRE(in_compose_domain(s, c.truth.cos_pitch));
+  Jacobian J1, J2;
+  const PoseResult r = s.compose(c.t1, c.t2, &J1, &J2);
+  assert_compose_matches_oracle(s, c, r, &J1, &J2);
+}
+
+// The batch (+) entry judged as the scalar one is, pair by pair, with J1 and
+// J2 and without, on batches of 1 to 19 pairs of the pair generator (every
+// lane meets outputs next to and at lock, every tail length).
+void compose_batch_entry_matches_oracle(const Subject& s) {
+  const int length = *rc::gen::inRange(1, 20);
+  const auto pairs = *rc::gen::container<std::vector<std::pair<Pose, Pose>>>(static_cast<std::size_t>(length),
+                                                                            compose_pair());
+  std::vector<Pose> t1, t2;
+  for (const auto& [a, b] : pairs) t1.push_back(a), t2.push_back(b);
+  std::vector<PoseResult> out(pairs.size()), out_pose_only(pairs.size());
+  std::vector<Jacobian> J1(pairs.size()), J2(pairs.size());
+  compose_many(s, t1, t2, out, J1, J2);
+  compose_many(s, t1, t2, out_pose_only, {}, {});
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const ComposeCase c{t1[i], t2[i], oracle::compose(t1[i], t2[i]), t1[i].head<3>().norm() + t2[i].head<3>().norm()};
+    if (!in_compose_domain(s, c.truth.cos_pitch)) continue;
+    RC_LOG() << "pair " << i << " of " << pairs.size() << "\n";
+    assert_compose_matches_oracle(s, c, out[i], &J1[i], &J2[i]);
+    assert_compose_matches_oracle(s, c, out_pose_only[i], nullptr, nullptr);
   }
 }
 
@@ -490,6 +518,12 @@ const std::vector<Property>& catalogue() {
        compose_matches_oracle,
        {"compose_J1_entry_flipped", "compose_J2_entry_flipped", "compose_J1_angle_entry_flipped",
         "compose_dropped_p1", "compose_p1_rotated", "compose_yaw_offset", "compose_double_path_everywhere"},
+       Judges::compose},
+      {"compose_batch_entry_matches_oracle",
+       "the batch (+) entry's t1 (+) t2, J1(+) and J2(+), with J and without, agree with the oracle pair by pair "
+       "within the implementation's claim for (+), on batches of every length up to 19 from the pair generator",
+       compose_batch_entry_matches_oracle,
+       {"compose_batch_lanes_swapped", "compose_batch_pose_only_p1_dropped"},
        Judges::compose},
       {"compose_singularity_contract",
        "(+): finite canonical pose, cos_pitch in [0, 1], status ok inside the claimed domain, finite J1 and J2 "

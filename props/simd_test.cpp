@@ -100,6 +100,71 @@ rc::Gen<std::vector<Pose>> mixed_batch() {
                                                                              {1, huge_angle_pose()}}));
 }
 
+// Pairs that mix every kind of pair and pose: the pair generator (outputs
+// next to and at lock from every direction), non-finite and huge angles in
+// either pose.
+rc::Gen<std::vector<std::pair<Pose, Pose>>> mixed_pairs() {
+  const auto odd_pose = rc::gen::weightedOneOf<Pose>({{1, non_finite_pose()}, {1, huge_angle_pose()}});
+  return rc::gen::container<std::vector<std::pair<Pose, Pose>>>(rc::gen::weightedOneOf<std::pair<Pose, Pose>>(
+      {{6, compose_pair()},
+       {1, rc::gen::pair(odd_pose, any_pose())},
+       {1, rc::gen::pair(any_pose(), odd_pose)}}));
+}
+
+// The (+) batch through `entry` (AoS or rows) against the scalar (+) entry,
+// pair by pair and bit for bit, at every level.
+template <class Entry>
+void expect_compose_batch_is_scalar_bitwise(const char* what, Entry entry) {
+  for (const Level level : supported_levels()) {
+    const AtLevel at(level);
+    ASSERT_TRUE(at.ok());
+    const bool passed = rc::check(std::string(what) + " == scalar (+) at " + std::string(simd::to_string(level)), [&] {
+      const std::vector<std::pair<Pose, Pose>> pairs = *mixed_pairs();
+      std::vector<Pose> t1, t2;
+      for (const auto& [a, b] : pairs) t1.push_back(a), t2.push_back(b);
+      std::vector<PoseResult> out(pairs.size());
+      std::vector<Jacobian> J1(pairs.size()), J2(pairs.size());
+      entry(t1, t2, out, J1, J2);
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        Jacobian J1_scalar, J2_scalar;
+        const PoseResult scalar = simd_impl().compose(t1[i], t2[i], &J1_scalar, &J2_scalar);
+        RC_LOG() << "pair " << i << " of " << pairs.size() << "\n";
+        RC_ASSERT(same_bits(out[i], scalar));
+        RC_ASSERT(same_bits(J1[i], J1_scalar));
+        RC_ASSERT(same_bits(J2[i], J2_scalar));
+      }
+    });
+    EXPECT_TRUE(passed) << simd::to_string(level);
+  }
+}
+
+TEST(Simd, ComposeBatchEntryAgreesBitwiseWithScalarEntryAtEveryLevel) {
+  expect_compose_batch_is_scalar_bitwise("batch", [](std::span<const Pose> t1, std::span<const Pose> t2,
+                                                     std::span<PoseResult> out, std::span<Jacobian> J1,
+                                                     std::span<Jacobian> J2) {
+    simd_impl().compose_many(t1, t2, out, J1, J2);
+    // Without J the same values.
+    std::vector<PoseResult> pose_only(t1.size());
+    simd_impl().compose_many(t1, t2, pose_only, {}, {});
+    for (std::size_t i = 0; i < t1.size(); ++i) RC_ASSERT(same_bits(pose_only[i], out[i]));
+  });
+}
+
+TEST(Simd, ComposeStructureOfArraysEntryAgreesBitwiseWithScalarEntryAtEveryLevel) {
+  expect_compose_batch_is_scalar_bitwise("rows", [](std::span<const Pose> t1, std::span<const Pose> t2,
+                                                    std::span<PoseResult> out, std::span<Jacobian> J1,
+                                                    std::span<Jacobian> J2) {
+    simd::ComposeArrays arrays(t1.size(), true);
+    for (std::size_t i = 0; i < t1.size(); ++i) arrays.set_input(i, t1[i], t2[i]);
+    simd::compose_rows(arrays.rows(), t1.size());
+    for (std::size_t i = 0; i < t1.size(); ++i) {
+      out[i] = arrays.result(i);
+      J1[i] = arrays.jacobian_1(i);
+      J2[i] = arrays.jacobian_2(i);
+    }
+  });
+}
+
 TEST(Simd, IsRegisteredAndRunsAtTheBestLevel) {
   ASSERT_NE(find_implementation("simd"), nullptr);
   EXPECT_TRUE(simd::supported(Level::scalar));

@@ -18,6 +18,8 @@ using InverseBatchFn =
     std::function<void(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t)>;
 using ComposeFn =
     std::function<PoseResult(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacobian* J_compose_t2)>;
+using ComposeBatchFn = std::function<void(std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
+                                          std::span<Jacobian> J1, std::span<Jacobian> J2)>;
 
 struct Subject {
   std::string name;
@@ -32,11 +34,18 @@ struct Subject {
   // The batch entry (Implementation::inverse_many): the implementation's own
   // kernel, or the scalar entry in a loop; empty: the scalar entry in a loop.
   InverseBatchFn inverse_many;
+  // The batch (+) entry (Implementation::compose_many) where compose is the
+  // implementation's own; empty: compose pair by pair.
+  ComposeBatchFn compose_many;
 };
 
 // s.inverse_many, or s.inverse pose by pose when it has none.
 void inverse_many(const Subject& s, std::span<const Pose> poses, std::span<PoseResult> out,
                   std::span<Jacobian> J_inv_t);
+
+// s.compose_many, or s.compose pair by pair when it has none.
+void compose_many(const Subject& s, std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
+                  std::span<Jacobian> J1, std::span<Jacobian> J2);
 
 // The subject of an implementation: its inverse and claim, its (+) and claim
 // (or the recommended (+), not judged here, when it has none).

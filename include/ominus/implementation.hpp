@@ -23,6 +23,11 @@ using ComposeFunction = PoseResult (*)(const Pose& t1, const Pose& t2, Jacobian*
 using InverseBatchFunction = void (*)(std::span<const Pose> poses, std::span<PoseResult> out,
                                       std::span<Jacobian> J_inv_t);
 
+// Batch compose entry: out[i] = compose(t1[i], t2[i]); J1, J2 each empty or as
+// long as t1 (t1 and t2 as long as out).
+using ComposeBatchFunction = void (*)(std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
+                                      std::span<Jacobian> J1, std::span<Jacobian> J2);
+
 // What an implementation claims about its accuracy against the exact result
 // (design notes §2), as bounds in units of u = 2^-53 that may grow toward
 // gimbal lock as (1/c')^power, c' = cos(theta') of the output ((-)t's, or
@@ -67,8 +72,12 @@ struct Implementation {
   // properties run exactly on implementations that provide it.
   ComposeFunction compose = nullptr;
   AccuracyClaim compose_accuracy = {};
+  ComposeBatchFunction compose_batch = nullptr;  // null: compose in a loop
 
   void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) const;
+  // compose_batch, or compose pair by pair; requires compose.
+  void compose_many(std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
+                    std::span<Jacobian> J1, std::span<Jacobian> J2) const;
 };
 
 // Every registered implementation: those of lib/implementations.list, then

@@ -33,12 +33,15 @@ template <class Math>
 PoseResult analytic_compose_with(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
   return compose_closed_form<Math>(t1, t2, J1, J2, accurate_compose_output<Math>);
 }
+
+}  // namespace
+
+// Also simd's scalar (+) entry, which gives what one lane of its batch gives.
+PoseResult analytic_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2);
 PoseResult analytic_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
   return vector_math::available() ? analytic_compose_with<FourLanes>(t1, t2, J1, J2)
                                   : analytic_compose_with<OneAtATime>(t1, t2, J1, J2);
 }
-
-}  // namespace
 
 // The three sine-cosine pairs in one 4-lane call and the three atan2s in
 // another where the CPU has AVX2 and FMA (vector_math.hpp), 1 ulp as glibc's;
@@ -58,13 +61,6 @@ const Implementation analytic{
     // Every entry is a short sum of accurate products: a few ulps, at any c'.
     .accuracy = {.rotation_ulps = 16, .rotation_lock_power = 0, .jacobian_ulps = 32, .jacobian_lock_power = 0, .min_cos_pitch = 0},
     .compose = analytic_compose,
-    // The same for (+) down to c' = 1e-17 (1 - |a_x| ~ 5e-35), where its
-    // 113-bit entries' absolute error ~1e-34 is still ~u of c' squared; two
-    // doubles' pitches can sum to within ~1e-33 of pi/2, below that reach.
-    .compose_accuracy = {.rotation_ulps = 16,
-                         .rotation_lock_power = 0,
-                         .jacobian_ulps = 32,
-                         .jacobian_lock_power = 0,
-                         .min_cos_pitch = 1e-17}};
+    .compose_accuracy = kAccurateComposeClaim};
 
 }  // namespace ominus::impl

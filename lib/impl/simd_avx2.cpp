@@ -5,6 +5,7 @@
 #include <immintrin.h>
 #include <sleef.h>
 
+#include "ominus/simd_compose_kernel.hpp"
 #include "ominus/simd_kernel.hpp"
 #include "ominus/vector_math.hpp"
 
@@ -88,6 +89,8 @@ SinCosOf<Vec> sin_cos(Vec a) {
 }  // namespace
 
 void inverse_rows_avx2(const InverseRows& rows, std::size_t count) { inverse_rows_with<Vec>(rows, count); }
+
+void compose_rows_avx2(const ComposeRows& rows, std::size_t count) { compose_rows_with<Vec>(rows, count); }
 
 void jacobians_from_rows_avx2(const double* rows, double* const* out, std::size_t n) {
   jacobians_from_rows_with<Vec>(rows, out, n);

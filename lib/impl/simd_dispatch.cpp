@@ -12,6 +12,7 @@
 #include <cstdlib>
 
 #include "ominus/simd.hpp"
+#include "ominus/simd_compose_kernel.hpp"
 #include "ominus/simd_kernel.hpp"
 
 namespace ominus::simd {
@@ -28,6 +29,8 @@ struct Lanes<double> {
 
 void inverse_rows_scalar(const InverseRows& rows, std::size_t count) { inverse_rows_with<double>(rows, count); }
 
+void compose_rows_scalar(const ComposeRows& rows, std::size_t count) { compose_rows_with<double>(rows, count); }
+
 void jacobians_from_rows_scalar(const double* rows, double* const* out, std::size_t n) {
   jacobians_from_rows_with<double>(rows, out, n);
 }
@@ -41,6 +44,7 @@ namespace {
 // The kernels of one level.
 struct Kernels {
   void (*inverse)(const InverseRows& rows, std::size_t count);
+  void (*compose)(const ComposeRows& rows, std::size_t count);
   void (*jacobians_from_rows)(const double* rows, double* const* out, std::size_t n);
   void (*floor)(const std::array<const double*, 3>& angles, double* out, std::size_t count);
 };
@@ -48,13 +52,13 @@ struct Kernels {
 Kernels kernels_of(Level level) {
   switch (level) {
     case Level::avx512:
-      return {inverse_rows_avx512, jacobians_from_rows_avx512, transcendental_floor_avx512};
+      return {inverse_rows_avx512, compose_rows_avx512, jacobians_from_rows_avx512, transcendental_floor_avx512};
     case Level::avx2:
-      return {inverse_rows_avx2, jacobians_from_rows_avx2, transcendental_floor_avx2};
+      return {inverse_rows_avx2, compose_rows_avx2, jacobians_from_rows_avx2, transcendental_floor_avx2};
     case Level::scalar:
       break;
   }
-  return {inverse_rows_scalar, jacobians_from_rows_scalar, transcendental_floor_scalar};
+  return {inverse_rows_scalar, compose_rows_scalar, jacobians_from_rows_scalar, transcendental_floor_scalar};
 }
 
 Level initial_level() {
@@ -116,6 +120,8 @@ bool use_level(Level level) {
 }
 
 void inverse_rows(const InverseRows& rows, std::size_t count) { kernels_of(active_level()).inverse(rows, count); }
+
+void compose_rows(const ComposeRows& rows, std::size_t count) { kernels_of(active_level()).compose(rows, count); }
 
 void jacobians_from_rows(const double* rows, double* const* out, std::size_t n) {
   kernels_of(active_level()).jacobians_from_rows(rows, out, n);

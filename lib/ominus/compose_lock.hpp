@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "ominus/compose_form.hpp"
+#include "ominus/implementation.hpp"
 
 namespace ominus {
 
@@ -28,6 +29,13 @@ inline constexpr double kComposeExtendedBelowCosPitch = 0.25;
 // c3 (double-double estimate) below which the 113-bit entries are used; and
 // for angles beyond the double-double table (|angle| > 4).
 inline constexpr double kComposeQuadBelowCosPitch = 0x1p-16;
+
+// What this output achieves (analytic's (+) claim, and simd's, the same
+// arithmetic): a few ulps down to c' = 1e-17 (1 - |a_x| ~ 5e-35), where the
+// 113-bit entries' absolute error ~1e-34 is still ~u of c' squared; two
+// doubles' pitches can sum to within ~1e-33 of pi/2, below that reach.
+inline constexpr AccuracyClaim kAccurateComposeClaim{
+    .rotation_ulps = 16, .rotation_lock_power = 0, .jacobian_ulps = 32, .jacobian_lock_power = 0, .min_cos_pitch = 1e-17};
 
 // What the output is taken from: n3z, and the rest relative to c3.
 template <class S>

@@ -1,6 +1,7 @@
-// The SIMD batch implementation of (-)t (lib/impl/simd*.cpp): the formulas of
-// `analytic` (inverse_rotation.hpp, lock_angles.hpp, inverse_jacobian.hpp) on
-// vectors of poses in structure-of-arrays layout, with SLEEF's 1-ulp sine,
+// The SIMD batch implementation of (-)t and (+) (lib/impl/simd*.cpp): the
+// formulas of `analytic` (inverse_rotation.hpp, lock_angles.hpp,
+// inverse_jacobian.hpp; compose_form.hpp, compose_lock.hpp) on vectors of
+// poses in structure-of-arrays layout, with SLEEF's 1-ulp sine,
 // cosine and atan2, at the widest instruction set the CPU has (chosen at run
 // time: AVX-512, AVX2 + FMA, or one lane with glibc, which is `analytic`).
 #pragma once
@@ -55,6 +56,21 @@ struct InverseRows {
 // (-)t for poses 0 .. count-1 of the rows, at the active level.
 void inverse_rows(const InverseRows& rows, std::size_t count);
 
+// The same for (+): entry k of pair i is t1[k][i] and t2[k][i]; J1 and J2 as
+// InverseRows' J, each all null when not wanted.
+struct ComposeRows {
+  std::array<const double*, 6> t1, t2;
+  std::array<double*, 6> pose;
+  double* cos_pitch;
+  Status* status;
+  std::array<double*, 36> J1, J2;
+};
+
+// t1 (+) t2 for pairs 0 .. count-1 of the rows, at the active level: analytic's
+// (+), pairs whose output is near lock (c3 < 0.25) given their extended
+// entries one lane at a time.
+void compose_rows(const ComposeRows& rows, std::size_t count);
+
 // The widest vector: rows of this many doubles hold one vector of poses at any level.
 inline constexpr std::size_t kMaxLanes = 8;
 
@@ -102,6 +118,22 @@ struct InverseArrays {
   PoseResult result(std::size_t i) const;
   Jacobian jacobian(std::size_t i) const;
   InverseRows rows();
+};
+
+// Input and output rows for `count` pairs, and the ComposeRows that views them.
+struct ComposeArrays {
+  ComposeArrays(std::size_t count, bool with_jacobians);
+  std::size_t count;
+  bool with_jacobians;
+  Rows t1, t2, pose, J1, J2;
+  std::vector<double> cos_pitch;
+  std::vector<Status> status;
+
+  void set_input(std::size_t i, const Pose& first, const Pose& second);
+  PoseResult result(std::size_t i) const;
+  Jacobian jacobian_1(std::size_t i) const;
+  Jacobian jacobian_2(std::size_t i) const;
+  ComposeRows rows();
 };
 
 }  // namespace ominus::simd
