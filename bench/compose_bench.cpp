@@ -1,21 +1,31 @@
 // The benchmarks of (+) over the implementations that provide it, on 1 and 2
 // threads, beside a floor of its own in the same run:
 //   compose/NAME/pose, compose/NAME/pose+J   batch throughput over 4096 generic
-//                                            pairs (+J: J1 and J2), AoS
+//                                            pairs (+J: J1 and J2), AoS, through
+//                                            the batch entry (compose_many)
+//   compose_soa/simd/...                     the same for simd in its own
+//                                            layout: structure of arrays
 //   compose_latency/NAME/pose+J              one pair at a time, each call
 //                                            waiting for the one before
 //   floor/6_sincos_3_atan2                   what any (+) costs at least: the
 //                                            sine-cosine pairs of both inputs'
 //                                            angles and three atan2 (glibc)
+//   floor/6_sincos_3_atan2_vector            the same in simd's vector math, SoA
 //   paired/compose/NAME/pose+J               NAME's batches alternating with the
-//                                            floor's (the gate's measure)
+//                                            floor's, scalar or vector (the
+//                                            gate's measure)
+//   versus_floor/compose/...                 the reference, simd and Ceres
+//                                            against the scalar floor (bench.md's
+//                                            targets)
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "ominus/implementation.hpp"
+#include "ominus/simd.hpp"
 #include "registration.hpp"
 #ifdef OMINUS_WITH_PEERS
 #include "peers.hpp"
@@ -24,18 +34,19 @@
 namespace ominus::bench {
 namespace {
 
-// One batch of t1[i] (+) t2[i] with its buffers.  (A registry entry's (+) is a
-// scalar entry: a batch is a loop over it.)
+// One batch of t1[i] (+) t2[i] with its buffers, through the batch entry
+// (a loop over the scalar entry where an implementation has no batch of its own).
 class ComposeBatch {
  public:
   ComposeBatch(const Implementation* impl, bool with_jacobians)
       : impl_(impl), t1_(generic_poses(0)), t2_(generic_poses(1)), out_(kBatch), J1_(with_jacobians ? kBatch : 0),
-        J2_(with_jacobians ? kBatch : 0), count_(kBatch + extra_poses(impl)) {}
+        J2_(with_jacobians ? kBatch : 0), extra_(extra_poses(impl)) {}
   void run() {
-    const bool jacobians = !J1_.empty();
-    for (std::size_t n = 0; n < count_; ++n) {
-      const std::size_t i = n % kBatch;
-      out_[i] = impl_->compose(t1_[i], t2_[i], jacobians ? &J1_[i] : nullptr, jacobians ? &J2_[i] : nullptr);
+    impl_->compose_many(t1_, t2_, out_, J1_, J2_);
+    if (extra_ > 0) {
+      const auto first = [this](auto& v) { return v.empty() ? std::span<Jacobian>() : std::span(v).first(extra_); };
+      impl_->compose_many(std::span(t1_).first(extra_), std::span(t2_).first(extra_), std::span(out_).first(extra_),
+                          first(J1_), first(J2_));
     }
     benchmark::DoNotOptimize(out_.data());
     benchmark::DoNotOptimize(J1_.data());
@@ -48,8 +59,35 @@ class ComposeBatch {
   std::vector<Pose> t1_, t2_;
   std::vector<PoseResult> out_;
   std::vector<Jacobian> J1_, J2_;
-  std::size_t count_;
+  std::size_t extra_;
 };
+
+// simd's (+) in its own layout: rows, no conversion.  (Shared by copies, as
+// benchmarks are registered by value.)
+class ComposeSoaBatch {
+ public:
+  explicit ComposeSoaBatch(bool with_jacobians)
+      : arrays_(std::make_shared<simd::ComposeArrays>(kBatch, with_jacobians)) {
+    const std::vector<Pose> t1 = generic_poses(0), t2 = generic_poses(1);
+    for (std::size_t i = 0; i < kBatch; ++i) arrays_->set_input(i, t1[i], t2[i]);
+    rows_ = arrays_->rows();
+  }
+  void run() {
+    simd::compose_rows(rows_, kBatch);
+    benchmark::DoNotOptimize(rows_.pose[0]);
+    benchmark::ClobberMemory();
+  }
+
+ private:
+  std::shared_ptr<simd::ComposeArrays> arrays_;
+  simd::ComposeRows rows_;
+};
+
+void compose_soa(benchmark::State& state, bool with_jacobians) {
+  ComposeSoaBatch batch(with_jacobians);
+  for (auto _ : state) batch.run();
+  count_poses(state, kBatch);
+}
 
 void compose_batch(benchmark::State& state, const Implementation* impl, bool with_jacobians) {
   ComposeBatch batch(impl, with_jacobians);
@@ -107,10 +145,42 @@ void floor_6_sincos_3_atan2(benchmark::State& state) {
   count_poses(state, kBatch);
 }
 
+// The same in simd's vector math (SLEEF at the active level), over rows.
+class ComposeVectorFloor {
+ public:
+  ComposeVectorFloor() : angles_(std::make_shared<simd::Rows>(6, kBatch)), out_(kBatch) {
+    const std::vector<Pose> t1 = generic_poses(0), t2 = generic_poses(1);
+    for (std::size_t i = 0; i < kBatch; ++i)
+      for (std::size_t k = 0; k < 3; ++k) {
+        (*angles_)[k][i] = t1[i][static_cast<Eigen::Index>(3 + k)];
+        (*angles_)[3 + k][i] = t2[i][static_cast<Eigen::Index>(3 + k)];
+      }
+  }
+  void run() {
+    const simd::Rows& a = *angles_;
+    simd::compose_transcendental_floor_rows({a[0], a[1], a[2], a[3], a[4], a[5]}, out_.data(), kBatch);
+    benchmark::DoNotOptimize(out_.data());
+    benchmark::ClobberMemory();
+  }
+
+ private:
+  std::shared_ptr<simd::Rows> angles_;
+  std::vector<double> out_;
+};
+
+void floor_6_sincos_3_atan2_vector(benchmark::State& state) {
+  ComposeVectorFloor floor;
+  for (auto _ : state) floor.run();
+  count_poses(state, kBatch);
+}
+
 }  // namespace
 
 void register_compose_benchmarks() {
   add("floor/6_sincos_3_atan2", floor_6_sincos_3_atan2);
+  add("floor/6_sincos_3_atan2_vector", floor_6_sincos_3_atan2_vector);
+  for (bool with_jacobians : {false, true})
+    add(std::string("compose_soa/simd") + (with_jacobians ? "/pose+J" : "/pose"), compose_soa, with_jacobians);
   std::vector<const Implementation*> composers;
   for (const Implementation* impl : registry())
     if (impl->compose != nullptr) composers.push_back(impl);
@@ -130,12 +200,23 @@ void register_compose_benchmarks() {
       }
 #endif
   // The gate's pairs, as for (-)t: every (+) but the reference's against the
-  // floor; the reference's and Ceres's for bench.md's targets, not gated.
+  // floor in its own kind of math (the vector floor for a batch (+) of its
+  // own); the reference's, simd's and Ceres's against the scalar floor for
+  // bench.md's targets, not gated.
   const Implementation* reference = find_implementation("reference");
-  for (const Implementation* impl : composers)
-    add_on(1, 1, (impl == reference ? "versus_floor" : "paired") + std::string("/compose/") + std::string(impl->name) +
-                     "/pose+J",
-           paired<ComposeBatch, ComposeFloor>, ComposeBatch(impl, true), ComposeFloor());
+  for (const Implementation* impl : composers) {
+    const std::string name = "/compose/" + std::string(impl->name) + "/pose+J";
+    if (impl == reference)
+      add_on(1, 1, "versus_floor" + name, paired<ComposeBatch, ComposeFloor>, ComposeBatch(impl, true), ComposeFloor());
+    else if (impl->compose_batch != nullptr) {
+      add_on(1, 1, "paired" + name, paired<ComposeBatch, ComposeVectorFloor>, ComposeBatch(impl, true),
+             ComposeVectorFloor());
+      add_on(1, 1, "versus_floor" + name, paired<ComposeBatch, ComposeFloor>, ComposeBatch(impl, true), ComposeFloor());
+    } else
+      add_on(1, 1, "paired" + name, paired<ComposeBatch, ComposeFloor>, ComposeBatch(impl, true), ComposeFloor());
+  }
+  add_on(1, 1, "versus_floor/compose/simd_soa/pose+J", paired<ComposeSoaBatch, ComposeFloor>, ComposeSoaBatch(true),
+         ComposeFloor());
 #ifdef OMINUS_WITH_PEERS
   for (const Implementation* impl : peers())
     if (impl->compose != nullptr && impl->name == "ceres_jet_value")

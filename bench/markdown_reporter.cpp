@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 #include "ominus/implementation.hpp"
@@ -116,6 +117,7 @@ void MarkdownReporter::targets_markdown(std::ostream& md, double analytic_j, dou
 
 void MarkdownReporter::compose_markdown(std::ostream& md) const {
   const double floor = ns_per_pose("floor/6_sincos_3_atan2", 1);
+  const double vector_floor = ns_per_pose("floor/6_sincos_3_atan2_vector", 1);
   const double paired = time_ratio("paired/compose/analytic/pose+J");  // analytic's (+) time / the floor's
   const double analytic_j = ns_per_pose("compose/analytic/pose+J", 1);
   const double ceres_pair = time_ratio("versus_floor/compose/ceres_jet_value/pose+J");
@@ -124,8 +126,9 @@ void MarkdownReporter::compose_markdown(std::ostream& md) const {
   const auto shown = [](double v) { return v > 0 ? number(v, 2) + "x" : std::string("-"); };
   const auto verdict = [](double v, bool met) { return v <= 0 ? "not measured" : met ? "met" : "**not met**"; };
   md << "## (+): compounding with J1 and J2\n\n"
-     << "4096 pairs of generic poses, t1[i] (+) t2[i]. Floor in the same run: 6 sincos + 3 atan2 of glibc per pair, "
-     << number(floor) << " ns on 1 thread.\n\n"
+     << "4096 pairs of generic poses, t1[i] (+) t2[i]. Floors in the same run, 6 sincos + 3 atan2 per pair: "
+     << number(floor) << " ns scalar (glibc, one pair at a time), " << number(vector_floor) << " ns vectorized (SLEEF at "
+     << machine_.simd_level << ", structure of arrays), on 1 thread.\n\n"
      << "| target | wanted | paired | medians | |\n|---|---|---|---|---|\n";
   const double own = paired > 0 ? paired : quotient(analytic_j, floor);
   md << "| analytic (+) with J1, J2 / its scalar floor | <= 1.30x | " << shown(paired) << " | "
@@ -133,6 +136,19 @@ void MarkdownReporter::compose_markdown(std::ostream& md) const {
   const double versus_ceres = ceres_pair > 0 && paired > 0 ? ceres_pair / paired : quotient(ceres_j, analytic_j);
   md << "| analytic (+) faster than Ceres Jet (+) (ceres_jet_value) | >= 1.7x | " << shown(quotient(ceres_pair, paired))
      << " | " << shown(quotient(ceres_j, analytic_j)) << " | " << verdict(versus_ceres, versus_ceres >= 1.7) << " |\n";
+  // simd's batch against analytic's, each paired with the scalar floor.
+  for (const auto& [layout, pair, batch] :
+       {std::tuple<std::string, std::string, std::string>{"the registry's spans (AoS)", "simd", "compose/simd"},
+        {"its own rows (SoA)", "simd_soa", "compose_soa/simd"}}) {
+    const double simd_pair = quotient(paired, time_ratio("versus_floor/compose/" + pair + "/pose+J"));
+    const double simd_medians = quotient(analytic_j, ns_per_pose(batch + "/pose+J", 1));
+    const double judged = simd_pair > 0 ? simd_pair : simd_medians;
+    md << "| simd batch (+) with J1, J2 faster than analytic (+), " << layout << ", at " << machine_.simd_level
+       << " | >= 5x | " << shown(simd_pair) << " | " << shown(simd_medians) << " | " << verdict(judged, judged >= 5)
+       << " |\n";
+  }
+  md << "| simd batch (+) with J1, J2, own rows / its vector floor | - | - | "
+     << shown(quotient(ns_per_pose("compose_soa/simd/pose+J", 1), vector_floor)) << " | |\n";
   md << "\n| implementation | pose, 1 thread | pose, 2 threads | pose + J, 1 thread | pose + J, 2 threads | pose + J / "
         "floor | latency, pose + J |\n|---|---|---|---|---|---|---|\n";
   std::vector<std::string> names;
@@ -143,8 +159,11 @@ void MarkdownReporter::compose_markdown(std::ostream& md) const {
       const std::string peer = name.substr(8, name.size() - 13);
       if (std::find(names.begin(), names.end(), peer) == names.end()) names.push_back(peer);
     }
+  // simd in its own rows beside its batch through the spans.
+  const auto simd_at = std::find(names.begin(), names.end(), "simd");
+  if (simd_at != names.end()) names.insert(simd_at + 1, "simd_soa");
   for (const std::string& name : names) {
-    const std::string base = "compose/" + name;
+    const std::string base = name == "simd_soa" ? "compose_soa/simd" : "compose/" + name;
     const double j1 = ns_per_pose(base + "/pose+J", 1);
     md << "| " << name << " | " << number(ns_per_pose(base + "/pose", 1)) << " | "
        << number(ns_per_pose(base + "/pose", 2)) << " | " << number(j1) << " | "

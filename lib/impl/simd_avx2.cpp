@@ -100,6 +100,10 @@ void transcendental_floor_avx2(const std::array<const double*, 3>& angles, doubl
   transcendental_floor_with<Vec>(angles, out, count);
 }
 
+void compose_transcendental_floor_avx2(const std::array<const double*, 6>& angles, double* out, std::size_t count) {
+  transcendental_floor_with<Vec>(angles, out, count);
+}
+
 }  // namespace ominus::simd
 
 // vector_math.hpp: one pose's few values through the kernel's functions.

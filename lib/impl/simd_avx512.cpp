@@ -114,4 +114,8 @@ void transcendental_floor_avx512(const std::array<const double*, 3>& angles, dou
   transcendental_floor_with<Vec>(angles, out, count);
 }
 
+void compose_transcendental_floor_avx512(const std::array<const double*, 6>& angles, double* out, std::size_t count) {
+  transcendental_floor_with<Vec>(angles, out, count);
+}
+
 }  // namespace ominus::simd

@@ -39,6 +39,10 @@ void transcendental_floor_scalar(const std::array<const double*, 3>& angles, dou
   transcendental_floor_with<double>(angles, out, count);
 }
 
+void compose_transcendental_floor_scalar(const std::array<const double*, 6>& angles, double* out, std::size_t count) {
+  transcendental_floor_with<double>(angles, out, count);
+}
+
 namespace {
 
 // The kernels of one level.
@@ -47,18 +51,22 @@ struct Kernels {
   void (*compose)(const ComposeRows& rows, std::size_t count);
   void (*jacobians_from_rows)(const double* rows, double* const* out, std::size_t n);
   void (*floor)(const std::array<const double*, 3>& angles, double* out, std::size_t count);
+  void (*compose_floor)(const std::array<const double*, 6>& angles, double* out, std::size_t count);
 };
 
 Kernels kernels_of(Level level) {
   switch (level) {
     case Level::avx512:
-      return {inverse_rows_avx512, compose_rows_avx512, jacobians_from_rows_avx512, transcendental_floor_avx512};
+      return {inverse_rows_avx512, compose_rows_avx512, jacobians_from_rows_avx512, transcendental_floor_avx512,
+              compose_transcendental_floor_avx512};
     case Level::avx2:
-      return {inverse_rows_avx2, compose_rows_avx2, jacobians_from_rows_avx2, transcendental_floor_avx2};
+      return {inverse_rows_avx2, compose_rows_avx2, jacobians_from_rows_avx2, transcendental_floor_avx2,
+              compose_transcendental_floor_avx2};
     case Level::scalar:
       break;
   }
-  return {inverse_rows_scalar, compose_rows_scalar, jacobians_from_rows_scalar, transcendental_floor_scalar};
+  return {inverse_rows_scalar, compose_rows_scalar, jacobians_from_rows_scalar, transcendental_floor_scalar,
+              compose_transcendental_floor_scalar};
 }
 
 Level initial_level() {
@@ -129,6 +137,10 @@ void jacobians_from_rows(const double* rows, double* const* out, std::size_t n) 
 
 void transcendental_floor_rows(const std::array<const double*, 3>& angles, double* out, std::size_t count) {
   kernels_of(active_level()).floor(angles, out, count);
+}
+
+void compose_transcendental_floor_rows(const std::array<const double*, 6>& angles, double* out, std::size_t count) {
+  kernels_of(active_level()).compose_floor(angles, out, count);
 }
 
 }  // namespace ominus::simd

@@ -83,6 +83,8 @@ void jacobians_from_rows(const double* rows, double* const* out, std::size_t n);
 // level: sine and cosine of 3 input angles and 3 atan2 per pose, over rows of
 // angles (roll, pitch, yaw); out[i] sums the atan2s.  For the benchmarks.
 void transcendental_floor_rows(const std::array<const double*, 3>& angles, double* out, std::size_t count);
+// The same for (+): sine and cosine of 6 angles (t1's, then t2's) and 3 atan2.
+void compose_transcendental_floor_rows(const std::array<const double*, 6>& angles, double* out, std::size_t count);
 
 // Rows of `count` doubles that own their storage.  Rows that are an exact power
 // of two apart (4096 doubles, say) map the same index of every row to the same

@@ -142,14 +142,22 @@ void jacobians_from_rows_with(const double* rows, double* const* out, std::size_
   }
 }
 
-// The floor: 3 sincos and 3 atan2 per pose in the kernel's own functions.
-template <class V>
-void transcendental_floor_with(const std::array<const double*, 3>& angles, double* out, std::size_t count) {
+// The floors in the kernel's own functions: sine and cosine of each of N rows
+// of angles (3 for (-)t, 6 for (+): t1's then t2's) and 3 atan2 per pose,
+// atan2(sum of the sines of angle k, sum of the cosines of angle k + 1).
+template <class V, std::size_t N>
+void transcendental_floor_with(const std::array<const double*, N>& angles, double* out, std::size_t count) {
   using L = Lanes<V>;
   for_each_vector<V>(count, [&](std::size_t i, std::size_t n) {
-    const SinCosOf<V> r = sin_cos(L::load(angles[0] + i, n)), p = sin_cos(L::load(angles[1] + i, n)),
-                      y = sin_cos(L::load(angles[2] + i, n));
-    L::store(out + i, atan2(r.s, p.c) + atan2(p.s, y.c) + atan2(y.s, r.c), n);
+    std::array<SinCosOf<V>, N> sc;
+    for (std::size_t k = 0; k < N; ++k) sc[k] = sin_cos(L::load(angles[k] + i, n));
+    V sum(0.0);
+    for (std::size_t k = 0; k < 3; ++k) {
+      V y = sc[k].s, x = sc[(k + 1) % 3].c;
+      for (std::size_t g = 3; g < N; g += 3) y += sc[g + k].s, x += sc[g + (k + 1) % 3].c;
+      sum += atan2(y, x);
+    }
+    L::store(out + i, sum, n);
   });
 }
 
@@ -163,5 +171,8 @@ void jacobians_from_rows_avx512(const double* rows, double* const* out, std::siz
 void transcendental_floor_scalar(const std::array<const double*, 3>& angles, double* out, std::size_t count);
 void transcendental_floor_avx2(const std::array<const double*, 3>& angles, double* out, std::size_t count);
 void transcendental_floor_avx512(const std::array<const double*, 3>& angles, double* out, std::size_t count);
+void compose_transcendental_floor_scalar(const std::array<const double*, 6>& angles, double* out, std::size_t count);
+void compose_transcendental_floor_avx2(const std::array<const double*, 6>& angles, double* out, std::size_t count);
+void compose_transcendental_floor_avx512(const std::array<const double*, 6>& angles, double* out, std::size_t count);
 
 }  // namespace ominus::simd
