@@ -19,4 +19,9 @@ void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::s
   impl::simd.inverse_many(poses, out, J_inv_t);
 }
 
+void compose_many(std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
+                  std::span<Jacobian> J_compose_t1, std::span<Jacobian> J_compose_t2) {
+  impl::simd.compose_many(t1, t2, out, J_compose_t1, J_compose_t2);
+}
+
 }  // namespace ominus

@@ -54,5 +54,5 @@ pc=$(pkg-config --cflags --libs ominus)
 echo "pkg-config ominus: $pc"
 # shellcheck disable=SC2086
 c++ "$source/examples/consumer/relative_pose.cpp" $pc -Wl,-rpath,"$prefix/lib" -o "$work/relative_pose_pc"
-"$work/relative_pose_pc" | grep -q "relative pose: "
+"$work/relative_pose_pc" | grep -q "agrees with one at a time: true"
 echo "the installed package works for a consumer"

@@ -27,7 +27,7 @@ add_executable(relative_pose relative_pose.cpp)
 target_link_libraries(relative_pose PRIVATE ominus::ominus)
 # [library]
 add_test(NAME relative_pose COMMAND relative_pose)
-set_tests_properties(relative_pose PROPERTIES PASS_REGULAR_EXPRESSION "relative pose: ")
+set_tests_properties(relative_pose PROPERTIES PASS_REGULAR_EXPRESSION "agrees with one at a time: true")
 
 # The project's own code: no ominus in it.
 add_library(ypr_geometry STATIC ypr_geometry.cpp)

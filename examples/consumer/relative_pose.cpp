@@ -1,8 +1,10 @@
 // ominus::ominus in a program: the pose of a landmark seen from the robot,
-// (-)robot (+) landmark, and the Jacobian of (-) for the EKF's covariance.
+// (-)robot (+) landmark, and the Jacobian of (-) for the EKF's covariance;
+// then many landmarks at once through the batch (+).
 #include <iostream>
 #include <numbers>
 #include <ominus/ominus.hpp>
+#include <vector>
 
 int main() {
   ominus::Pose robot, landmark;
@@ -22,5 +24,14 @@ int main() {
   std::cout << "relative pose: " << relative.pose.transpose() << "\n"
             << "distance to gimbal lock of (-)robot: cos(pitch') = " << inverse.cos_pitch << "\n"
             << "|d relative / d robot|_F = " << J_relative.norm() << "\n";
-  return relative.pose.allFinite() && J_relative.allFinite() ? 0 : 1;
+
+  // The batch: every landmark seen from the robot, J2 only (d relative / d landmark).
+  const std::vector<ominus::Pose> landmarks(100, landmark), robots(landmarks.size(), inverse.pose);
+  std::vector<ominus::PoseResult> seen(landmarks.size());
+  std::vector<ominus::Jacobian> J_landmark(landmarks.size());
+  ominus::compose_many(robots, landmarks, seen, {}, J_landmark);
+  const bool batch_agrees = seen.back().pose == relative.pose && J_landmark.back() == J2;
+  std::cout << "batch of " << seen.size() << " landmarks agrees with one at a time: " << std::boolalpha << batch_agrees
+            << "\n";
+  return relative.pose.allFinite() && J_relative.allFinite() && batch_agrees ? 0 : 1;
 }

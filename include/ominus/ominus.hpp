@@ -33,6 +33,7 @@ PoseResult inverse(const Pose& t, Jacobian* J_inv_t = nullptr);
 // out[i] = (-)poses[i]; J_inv_t is empty (no Jacobians) or as long as poses.
 void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t = {});
 
-// t1 (+) t2 with J1 = d/dt1 and J2 = d/dt2 is ominus::compose (ominus/compose.hpp).
+// t1 (+) t2 with J1 = d/dt1 and J2 = d/dt2 is ominus::compose, and its batch
+// ominus::compose_many (ominus/compose.hpp).
 
 }  // namespace ominus
