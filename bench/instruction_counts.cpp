@@ -1,6 +1,6 @@
 // Instructions per pose, for the gate's deterministic speed signal: N generic
 // poses (inputs.hpp) through one implementation's entry -- (-)t with J by its
-// batch entry (inverse_many), or (+) with J1 and J2 by its scalar entry --
+// batch entry (inverse_many), or (+) with J1 and J2 by its (compose_many) --
 // under callgrind, which counts only the measured loop: not the set-up, the
 // tables' initialisation or the warm-up run before it.  Instructions per
 // pose = the run's Ir / N.  Without valgrind the client requests do nothing.
@@ -39,16 +39,14 @@ struct Work {
   std::vector<Jacobian> J1 = std::vector<Jacobian>(bench::kBatch), J2 = std::vector<Jacobian>(bench::kBatch);
 
   void run() {
-    if (compose) {
-      for (std::size_t n = 0; n < poses + extra; ++n) {
-        const std::size_t i = n % poses;
-        out[i] = impl->compose(t1[i], t2[i], &J1[i], &J2[i]);
-      }
-      return;
+    for (const std::size_t n : {poses, extra}) {
+      if (n == 0) continue;
+      if (compose)
+        impl->compose_many(std::span(t1).first(n), std::span(t2).first(n), std::span(out).first(n),
+                           std::span(J1).first(n), std::span(J2).first(n));
+      else
+        impl->inverse_many(std::span(t1).first(n), std::span(out).first(n), std::span(J1).first(n));
     }
-    impl->inverse_many(std::span(t1).first(poses), std::span(out).first(poses), std::span(J1).first(poses));
-    if (extra > 0)
-      impl->inverse_many(std::span(t1).first(extra), std::span(out).first(extra), std::span(J1).first(extra));
   }
 };
 
