@@ -1,7 +1,11 @@
 #include "extreme_inputs.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <initializer_list>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "canonical.hpp"
 #include "generators.hpp"
@@ -40,50 +44,97 @@ rc::Gen<double> component() {
   });
 }
 
-const char* kind_of(const Pose& t) {
-  if (!t.allFinite()) return "non-finite";
-  if (t.head<3>().cwiseAbs().maxCoeff() > kMaxTranslation) return "translation beyond 1e307";
-  return "finite";
+// The same without NaN and +-inf (one draw in seven is redrawn).
+rc::Gen<double> finite_component() {
+  return rc::gen::suchThat(component(), [](double v) { return std::isfinite(v); });
 }
 
-}  // namespace
+// +-1e300 .. the largest double: translations whose (+) may overflow.
+rc::Gen<double> huge_translation() {
+  return rc::gen::oneOf(huge(), either_sign(rc::gen::element(kMaxTranslation, limits::max())));
+}
 
-rc::Gen<Pose> extreme_pose() {
+// A pose whose translation components and angles are drawn from these.
+rc::Gen<Pose> pose_of(rc::Gen<double> (*translation)(), rc::Gen<double> (*angle)()) {
   return rc::gen::apply(
       [](double x, double y, double z, double roll, double pitch, double yaw) {
         Pose t;
         t << x, y, z, roll, pitch, yaw;
         return t;
       },
-      component(), component(), component(), component(), component(), component());
+      translation(), translation(), translation(), angle(), angle(), angle());
 }
 
-void extreme_inputs_follow_the_contract(const Subject& s) {
-  const Pose t = *extreme_pose();
-  const std::string kind = kind_of(t);
-  RC_TAG(kind);
-  Jacobian J;
-  const PoseResult r = s.inverse(t, &J);
+rc::Gen<std::pair<Pose, Pose>> pair_of(rc::Gen<double> (*translation)(), rc::Gen<double> (*angle)()) {
+  return rc::gen::pair(pose_of(translation, angle), pose_of(translation, angle));
+}
+
+// What the contract promises of the inputs of one call, as a coverage tag.
+std::string kind_of(std::initializer_list<Pose> inputs) {
+  for (const Pose& t : inputs)
+    if (!t.allFinite()) return "non-finite";
+  for (const Pose& t : inputs)
+    if (t.head<3>().cwiseAbs().maxCoeff() > kMaxTranslation) return "translation beyond 1e307";
+  return "finite";
+}
+
+// The contract on a result of (-) or (+) and the Jacobians asked for with it
+// (J(-), or J1(+) and J2(+)), for inputs of that kind.  The output
+// translation and the translation rows of J(-) and J1(+) grow with the
+// translations (d p / d angles), so they are judged only where representable.
+void assert_contract(const Subject& s, const std::string& kind, const PoseResult& r,
+                     std::initializer_list<const Jacobian*> jacobians) {
   RC_LOG() << kind << " input: status " << to_string(r.status) << ", cos_pitch " << r.cos_pitch << "\n";
-  if (!t.allFinite()) {
+  if (kind == "non-finite") {
     RC_ASSERT(r.status == Status::invalid_input);
     RC_ASSERT(r.pose.array().isNaN().all());
     RC_ASSERT(std::isnan(r.cos_pitch));
-    RC_ASSERT(J.array().isNaN().all());
+    for (const Jacobian* J : jacobians) RC_ASSERT(J->array().isNaN().all());
     return;
   }
   RC_ASSERT(r.status == Status::ok || r.status == Status::singular);
-  // The rotation of (-)t exists for every finite input, whatever its size.
+  // The output rotation exists for every finite input, whatever its size.
   RC_ASSERT(r.pose.tail<3>().allFinite());
   RC_ASSERT(has_canonical_angles(r.pose));
   RC_ASSERT(std::isfinite(r.cos_pitch) && r.cos_pitch >= 0 && r.cos_pitch <= 1);
   // (A value-only subject has no J to judge: Subject::has_jacobian.)
-  if (r.status == Status::ok && s.has_jacobian) RC_ASSERT(J.bottomRows<3>().allFinite());
-  // The translation part only where it is representable.
+  const bool judge_jacobians = r.status == Status::ok && s.has_jacobian;
+  if (judge_jacobians)
+    for (const Jacobian* J : jacobians) RC_ASSERT(J->bottomRows<3>().allFinite());
   if (kind == "finite") {
     RC_ASSERT(r.pose.head<3>().allFinite());
-    if (r.status == Status::ok && s.has_jacobian) RC_ASSERT(J.topRows<3>().allFinite());
+    if (judge_jacobians)
+      for (const Jacobian* J : jacobians) RC_ASSERT(J->topRows<3>().allFinite());
   }
+}
+
+}  // namespace
+
+rc::Gen<Pose> extreme_pose() { return pose_of(component, component); }
+
+rc::Gen<std::pair<Pose, Pose>> extreme_pair() {
+  return rc::gen::oneOf(pair_of(component, component), pair_of(finite_component, finite_component),
+                        pair_of(huge_translation, finite_component));
+}
+
+void extreme_inputs_follow_the_contract(const Subject& s) {
+  const Pose t = *extreme_pose();
+  const std::string kind = kind_of({t});
+  RC_TAG(kind);
+  Jacobian J;
+  assert_contract(s, kind, s.inverse(t, &J), {&J});
+}
+
+void extreme_inputs_follow_the_compose_contract(const Subject& s) {
+  const auto [t1, t2] = *extreme_pair();
+  const std::string kind = kind_of({t1, t2});
+  RC_TAG(kind);
+  Jacobian J1, J2;
+  const PoseResult r = s.compose(t1, t2, &J1, &J2);
+  assert_contract(s, kind, r, {&J1, &J2});
+  // d p3 / d p2 = R1 and d p3 / d a2 = 0: bounded by 1 for any finite input,
+  // so finite wherever J2 exists, even where p3 overflows.
+  if (kind != "non-finite" && r.status == Status::ok && s.has_jacobian) RC_ASSERT(J2.topRows<3>().allFinite());
 }
 
 }  // namespace ominus::props

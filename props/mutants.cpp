@@ -2,6 +2,7 @@
 // defect.  The reference mutants show that each property can fail (properties
 // list the ones they must reject); the analytic mutants are the mutation set
 // whose score reports/mutation.md gives.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -12,6 +13,7 @@
 #include "ominus/angular_rates.hpp"
 #include "ominus/compose.hpp"
 #include "ominus/euler.hpp"
+#include "ominus/nonfinite.hpp"
 #include "ominus/reference.hpp"
 #include "ominus/rotation.hpp"
 #include "subject.hpp"
@@ -199,6 +201,24 @@ std::vector<Subject> make_reference_mutants() {
       mutate_compose(reference, "compose_nonfinite_reported_ok",
                      [](const Pose&, const Pose&, PoseResult& r, Jacobian*, Jacobian*) {
                        if (r.status == Status::invalid_input) r.status = Status::ok;
+                     }),
+      // The edges of the doubles for (+) (extreme_inputs.hpp).
+      mutate_compose(reference, "compose_nonfinite_J2_left_zero",  // the invalid_input result written to J1 only
+                     [](const Pose&, const Pose&, PoseResult& r, Jacobian*, Jacobian* J2) {
+                       if (r.status == Status::invalid_input && J2 != nullptr) J2->setZero();
+                     }),
+      mutate_compose(reference, "compose_huge_angles_unreduced",  // angles summed, right for one axis only, not reduced
+                     [](const Pose& t1, const Pose& t2, PoseResult& r, Jacobian*, Jacobian*) {
+                       const double largest =
+                           std::max(t1.tail<3>().cwiseAbs().maxCoeff(), t2.tail<3>().cwiseAbs().maxCoeff());
+                       if (r.status != Status::invalid_input && largest > 1e6)
+                         r.pose.tail<3>() = t1.tail<3>() + t2.tail<3>();
+                     }),
+      mutate_compose(reference, "compose_overflow_reported_invalid",  // an overflowed p3 taken for bad input
+                     [](const Pose&, const Pose&, PoseResult& r, Jacobian* J1, Jacobian* J2) {
+                       if (r.status == Status::invalid_input || r.pose.allFinite()) return;
+                       if (J2 != nullptr) invalid_input_result(J2);
+                       r = invalid_input_result(J1);
                      }),
       // The recommended (+) and its claim, but status singular and NaN angle
       // rows next to the output's lock, where J exists.

@@ -531,6 +531,14 @@ const std::vector<Property>& catalogue() {
        compose_singularity_contract,
        {"compose_yaw_not_canonical", "compose_nonfinite_reported_ok", "compose_singular_next_to_lock"},
        Judges::compose},
+      {"extreme_inputs_follow_the_compose_contract",
+       "(+), NaN or +-inf in either pose: invalid_input, all NaN out, J1 and J2 too; any finite pair (subnormal, "
+       "1e300, huge translation): ok or singular, finite canonical angles, cos_pitch in [0, 1], finite J1 and J2 "
+       "when ok (p3 and J1's translation rows where translations are within 1e307, J2's everywhere)",
+       extreme_inputs_follow_the_compose_contract,
+       {"compose_nonfinite_reported_ok", "compose_nonfinite_J2_left_zero", "compose_yaw_not_canonical",
+        "compose_huge_angles_unreduced", "compose_overflow_reported_invalid"},
+       Judges::compose},
       {"compose_is_associative",
        "(t1 (+) t2) (+) t3 = t1 (+) (t2 (+) t3), compared as rotation and translation",
        compose_is_associative,
