@@ -69,6 +69,10 @@ std::vector<MutantVerdict> mutation_analysis(const std::vector<Subject>& mutants
   return verdicts;
 }
 
+MutationOptions compose_mutation_options(std::uint64_t seed) {
+  return {.seed = seed, .every_property = false, .shrink = true, .selects = judges_compose, .cases = 25};
+}
+
 MutationScore score(const std::vector<MutantVerdict>& verdicts) {
   MutationScore s;
   for (const MutantVerdict& v : verdicts) ++(v.killed ? s.killed : v.equivalent ? s.equivalent : s.survived);

@@ -39,6 +39,12 @@ struct MutationOptions {
   std::optional<int> cases = std::nullopt;
 };
 
+// How analytic's (+) mutation set (analytic_compose_mutants()) is run, by its
+// test, the report and the gate: against the properties that judge (+), the
+// only ones a mutant of (+) changes, each mutant up to the first that kills
+// it, on 25 cases a property (about 3 s for the set).
+MutationOptions compose_mutation_options(std::uint64_t seed);
+
 // `original` is the subject the mutants were made from.
 std::vector<MutantVerdict> mutation_analysis(const std::vector<Subject>& mutants, const Subject& original,
                                              const MutationOptions& options);

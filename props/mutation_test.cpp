@@ -61,18 +61,13 @@ bool structurally_zero_compose(const std::string& name) {
   return false;
 }
 
-// Only the properties of (+) can see a mutant of (+).
-bool judges_compose(const Property& p) { return p.judges == Judges::compose || p.judges == Judges::compose_jacobian; }
-
 TEST(MutationScore, EveryAnalyticComposeMutantIsKilledOrEquivalent) {
   const Subject* analytic = nullptr;
   for (const Subject& s : registered_subjects())
     if (s.name == "analytic") analytic = &s;
   ASSERT_NE(analytic, nullptr);
   int killed = 0, equivalent = 0;
-  for (const MutantVerdict& v : mutation_analysis(
-           analytic_compose_mutants(), *analytic,
-           {.seed = 1, .every_property = false, .shrink = false, .selects = judges_compose, .cases = 25})) {
+  for (const MutantVerdict& v : mutation_analysis(analytic_compose_mutants(), *analytic, compose_mutation_options(1))) {
     if (structurally_zero_compose(v.mutant->name)) {
       EXPECT_FALSE(v.killed) << v.mutant->name << " flips a zero: nothing can kill it";
       EXPECT_TRUE(v.equivalent) << v.mutant->name;

@@ -571,8 +571,7 @@ const std::vector<Property>& catalogue() {
 std::span<const Property> properties() { return catalogue(); }
 
 std::optional<std::string_view> not_applicable(const Property& property, const Subject& subject) {
-  if ((property.judges == Judges::compose || property.judges == Judges::compose_jacobian) && !subject.provides_compose)
-    return "provides no (+) to judge";
+  if (judges_compose(property) && !subject.provides_compose) return "provides no (+) to judge";
   if (property.judges == Judges::compose_jacobian && !subject.has_jacobian) return "value only: no Jacobian to judge";
   if (property.judges == Judges::jacobian && !subject.has_jacobian) return "value only: no Jacobian to judge";
   return std::nullopt;

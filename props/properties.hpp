@@ -32,6 +32,11 @@ struct Property {
 
 std::span<const Property> properties();
 
+// Whether it judges the subject's own (+) (Judges::compose or compose_jacobian).
+inline bool judges_compose(const Property& property) {
+  return property.judges == Judges::compose || property.judges == Judges::compose_jacobian;
+}
+
 // Why the property says nothing about the subject, or nullopt when it does:
 // the one rule of which properties a subject gets (ctest, `ominus report`,
 // `ominus gate`, `ominus peers`, a consumer's checks).
