@@ -31,8 +31,8 @@ std::vector<Finding> property_findings(const ReportRun& run, const GateOptions& 
   for (const MutantRun& r : run.mutant_runs)
     if (r.outcome.passed)
       findings.push_back({Finding::Kind::regression, r.outcome.id, "a mutant the property must reject survived"});
-  if (props::score(run.verdicts).survived > 0)
-    findings.push_back({Finding::Kind::regression, "analytic mutation set", "a mutant survived (mutation.md)"});
+  const std::vector<Finding> survivors = mutation_findings(run);
+  findings.insert(findings.end(), survivors.begin(), survivors.end());
   return findings;
 }
 
@@ -84,8 +84,9 @@ std::vector<JunitSuite> junit_suites(const ReportRun& run, const GateOptions& op
   std::vector<JunitSuite> suites = {properties, mutants, cells};
   if (!speed.empty()) suites.push_back(benchmarks);
   if (!counts.cases.empty()) suites.push_back(counts);
-  if (!run.verdicts.empty())  // the analytic mutation analysis ran
-    suites.push_back({"mutation", {{"analytic mutation set", failure_of("analytic mutation set")}}});
+  JunitSuite mutation{"mutation", {}};
+  for (const MutationSetRun& set : run.mutation_sets) mutation.cases.push_back({set.name, failure_of(set.name)});
+  if (!mutation.cases.empty()) suites.push_back(mutation);  // the analytic mutation analysis ran
   return suites;
 }
 
@@ -102,6 +103,14 @@ void table(std::ostringstream& md, const std::string& title, const std::vector<F
   md << "\n";
 }
 
+// gate.md's line on the analytic mutation sets.
+std::string mutation_summary(const ReportRun& run) {
+  if (run.mutation_sets.empty()) return "- Mutation: not run (--no-mutation).\n";
+  std::string line = "- Mutation: ";
+  for (const MutationSetRun& set : run.mutation_sets) line += score_line(set) + "; ";
+  return line + "a regression is a surviving mutant (mutation.md).\n";
+}
+
 // The gate's speed numbers: the paired benchmarks' median time ratios
 // (versus_floor/* are for bench.md's targets, not judged).
 std::map<BenchKey, double> paired_ratios(const std::filesystem::path& bench_json) {
@@ -111,6 +120,18 @@ std::map<BenchKey, double> paired_ratios(const std::filesystem::path& bench_json
 }
 
 }  // namespace
+
+std::vector<Finding> mutation_findings(const ReportRun& run) {
+  std::vector<Finding> findings;
+  for (const MutationSetRun& set : run.mutation_sets) {
+    std::string survivors;
+    for (const props::MutantVerdict& v : set.verdicts)
+      if (!v.killed && !v.equivalent) survivors += (survivors.empty() ? "" : ", ") + v.mutant->name;
+    if (!survivors.empty())
+      findings.push_back({Finding::Kind::regression, set.name, "survived: " + survivors + " (mutation.md)"});
+  }
+  return findings;
+}
 
 int gate(const GateOptions& options) {
   ReportOptions report_options = options.report;
@@ -205,6 +226,7 @@ int gate(const GateOptions& options) {
      << " implementations, seeds " << run.fixed_seed << " (fixed) and " << run.fresh_seed
      << " (fresh); reference mutants rejected: " << run.mutants_rejected()
      << " of " << run.mutant_runs.size() << ".\n"
+     << mutation_summary(run)
      << "- Accuracy: " << accuracy.size() << " (implementation, decade of 1 - |a_x|) cells from "
      << report_options.accuracy_samples << " mixed poses and as many pairs for (+) (cells \"NAME (+)\"), seed "
      << run.fixed_seed << ", against "

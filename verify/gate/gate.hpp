@@ -1,11 +1,12 @@
 // `ominus gate`: the regression gate.  Runs the checks of `ominus report`
-// (every property with a fixed and a fresh seed, the mutants, accuracy against
-// the oracle), compares accuracy per implementation and decade of distance to
-// gimbal lock with the committed baseline, compares speed -- time ratios of
-// paired benchmarks, each implementation against a floor in one run --
-// with the baseline's, and instructions per pose counted under valgrind
-// (deterministic: what wall clock on a shared machine cannot give), and
-// writes gate.md beside the other reports.
+// (every property with a fixed and a fresh seed, the mutants, analytic's (-)
+// and (+) mutation sets, accuracy against the oracle), compares accuracy per
+// implementation and decade of distance to gimbal lock with the committed
+// baseline, compares speed -- time ratios of paired benchmarks, each
+// implementation against a floor in one run -- with the baseline's, and
+// instructions per pose counted under valgrind (deterministic: what wall
+// clock on a shared machine cannot give), and writes gate.md beside the other
+// reports.
 #pragma once
 
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "gate/baseline.hpp"
 #include "report/report.hpp"
 
 namespace ominus::verify {
@@ -40,6 +42,10 @@ struct GateOptions {
   // The tool's name as invoked, for the replay commands the gate prints.
   std::string program = "ominus";
 };
+
+// One regression per mutation set of the run with a surviving mutant, the
+// set's name its subject (its JUnit case), the survivors named.
+std::vector<Finding> mutation_findings(const ReportRun& run);
 
 // Exit status: 0 when there is no regression and every check passes; 1 on a
 // regression or a failed check; 2 when the gate could not run (a bad or

@@ -1,6 +1,6 @@
 // The gate's comparisons on made-up numbers: what counts as a regression of
-// accuracy or speed, and what is noise.  (ctest's gate.* tests run the whole
-// gate on an injected mutant and on unchanged code.)
+// accuracy, speed or the mutation sets, and what is noise.  (ctest's gate.*
+// tests run the whole gate on an injected mutant and on unchanged code.)
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +9,7 @@
 
 #include "gate/baseline.hpp"
 #include "gate/bench_results.hpp"
+#include "gate/gate.hpp"
 
 namespace ominus::verify {
 namespace {
@@ -176,6 +177,39 @@ TEST(InstructionGate, CountsRoundTripThroughCsv) {
   ASSERT_EQ(read.counts.size(), 2u);
   EXPECT_EQ(read.counts.at({"analytic", "compose"}).poses, 4096u);
   EXPECT_DOUBLE_EQ(read.counts.at({"analytic", "compose"}).per_pose(), 1500.0);
+}
+
+props::Subject mutant_named(const std::string& name) {
+  props::Subject s;
+  s.name = name;
+  return s;
+}
+
+props::MutantVerdict verdict(const props::Subject& mutant, bool killed, bool equivalent) {
+  props::MutantVerdict v;
+  v.mutant = &mutant;
+  v.killed = killed;
+  v.equivalent = equivalent;
+  return v;
+}
+
+// A mutant of either analytic mutation set, (-) or (+), that no property
+// kills and that is not equivalent is a regression of its set; none ran
+// (--no-mutation), none is found.
+TEST(MutationGate, ASurvivorOfEitherSetIsARegressionOfThatSet) {
+  const props::Subject minus = mutant_named("analytic_sign_J11"), plus = mutant_named("analytic_compose_sign_J1_11"),
+                       zero = mutant_named("analytic_compose_sign_J1_12");
+  ReportRun run;
+  EXPECT_TRUE(mutation_findings(run).empty());
+  run.mutation_sets = {{"analytic mutation set", "(-)", "", "", {verdict(minus, true, false)}},
+                       {"analytic (+) mutation set", "(+)", "", "", {verdict(zero, false, true)}}};
+  EXPECT_TRUE(mutation_findings(run).empty());
+  run.mutation_sets[1].verdicts.push_back(verdict(plus, false, false));
+  const std::vector<Finding> findings = mutation_findings(run);
+  ASSERT_EQ(findings.size(), 1u);
+  EXPECT_EQ(regressions(findings), 1);
+  EXPECT_EQ(findings[0].subject, "analytic (+) mutation set");
+  EXPECT_NE(findings[0].what.find("analytic_compose_sign_J1_11"), std::string::npos);
 }
 
 // The watch on the peers: a verdict that flips or a size that moves by more

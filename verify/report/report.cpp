@@ -49,29 +49,57 @@ std::string claim_text(const AccuracyClaim& c) {
   return s.str();
 }
 
-std::string mutation_markdown(const std::vector<props::MutantVerdict>& verdicts, std::uint64_t seed) {
-  const props::MutationScore s = props::score(verdicts);
-  const int killed = s.killed, equivalent = s.equivalent, scored = s.killed + s.survived;
+std::string score_text(const props::MutationScore& s) {
+  const int scored = s.killed + s.survived;
+  return std::to_string(s.killed) + " of " + std::to_string(scored) + " non-equivalent mutants killed (" +
+         std::to_string(scored > 0 ? 100 * s.killed / scored : 100) + " %)";
+}
+
+std::string mutation_markdown(const std::vector<MutationSetRun>& sets, std::uint64_t seed) {
   std::ostringstream md;
-  md << "# Mutation score of the analytic implementation\n\n"
-     << "Generated " << now_utc() << " by `ominus report`. Each mutant is `analytic` with one defect "
-     << "(props/mutants.cpp); the whole property catalogue runs against it with seed " << seed
-     << ". A survivor is equivalent when it returns bit-identical results to `analytic` on 2000 sampled poses.\n\n"
-     << "**Score: " << killed << " of " << scored << " non-equivalent mutants killed ("
-     << (scored > 0 ? 100 * killed / scored : 100) << " %)**; " << equivalent
-     << " equivalent (sign flips of entries that are identically zero: the lower-left block of J(-) and "
-     << "N(1,1) = d x' / d psi).\n\n"
-     << "| mutant | verdict | killed by | shrunk counterexample (first killing property) |\n|---|---|---|---|\n";
-  for (const auto& v : verdicts) {
-    md << "| `" << v.mutant->name << "` | "
-       << (v.killed       ? "killed"
-           : v.equivalent ? "equivalent"
-                          : "**SURVIVED**")
-       << " | ";
-    for (std::size_t i = 0; i < v.killed_by.size(); ++i) md << (i ? ", " : "") << v.killed_by[i];
-    md << " | " << (v.killed ? first_line_code(v.outcome.counterexample) : "") << " |\n";
+  md << "# Mutation scores of the analytic implementation\n\n"
+     << "Generated " << now_utc() << " by `ominus report`. Each mutant is `analytic` with one defect in its (-) or "
+     << "its (+) (props/mutants.cpp); the properties run against it with seed " << seed
+     << ". A survivor is equivalent when it returns bit-identical results to `analytic` on 2000 sampled poses (and "
+        "2000 sampled pairs for (+)).\n\n";
+  for (const MutationSetRun& set : sets) {
+    const props::MutationScore s = props::score(set.verdicts);
+    md << "## " << set.operation << "\n\n"
+       << set.method << "\n\n**Score: " << score_text(s) << "**; " << s.equivalent << " equivalent ("
+       << set.equivalents << ").\n\n"
+       << "| mutant | verdict | killed by | shrunk counterexample (first killing property) |\n|---|---|---|---|\n";
+    for (const auto& v : set.verdicts) {
+      md << "| `" << v.mutant->name << "` | "
+         << (v.killed       ? "killed"
+             : v.equivalent ? "equivalent"
+                            : "**SURVIVED**")
+         << " | ";
+      for (std::size_t i = 0; i < v.killed_by.size(); ++i) md << (i ? ", " : "") << v.killed_by[i];
+      md << " | " << (v.killed ? first_line_code(v.outcome.counterexample) : "") << " |\n";
+    }
+    md << "\n";
   }
   return md.str();
+}
+
+// "(-) and (+)": the operations of those sets.
+std::string operations_of(const std::vector<const MutationSetRun*>& sets) {
+  std::string text;
+  for (std::size_t i = 0; i < sets.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == sets.size() ? " and " : ", ") + sets[i]->operation;
+  return text;
+}
+
+// The report's verdict on the mutation sets, for its first line.
+std::string mutation_verdict(const std::vector<MutationSetRun>& sets) {
+  if (sets.empty()) return "the analytic mutation analysis was skipped";
+  std::vector<const MutationSetRun*> all, survived;
+  for (const MutationSetRun& set : sets) {
+    all.push_back(&set);
+    if (props::score(set.verdicts).survived > 0) survived.push_back(&set);
+  }
+  return survived.empty() ? "the analytic mutation sets of " + operations_of(all) + " are fully killed"
+                          : "an analytic mutant of " + operations_of(survived) + " SURVIVED";
 }
 
 // The sweep's plots (ominus sweep --out DIR/sweep), when the job ran it.
@@ -169,6 +197,12 @@ std::string peers_markdown(const std::filesystem::path& directory) {
 
 }  // namespace
 
+std::string score_line(const MutationSetRun& set) {
+  const props::MutationScore s = props::score(set.verdicts);
+  return set.operation + ": " + std::to_string(s.killed) + " of " + std::to_string(s.killed + s.survived) +
+         " non-equivalent mutants of `analytic` killed, " + std::to_string(s.equivalent) + " equivalent";
+}
+
 bool ReportRun::all_properties_hold() const {
   return std::all_of(property_runs.begin(), property_runs.end(),
                      [](const PropertyRun& r) { return r.fixed_seed.passed && r.fresh_seed.passed; });
@@ -179,7 +213,10 @@ int ReportRun::mutants_rejected() const {
       std::count_if(mutant_runs.begin(), mutant_runs.end(), [](const MutantRun& r) { return !r.outcome.passed; }));
 }
 
-bool ReportRun::mutation_complete() const { return props::score(verdicts).survived == 0; }
+bool ReportRun::mutation_complete() const {
+  return std::all_of(mutation_sets.begin(), mutation_sets.end(),
+                     [](const MutationSetRun& set) { return props::score(set.verdicts).survived == 0; });
+}
 
 ReportRun run_checks(const ReportOptions& options) {
   ReportRun run;
@@ -205,13 +242,24 @@ ReportRun run_checks(const ReportOptions& options) {
           {&p, m, props::run_property(p, *m, {.seed = run.fixed_seed, .failure_is_expected = true})});
     }
 
-  // 3. The mutation set of analytic against the whole catalogue.
+  // 3. The mutation sets of analytic: (-)'s against the whole catalogue,
+  // (+)'s against the properties of (+) (a few seconds: props/mutation.hpp).
   if (options.mutation_analysis) {
-    std::cerr << "ominus: mutation analysis of analytic\n";
+    std::cerr << "ominus: mutation analysis of analytic, (-) and (+)\n";
     const Subject* analytic = nullptr;
     for (const Subject& s : props::registered_subjects())
       if (s.name == "analytic") analytic = &s;
-    run.verdicts = props::mutation_analysis(props::analytic_mutants(), *analytic, run.fixed_seed);
+    run.mutation_sets.push_back(
+        {"analytic mutation set", "(-)",
+         "The whole property catalogue runs against each mutant; each is listed with every property that kills it.",
+         "sign flips of entries that are identically zero: the lower-left block of J(-) and N(1,1) = d x' / d psi",
+         props::mutation_analysis(props::analytic_mutants(), *analytic, run.fixed_seed)});
+    run.mutation_sets.push_back(
+        {"analytic (+) mutation set", "(+)",
+         "The properties of (+) run against each mutant, 25 cases each, up to the first that kills it.",
+         "sign flips of the entries of J1(+) and J2(+) that are identically zero, as compose_form.hpp writes them",
+         props::mutation_analysis(props::analytic_compose_mutants(), *analytic,
+                                  props::compose_mutation_options(run.fixed_seed))});
   }
 
   // 4. Accuracy against the oracle: generic poses, and the mix that concentrates on lock.
@@ -228,11 +276,10 @@ ReportRun run_checks(const ReportOptions& options) {
 
 void write_reports(const ReportRun& run, const ReportOptions& options, const ReportExtras& extras) {
   const bool all_hold = run.all_properties_hold(), all_rejected = run.all_mutants_rejected();
-  const bool mutation_complete = run.mutation_complete(), pass = run.pass();
+  const bool pass = run.pass();
   const std::uint64_t fresh_seed = run.fresh_seed;
   const auto& property_runs = run.property_runs;
   const auto& mutant_runs = run.mutant_runs;
-  const auto& verdicts = run.verdicts;
   const auto& generic = run.generic;
   std::ostringstream md;
   md << "# ominus report\n\n"
@@ -240,10 +287,7 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
      << "**Verdict: " << (pass ? "PASS" : "FAIL") << "** - "
      << (all_hold ? "every property holds on every implementation" : "a property FAILS on an implementation") << "; "
      << (all_rejected ? "every property rejects the mutants it lists" : "a listed mutant SURVIVED") << "; "
-     << (verdicts.empty()       ? "the analytic mutation analysis was skipped"
-         : mutation_complete ? "the analytic mutation set is fully killed"
-                             : "an analytic mutant SURVIVED")
-     << ".\n\n"
+     << mutation_verdict(run.mutation_sets) << ".\n\n"
      << extras.verdict_section << summary_markdown(run, extras.throughput)
      << compose_summary_markdown(run, extras.throughput)
      << near_lock_markdown(run, options.directory) << speed_markdown(run, options.directory, extras.throughput)
@@ -284,11 +328,10 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
        << (r.outcome.passed ? "**survived**" : "rejected after " + std::to_string(r.outcome.successes)) << " | "
        << (r.outcome.passed ? "" : first_line_code(r.outcome.counterexample)) << " |\n";
 
-  const props::MutationScore mutation = props::score(verdicts);
-  md << "\n## Mutation score\n\n"
-     << mutation.killed << " of " << mutation.killed + mutation.survived
-     << " non-equivalent mutants of `analytic` killed, " << mutation.equivalent
-     << " equivalent; each with its counterexample in [mutation.md](mutation.md).\n";
+  md << "\n## Mutation score\n\n";
+  if (run.mutation_sets.empty()) md << "Not measured in this run (the mutation analysis was skipped).\n";
+  for (const MutationSetRun& set : run.mutation_sets) md << "- " << score_line(set) << ".\n";
+  if (!run.mutation_sets.empty()) md << "\nEach with its counterexample in [mutation.md](mutation.md).\n";
 
   md << "\n## Accuracy on generic poses\n\n"
      << generic.poses.size() << " poses from the properties' generic generator (|pitch| <= " << props::kGenericMaxPitch
@@ -313,8 +356,8 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
   std::filesystem::create_directories(options.directory);
   std::ofstream(options.directory / "report.md") << md.str();
   std::ofstream(options.directory / "errata.md") << errata_markdown(generic, options.fixed_seed, mutant_runs);
-  if (!verdicts.empty())
-    std::ofstream(options.directory / "mutation.md") << mutation_markdown(verdicts, options.fixed_seed);
+  if (!run.mutation_sets.empty())
+    std::ofstream(options.directory / "mutation.md") << mutation_markdown(run.mutation_sets, options.fixed_seed);
   std::ofstream(options.directory / "accuracy.md")
       << accuracy_markdown(run.accuracy_by_decade, run.mixed, options.fixed_seed)
       << compose_accuracy_markdown(run.compose_by_decade, run.compose_pairs, options.fixed_seed);

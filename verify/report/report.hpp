@@ -25,7 +25,7 @@ struct ReportOptions {
   std::uint64_t fixed_seed = 1;             // the reproducible run
   std::optional<std::uint64_t> fresh_seed;  // the exploratory run; drawn when absent
   std::size_t accuracy_samples = 20000;
-  bool mutation_analysis = true;           // the analytic mutation set (the longest step)
+  bool mutation_analysis = true;           // the analytic mutation sets of (-) and (+) (the longest step)
   std::vector<props::Subject> subjects;    // empty: every registered implementation
 };
 
@@ -35,13 +35,25 @@ struct PropertyRun {
   props::CheckOutcome fixed_seed, fresh_seed;
 };
 
+// A mutation set of analytic and what became of each of its mutants.
+struct MutationSetRun {
+  std::string name;         // the gate's finding and JUnit case: "analytic mutation set", "analytic (+) mutation set"
+  std::string operation;    // "(-)" or "(+)"
+  std::string method;       // what ran against each mutant (mutation.md)
+  std::string equivalents;  // which of its mutants cannot change a result (mutation.md)
+  std::vector<props::MutantVerdict> verdicts;
+};
+
+// "(+): 45 of 45 non-equivalent mutants of `analytic` killed, 38 equivalent".
+std::string score_line(const MutationSetRun& set);
+
 // What the checks found, before anything is written.
 struct ReportRun {
   std::uint64_t fixed_seed = 0, fresh_seed = 0;
   std::vector<props::Subject> subjects;
   std::vector<PropertyRun> property_runs;
   std::vector<MutantRun> mutant_runs;
-  std::vector<props::MutantVerdict> verdicts;  // empty when the mutation analysis was skipped
+  std::vector<MutationSetRun> mutation_sets;  // (-)'s and (+)'s; empty when the mutation analysis was skipped
   OracleSample generic, mixed;
   AccuracyBySubject accuracy_by_decade;  // on the mixed sample
   ComposeSample compose_pairs;
@@ -50,7 +62,7 @@ struct ReportRun {
   bool all_properties_hold() const;
   int mutants_rejected() const;  // of mutant_runs
   bool all_mutants_rejected() const { return mutants_rejected() == static_cast<int>(mutant_runs.size()); }
-  bool mutation_complete() const;  // no surviving analytic mutant
+  bool mutation_complete() const;  // no surviving analytic mutant, of (-) or of (+)
   bool pass() const { return all_properties_hold() && all_mutants_rejected() && mutation_complete(); }
 };
 
