@@ -84,6 +84,7 @@ Subject mutate_compose(const Subject& base, std::string name, ComposeDefect defe
     defect(t1, t2, r, J1, J2);
     return r;
   };
+  m.compose_many = nullptr;  // the batch (+) is then the mutated one pair by pair
   return m;
 }
 
@@ -134,6 +135,7 @@ Subject double_path_everywhere() {
   Subject m = analytic_subject();
   m.name = "compose_double_path_everywhere";
   m.compose = find_implementation("reference")->compose;
+  m.compose_many = nullptr;
   return m;
 }
 

@@ -523,7 +523,8 @@ const std::vector<Property>& catalogue() {
        "the batch (+) entry's t1 (+) t2, J1(+) and J2(+), with J and without, agree with the oracle pair by pair "
        "within the implementation's claim for (+), on batches of every length up to 19 from the pair generator",
        compose_batch_entry_matches_oracle,
-       {"compose_batch_lanes_swapped", "compose_batch_pose_only_p1_dropped"},
+       {"compose_batch_lanes_swapped", "compose_batch_pose_only_p1_dropped", "compose_J1_entry_flipped",
+        "compose_yaw_offset"},
        Judges::compose},
       {"compose_singularity_contract",
        "(+): finite canonical pose, cos_pitch in [0, 1], status ok inside the claimed domain, finite J1 and J2 "
