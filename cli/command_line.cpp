@@ -123,7 +123,7 @@ int run(int argc, char** argv, const Extensions& extensions) {
                    "Allowed growth of a count per pose (0.02 = 2 %)")
       ->capture_default_str();
   gate->add_flag("--update-baseline", gate_options.update_baseline, "Record this run as the baseline");
-  gate->add_flag("!--no-mutation", gate_options.report.mutation_analysis, "Skip the analytic mutation analysis");
+  gate->add_flag("!--no-mutation", gate_options.report.mutation_analysis, "Skip the mutation analysis of analytic's (-) and (+)");
   gate->add_option("--inject", gate_options.inject,
                    "implementation=mutant: check a mutant (props/mutants.cpp) in its place, to see the gate fail");
   gate->add_option("--impl", gate_options.implementations,
