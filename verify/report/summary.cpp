@@ -1,6 +1,7 @@
 #include "report/summary.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -12,6 +13,45 @@ namespace {
 
 // "Usable" Jacobian: relative error below this (far below any EKF's noise).
 constexpr double kUsable = 1e-8;
+
+// What a row takes from an implementation's decades, far to near: the worst
+// errors where its results are finite, its non-finite results (and of those
+// the ones not flagged singular), and the first decade where a J is not
+// usable.  N Jacobians: J(-), or J1(+) and J2(+).
+template <std::size_t N>
+struct DecadeWalk {
+  double worst_rotation_ulps = 0;
+  std::array<double, N> worst_jacobian{};
+  int non_finite = 0, unflagged_non_finite = 0;
+  int first_unusable_decade = 0;  // 0: usable in every decade sampled
+};
+
+// jacobian_errors(a): the N Jacobians' errors in one decade.
+template <std::size_t N, class ByDecade, class JacobianErrors>
+DecadeWalk<N> walk_decades(const ByDecade& by_decade, JacobianErrors jacobian_errors) {
+  DecadeWalk<N> w;
+  for (const auto& [decade, a] : by_decade) {
+    const std::array<double, N> errors = jacobian_errors(a);
+    w.non_finite += a.non_finite;
+    w.unflagged_non_finite += a.non_finite - std::min(a.non_finite, a.singular);
+    if (a.cases > a.non_finite) {
+      w.worst_rotation_ulps = std::max(w.worst_rotation_ulps, a.max_rotation_ulps);
+      for (std::size_t k = 0; k < N; ++k) w.worst_jacobian[k] = std::max(w.worst_jacobian[k], errors[k]);
+    }
+    const bool usable = a.non_finite == 0 && *std::max_element(errors.begin(), errors.end()) <= kUsable;
+    if (!usable && w.first_unusable_decade == 0) w.first_unusable_decade = decade;
+  }
+  return w;
+}
+
+// Whether every property that `judged` selects held on `name`, at both seeds.
+template <class Judged>
+bool properties_hold(const ReportRun& run, const std::string& name, Judged judged) {
+  bool hold = true;
+  for (const PropertyRun& p : run.property_runs)
+    if (p.subject == name && judged(*p.property)) hold = hold && p.fixed_seed.passed && p.fresh_seed.passed;
+  return hold;
+}
 
 struct Row {
   std::string name;
@@ -25,19 +65,14 @@ struct Row {
 std::vector<Row> rows(const ReportRun& run, const std::map<BenchKey, double>& throughput) {
   std::vector<Row> out;
   for (const auto& [name, by_decade] : run.accuracy_by_decade) {
-    Row row{name};
-    for (const PropertyRun& p : run.property_runs)
-      if (p.subject == name) row.properties_hold = row.properties_hold && p.fixed_seed.passed && p.fresh_seed.passed;
-    for (const auto& [decade, a] : by_decade) {  // from far to near
-      row.non_finite += a.non_finite;
-      row.unflagged_non_finite += a.non_finite - std::min(a.non_finite, a.singular);
-      if (a.cases > a.non_finite) {
-        row.worst_jacobian = std::max(row.worst_jacobian, a.max_jacobian_block);
-        row.worst_rotation_ulps = std::max(row.worst_rotation_ulps, a.max_rotation_ulps);
-      }
-      const bool usable = a.non_finite == 0 && a.max_jacobian_block <= kUsable;
-      if (!usable && row.first_unusable_decade == 0) row.first_unusable_decade = decade;
-    }
+    const auto w = walk_decades<1>(by_decade, [](const Accuracy& a) { return std::array{a.max_jacobian_block}; });
+    Row row{name,
+            properties_hold(run, name, [](const props::Property&) { return true; }),
+            w.worst_jacobian[0],
+            w.worst_rotation_ulps,
+            w.non_finite,
+            w.unflagged_non_finite,
+            w.first_unusable_decade};
     row.ns_per_pose_with_J = ns_per_item(throughput, "inverse/" + name + "/pose+J", 1);
     row.ns_per_pose_with_J_2 = ns_per_item(throughput, "inverse/" + name + "/pose+J", 2);
     row.latency_with_J = ns_per_item(throughput, "latency/" + name + "/pose+J", 1);
@@ -128,27 +163,14 @@ std::string compose_summary_markdown(const ReportRun& run, const std::map<BenchK
      << "|---|---|---|---|---|---|---|---|---|\n";
   auto ns = [](double v) { return std::isnan(v) ? std::string("-") : fixed(v, 0); };
   for (const auto& [name, by_decade] : run.compose_by_decade) {
-    bool hold = true;
-    for (const PropertyRun& p : run.property_runs)
-      if (p.subject == name && p.property->judges == props::Judges::compose)
-        hold = hold && p.fixed_seed.passed && p.fresh_seed.passed;
-    double rotation = 0, j1 = 0, j2 = 0;
-    int non_finite = 0, unflagged = 0, first_unusable = 0;
-    for (const auto& [decade, a] : by_decade) {
-      non_finite += a.non_finite;
-      unflagged += a.non_finite - std::min(a.non_finite, a.singular);
-      if (a.cases > a.non_finite) {
-        rotation = std::max(rotation, a.max_rotation_ulps);
-        j1 = std::max(j1, a.max_J1_block);
-        j2 = std::max(j2, a.max_J2_block);
-      }
-      const bool usable = a.non_finite == 0 && std::max(a.max_J1_block, a.max_J2_block) <= kUsable;
-      if (!usable && first_unusable == 0) first_unusable = decade;
-    }
-    md << "| " << name << " | " << (hold ? "all hold" : "**FAIL**") << " | " << ulps_text(rotation) << " | "
-       << sci(j1) << " | " << sci(j2) << " | " << usable_text(first_unusable) << " | "
-       << non_finite << " (" << unflagged << ") | " << ns(ns_per_item(throughput, "compose/" + name + "/pose+J", 1))
-       << " | " << ns(ns_per_item(throughput, "compose_latency/" + name + "/pose+J", 1)) << " |\n";
+    const bool hold = properties_hold(run, name, [](const props::Property& p) { return props::judges_compose(p); });
+    const auto w = walk_decades<2>(
+        by_decade, [](const ComposeAccuracy& a) { return std::array{a.max_J1_block, a.max_J2_block}; });
+    md << "| " << name << " | " << (hold ? "all hold" : "**FAIL**") << " | " << ulps_text(w.worst_rotation_ulps)
+       << " | " << sci(w.worst_jacobian[0]) << " | " << sci(w.worst_jacobian[1]) << " | "
+       << usable_text(w.first_unusable_decade) << " | " << w.non_finite << " (" << w.unflagged_non_finite << ") | "
+       << ns(ns_per_item(throughput, "compose/" + name + "/pose+J", 1)) << " | "
+       << ns(ns_per_item(throughput, "compose_latency/" + name + "/pose+J", 1)) << " |\n";
   }
   md << "\nThe same for each implementation's own (+), on " << run.compose_pairs.pairs.size()
      << " pairs of the pair generator (seed " << run.fixed_seed
