@@ -65,6 +65,7 @@ struct Lanes<Vec> {
     else
       _mm256_maskstore_pd(row, first(n), value.v);
   }
+  static void store_to_matrix(double* out, Vec value, std::size_t n) { store(out, value, n); }
   static unsigned bits(Mask m) { return lane_bits(m); }
   // rows[a] lane b -> rows[b] lane a: pairs within 128 bits, then the halves.
   static void transpose(std::array<Vec, count>& rows) {

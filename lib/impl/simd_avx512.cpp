@@ -68,6 +68,17 @@ struct Lanes<Vec> {
     else
       _mm512_mask_storeu_pd(row, first(n), value.v);
   }
+  // Into a matrix (16-byte aligned at best): two 256-bit halves, of which
+  // fewer cross a cache line than 512-bit stores do.
+  static void store_to_matrix(double* out, Vec value, std::size_t n) {
+    const __m256d low = _mm512_castpd512_pd256(value.v), high = _mm512_extractf64x4_pd(value.v, 1);
+    if (n == count) {
+      _mm256_storeu_pd(out, low);
+      _mm256_storeu_pd(out + 4, high);
+    } else {
+      _mm512_mask_storeu_pd(out, first(n), value.v);
+    }
+  }
   static unsigned bits(Mask m) { return m.bits; }
   // rows[a] lane b -> rows[b] lane a: pairs within 128 bits, then 128-bit
   // lanes within 256, then the 256-bit halves.  (Zero-masked forms, as for

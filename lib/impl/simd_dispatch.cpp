@@ -23,6 +23,7 @@ struct Lanes<double> {
   static constexpr std::size_t count = 1;
   static double load(const double* row, std::size_t) { return *row; }
   static void store(double* row, double value, std::size_t) { *row = value; }
+  static void store_to_matrix(double* out, double value, std::size_t n) { store(out, value, n); }
   static unsigned bits(bool mask) { return mask ? 1u : 0u; }
   static void transpose(std::array<double, 1>&) {}
 };

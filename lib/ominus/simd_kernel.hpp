@@ -137,7 +137,7 @@ void jacobians_from_rows_with(const double* rows, double* const* out, std::size_
         square[q] = first + q < 36 ? L::load(rows + row_of(first + q) + first_pose, width) : V(0.0);
       L::transpose(square);  // now square[j]: entries first .. of pose first_pose + j
       const std::size_t entries = std::min(lanes, 36 - first);
-      for (std::size_t j = 0; j < width; ++j) L::store(out[first_pose + j] + first, square[j], entries);
+      for (std::size_t j = 0; j < width; ++j) L::store_to_matrix(out[first_pose + j] + first, square[j], entries);
     }
   }
 }
