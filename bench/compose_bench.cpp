@@ -5,6 +5,7 @@
 //                                            the batch entry (compose_many)
 //   compose_soa/simd/...                     the same for simd in its own
 //                                            layout: structure of arrays
+//                                            (+J_compact: J's computed rows only)
 //   compose_latency/NAME/pose+J              one pair at a time, each call
 //                                            waiting for the one before
 //   floor/6_sincos_3_atan2                   what any (+) costs at least: the
@@ -66,8 +67,8 @@ class ComposeBatch {
 // benchmarks are registered by value.)
 class ComposeSoaBatch {
  public:
-  explicit ComposeSoaBatch(bool with_jacobians)
-      : arrays_(std::make_shared<simd::ComposeArrays>(kBatch, with_jacobians)) {
+  explicit ComposeSoaBatch(bool with_jacobians, simd::JacobianRows rows_of_J = simd::JacobianRows::full)
+      : arrays_(std::make_shared<simd::ComposeArrays>(kBatch, with_jacobians, rows_of_J)) {
     const std::vector<Pose> t1 = generic_poses(0), t2 = generic_poses(1);
     for (std::size_t i = 0; i < kBatch; ++i) arrays_->set_input(i, t1[i], t2[i]);
     rows_ = arrays_->rows();
@@ -83,8 +84,8 @@ class ComposeSoaBatch {
   simd::ComposeRows rows_;
 };
 
-void compose_soa(benchmark::State& state, bool with_jacobians) {
-  ComposeSoaBatch batch(with_jacobians);
+void compose_soa(benchmark::State& state, bool with_jacobians, simd::JacobianRows rows_of_J) {
+  ComposeSoaBatch batch(with_jacobians, rows_of_J);
   for (auto _ : state) batch.run();
   count_poses(state, kBatch);
 }
@@ -180,7 +181,9 @@ void register_compose_benchmarks() {
   add("floor/6_sincos_3_atan2", floor_6_sincos_3_atan2);
   add("floor/6_sincos_3_atan2_vector", floor_6_sincos_3_atan2_vector);
   for (bool with_jacobians : {false, true})
-    add(std::string("compose_soa/simd") + (with_jacobians ? "/pose+J" : "/pose"), compose_soa, with_jacobians);
+    add(std::string("compose_soa/simd") + (with_jacobians ? "/pose+J" : "/pose"), compose_soa, with_jacobians,
+        simd::JacobianRows::full);
+  add("compose_soa/simd/pose+J_compact", compose_soa, true, simd::JacobianRows::compact);
   std::vector<const Implementation*> composers;
   for (const Implementation* impl : registry())
     if (impl->compose != nullptr) composers.push_back(impl);

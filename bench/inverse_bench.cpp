@@ -3,6 +3,7 @@
 //                                            poses, in the registry's layout (AoS)
 //   inverse_soa/simd/...                     the same for simd in its own
 //                                            layout: structure of arrays
+//                                            (+J_compact: J's computed rows only)
 //   latency/NAME/pose, latency/NAME/pose+J   the scalar entry, one pose at a time,
 //                                            each call waiting for the one before
 //   floor/3_sincos_3_atan2                   what any (-)t costs at least: glibc,
@@ -66,7 +67,8 @@ void inverse_batch(benchmark::State& state, const Implementation* impl, bool wit
 // (The rows are shared by copies: benchmarks are registered by value.)
 class SoaBatch {
  public:
-  explicit SoaBatch(bool with_jacobian) : arrays_(std::make_shared<simd::InverseArrays>(kBatch, with_jacobian)) {
+  explicit SoaBatch(bool with_jacobian, simd::JacobianRows rows_of_J = simd::JacobianRows::full)
+      : arrays_(std::make_shared<simd::InverseArrays>(kBatch, with_jacobian, rows_of_J)) {
     const std::vector<Pose> poses = generic_poses();
     for (std::size_t i = 0; i < kBatch; ++i) arrays_->set_input(i, poses[i]);
     rows_ = arrays_->rows();
@@ -82,8 +84,8 @@ class SoaBatch {
   simd::InverseRows rows_;
 };
 
-void inverse_soa(benchmark::State& state, bool with_jacobian) {
-  SoaBatch batch(with_jacobian);
+void inverse_soa(benchmark::State& state, bool with_jacobian, simd::JacobianRows rows_of_J) {
+  SoaBatch batch(with_jacobian, rows_of_J);
   for (auto _ : state) batch.run();
   count_poses(state, kBatch);
 }
@@ -200,7 +202,9 @@ void register_inverse_benchmarks() {
       add_on(1, 1, name, paired<Batch, ScalarFloor>, Batch(impl, true), ScalarFloor());
   }
   for (bool with_jacobian : {false, true})
-    add(std::string("inverse_soa/simd") + (with_jacobian ? "/pose+J" : "/pose"), inverse_soa, with_jacobian);
+    add(std::string("inverse_soa/simd") + (with_jacobian ? "/pose+J" : "/pose"), inverse_soa, with_jacobian,
+        simd::JacobianRows::full);
+  add("inverse_soa/simd/pose+J_compact", inverse_soa, true, simd::JacobianRows::compact);
   // The same pairs for what the speed targets compare, not gated: the ratios
   // between implementations that bench.md's targets take from these pairs
   // survive the machine's changes of pace, which separate medians do not.

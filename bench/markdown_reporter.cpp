@@ -148,7 +148,9 @@ void MarkdownReporter::compose_markdown(std::ostream& md) const {
        << " |\n";
   }
   md << "| simd batch (+) with J1, J2, own rows / its vector floor | - | - | "
-     << shown(quotient(ns_per_pose("compose_soa/simd/pose+J", 1), vector_floor)) << " | |\n";
+     << shown(quotient(ns_per_pose("compose_soa/simd/pose+J", 1), vector_floor)) << " | |\n"
+     << "| the same with the compact J1, J2 (their 31 computed rows) / its vector floor | - | - | "
+     << shown(quotient(ns_per_pose("compose_soa/simd/pose+J_compact", 1), vector_floor)) << " | |\n";
   md << "\n| implementation | pose, 1 thread | pose, 2 threads | pose + J, 1 thread | pose + J, 2 threads | pose + J / "
         "floor | latency, pose + J |\n|---|---|---|---|---|---|---|\n";
   std::vector<std::string> names;
@@ -261,7 +263,8 @@ void MarkdownReporter::Finalize() {
      << "x for pose + J. simd through the registry's AoS spans: " << ratio(analytic_j, get("inverse/simd/pose+J", 1))
      << "x for pose + J.\n"
      << "- simd (SoA) pose + J is " << ratio(soa_j, vector_floor) << "x its vector floor and "
-     << ratio(soa_j, scalar_floor) << "x the scalar floor.\n"
+     << ratio(soa_j, scalar_floor) << "x the scalar floor; with the compact J (its 26 computed rows, `JacobianRows::compact`) "
+     << ratio(get("inverse_soa/simd/pose+J_compact", 1), vector_floor) << "x its vector floor.\n"
      << "- 2 threads / 1 thread, simd (SoA) pose + J: " << ratio(soa_j, soa_j2) << ".\n"
      << "- Latency of the scalar entry (a batch of one), pose + J: simd " << number(get("latency/simd/pose+J", 1))
      << " ns, analytic " << number(get("latency/analytic/pose+J", 1)) << " ns.\n\n"

@@ -165,6 +165,52 @@ TEST(Simd, ComposeStructureOfArraysEntryAgreesBitwiseWithScalarEntryAtEveryLevel
   });
 }
 
+// The structure of J(-), J1(+) and J2(+) (simd.hpp) is what the kernels
+// compute wherever the status is not invalid_input, and the compact rows
+// (structural rows left null) give the full rows' matrices bit for bit.
+bool follows_structure(const Jacobian& J, const simd::JacobianStructure& structure) {
+  for (std::size_t k = 0; k < 36; ++k)
+    if (structure[k] != simd::kComputed &&
+        !same_bits(J(static_cast<Eigen::Index>(k / 6), static_cast<Eigen::Index>(k % 6)), structure[k]))
+      return false;
+  return true;
+}
+
+TEST(Simd, CompactJacobianRowsAreTheFullRowsAtEveryLevel) {
+  for (const Level level : supported_levels()) {
+    const AtLevel at(level);
+    ASSERT_TRUE(at.ok());
+    const bool passed = rc::check(std::string("compact J at ") + std::string(simd::to_string(level)), [] {
+      const std::vector<Pose> poses = *mixed_batch();
+      simd::InverseArrays full(poses.size(), true), compact(poses.size(), true, simd::JacobianRows::compact);
+      for (std::size_t i = 0; i < poses.size(); ++i) full.set_input(i, poses[i]), compact.set_input(i, poses[i]);
+      simd::inverse_rows(full.rows(), poses.size());
+      simd::inverse_rows(compact.rows(), poses.size());
+      for (std::size_t i = 0; i < poses.size(); ++i) {
+        if (full.status[i] == Status::invalid_input) continue;
+        RC_ASSERT(follows_structure(full.jacobian(i), simd::kInverseJacobianStructure));
+        RC_ASSERT(same_bits(compact.jacobian(i), full.jacobian(i)));
+      }
+      const std::vector<std::pair<Pose, Pose>> pairs = *mixed_pairs();
+      simd::ComposeArrays full2(pairs.size(), true), compact2(pairs.size(), true, simd::JacobianRows::compact);
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        full2.set_input(i, pairs[i].first, pairs[i].second);
+        compact2.set_input(i, pairs[i].first, pairs[i].second);
+      }
+      simd::compose_rows(full2.rows(), pairs.size());
+      simd::compose_rows(compact2.rows(), pairs.size());
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        if (full2.status[i] == Status::invalid_input) continue;
+        RC_ASSERT(follows_structure(full2.jacobian_1(i), simd::kComposeJacobian1Structure));
+        RC_ASSERT(follows_structure(full2.jacobian_2(i), simd::kComposeJacobian2Structure));
+        RC_ASSERT(same_bits(compact2.jacobian_1(i), full2.jacobian_1(i)));
+        RC_ASSERT(same_bits(compact2.jacobian_2(i), full2.jacobian_2(i)));
+      }
+    });
+    EXPECT_TRUE(passed) << simd::to_string(level);
+  }
+}
+
 TEST(Simd, IsRegisteredAndRunsAtTheBestLevel) {
   ASSERT_NE(find_implementation("simd"), nullptr);
   EXPECT_TRUE(simd::supported(Level::scalar));

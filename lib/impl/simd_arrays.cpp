@@ -17,9 +17,10 @@ Rows::Rows(std::size_t rows, std::size_t count) : stride_(padded_stride(count)) 
 
 void Rows::AlignedDelete::operator()(double* p) const { ::operator delete[](p, std::align_val_t{kAlignment}); }
 
-InverseArrays::InverseArrays(std::size_t count_, bool with_jacobian_)
+InverseArrays::InverseArrays(std::size_t count_, bool with_jacobian_, JacobianRows rows_of_J_)
     : count(count_),
       with_jacobian(with_jacobian_),
+      rows_of_J(with_jacobian_ ? rows_of_J_ : JacobianRows::none),
       t(6, count_),
       pose(6, count_),
       J(with_jacobian_ ? 36 : 0, count_),
@@ -32,11 +33,23 @@ void InverseArrays::set_input(std::size_t i, const Pose& input) {
 
 namespace {
 
-// Entry (r, c) of pose i's J in row 6 r + c.
-Jacobian jacobian_from_rows(const Rows& J, std::size_t i) {
+// Entry (r, c) of pose i's J in row 6 r + c, or the structure's constant
+// where the rows are compact.
+Jacobian jacobian_from_rows(const Rows& J, std::size_t i, JacobianRows rows_of_J, const JacobianStructure& structure) {
   Jacobian M;
-  for (std::size_t k = 0; k < 36; ++k) M(static_cast<Eigen::Index>(k / 6), static_cast<Eigen::Index>(k % 6)) = J[k][i];
+  for (std::size_t k = 0; k < 36; ++k) {
+    const bool constant = rows_of_J == JacobianRows::compact && structure[k] != kComputed;
+    M(static_cast<Eigen::Index>(k / 6), static_cast<Eigen::Index>(k % 6)) = constant ? structure[k] : J[k][i];
+  }
   return M;
+}
+
+// The rows of J that are stored: every one, or the computed ones.
+void view_jacobian_rows(Rows& J, JacobianRows rows_of_J, const JacobianStructure& structure,
+                        std::array<double*, 36>& view) {
+  if (rows_of_J == JacobianRows::none) return;
+  for (std::size_t k = 0; k < 36; ++k)
+    view[k] = rows_of_J == JacobianRows::compact && structure[k] != kComputed ? nullptr : J[k];
 }
 
 PoseResult result_from_rows(const Rows& pose, const std::vector<double>& cos_pitch, const std::vector<Status>& status,
@@ -50,7 +63,9 @@ PoseResult result_from_rows(const Rows& pose, const std::vector<double>& cos_pit
 
 PoseResult InverseArrays::result(std::size_t i) const { return result_from_rows(pose, cos_pitch, status, i); }
 
-Jacobian InverseArrays::jacobian(std::size_t i) const { return jacobian_from_rows(J, i); }
+Jacobian InverseArrays::jacobian(std::size_t i) const {
+  return jacobian_from_rows(J, i, rows_of_J, kInverseJacobianStructure);
+}
 
 InverseRows InverseArrays::rows() {
   InverseRows r{};
@@ -60,14 +75,14 @@ InverseRows InverseArrays::rows() {
   }
   r.cos_pitch = cos_pitch.data();
   r.status = status.data();
-  if (with_jacobian)
-    for (std::size_t k = 0; k < 36; ++k) r.J[k] = J[k];
+  view_jacobian_rows(J, rows_of_J, kInverseJacobianStructure, r.J);
   return r;
 }
 
-ComposeArrays::ComposeArrays(std::size_t count_, bool with_jacobians_)
+ComposeArrays::ComposeArrays(std::size_t count_, bool with_jacobians_, JacobianRows rows_of_J_)
     : count(count_),
       with_jacobians(with_jacobians_),
+      rows_of_J(with_jacobians_ ? rows_of_J_ : JacobianRows::none),
       t1(6, count_),
       t2(6, count_),
       pose(6, count_),
@@ -84,8 +99,12 @@ void ComposeArrays::set_input(std::size_t i, const Pose& first, const Pose& seco
 }
 
 PoseResult ComposeArrays::result(std::size_t i) const { return result_from_rows(pose, cos_pitch, status, i); }
-Jacobian ComposeArrays::jacobian_1(std::size_t i) const { return jacobian_from_rows(J1, i); }
-Jacobian ComposeArrays::jacobian_2(std::size_t i) const { return jacobian_from_rows(J2, i); }
+Jacobian ComposeArrays::jacobian_1(std::size_t i) const {
+  return jacobian_from_rows(J1, i, rows_of_J, kComposeJacobian1Structure);
+}
+Jacobian ComposeArrays::jacobian_2(std::size_t i) const {
+  return jacobian_from_rows(J2, i, rows_of_J, kComposeJacobian2Structure);
+}
 
 ComposeRows ComposeArrays::rows() {
   ComposeRows r{};
@@ -96,11 +115,8 @@ ComposeRows ComposeArrays::rows() {
   }
   r.cos_pitch = cos_pitch.data();
   r.status = status.data();
-  if (with_jacobians)
-    for (std::size_t k = 0; k < 36; ++k) {
-      r.J1[k] = J1[k];
-      r.J2[k] = J2[k];
-    }
+  view_jacobian_rows(J1, rows_of_J, kComposeJacobian1Structure, r.J1);
+  view_jacobian_rows(J2, rows_of_J, kComposeJacobian2Structure, r.J2);
   return r;
 }
 

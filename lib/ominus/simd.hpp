@@ -43,8 +43,49 @@ inline Level active_level() {
 // change, when the CPU does not support it.
 bool use_level(Level level);
 
+// The structure of each Jacobian, row-major (entry (r, c) at 6 r + c): the
+// value of an entry that is the same constant for every pose whose status
+// is not invalid_input (structural zeros, and the identity block of J1(+)),
+// kComputed where it depends on the pose.  Checked against the kernels by
+// props/simd_test.cpp.
+inline constexpr signed char kComputed = -1;
+using JacobianStructure = std::array<signed char, 36>;
+// From 36 characters, row by row: '0', '1', or '*' where computed.
+constexpr JacobianStructure structure_of(const char (&rows)[37]) {
+  JacobianStructure s{};
+  for (std::size_t k = 0; k < 36; ++k) s[k] = rows[k] == '*' ? kComputed : static_cast<signed char>(rows[k] - '0');
+  return s;
+}
+// J(-): the lower-left block and d x' / d psi are zero.
+inline constexpr JacobianStructure kInverseJacobianStructure = structure_of(
+    "***0**"
+    "******"
+    "******"
+    "000***"
+    "000***"
+    "000***");
+// J1(+): I beside -[R1 p2]x E_s (zero in its corner); the angle rows have no
+// yaw1 column but d yaw3 / d yaw1.
+inline constexpr JacobianStructure kComposeJacobian1Structure = structure_of(
+    "100***"
+    "010***"
+    "001**0"
+    "000**0"
+    "000**0"
+    "000***");
+// J2(+): R1 beside zeros; the angle rows have no roll2 column but d roll3 / d roll2.
+inline constexpr JacobianStructure kComposeJacobian2Structure = structure_of(
+    "***000"
+    "***000"
+    "***000"
+    "000***"
+    "0000**"
+    "0000**");
+
 // Structure of arrays: entry k of pose i is rows[k][i].  J holds the rows of
-// J(-) row-major (entry (r, c) in J[6 r + c]); all null: no Jacobian.
+// J(-) row-major (entry (r, c) in J[6 r + c]); all null: no Jacobian.  A
+// null row is not stored: leaving the structural entries' rows null (see
+// kInverseJacobianStructure) is the compact output, 26 rows of 36.
 struct InverseRows {
   std::array<const double*, 6> t;
   std::array<double*, 6> pose;
@@ -57,7 +98,8 @@ struct InverseRows {
 void inverse_rows(const InverseRows& rows, std::size_t count);
 
 // The same for (+): entry k of pair i is t1[k][i] and t2[k][i]; J1 and J2 as
-// InverseRows' J, each all null when not wanted.
+// InverseRows' J, each all null when not wanted, null rows not stored (the
+// compact output leaves the structural ones null: 15 rows of J1, 16 of J2).
 struct ComposeRows {
   std::array<const double*, 6> t1, t2;
   std::array<double*, 6> pose;
@@ -107,11 +149,16 @@ class Rows {
   std::unique_ptr<double[], AlignedDelete> data_;
 };
 
+// What arrays hold of J: nothing, every row, or the computed rows only.
+enum class JacobianRows : std::uint8_t { none, full, compact };
+
 // Input and output rows for `count` poses, and the InverseRows that views them.
+// jacobian(i) gives the structural entries from the structure when compact.
 struct InverseArrays {
-  InverseArrays(std::size_t count, bool with_jacobian);
+  InverseArrays(std::size_t count, bool with_jacobian, JacobianRows rows_of_J = JacobianRows::full);
   std::size_t count;
   bool with_jacobian;
+  JacobianRows rows_of_J;
   Rows t, pose, J;
   std::vector<double> cos_pitch;
   std::vector<Status> status;
@@ -124,9 +171,10 @@ struct InverseArrays {
 
 // Input and output rows for `count` pairs, and the ComposeRows that views them.
 struct ComposeArrays {
-  ComposeArrays(std::size_t count, bool with_jacobians);
+  ComposeArrays(std::size_t count, bool with_jacobians, JacobianRows rows_of_J = JacobianRows::full);
   std::size_t count;
   bool with_jacobians;
+  JacobianRows rows_of_J;
   Rows t1, t2, pose, J1, J2;
   std::vector<double> cos_pitch;
   std::vector<Status> status;

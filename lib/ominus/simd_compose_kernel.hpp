@@ -81,10 +81,13 @@ template <class V>
     rows.status[i + j] = ((finite_bits >> j) & 1) == 0    ? Status::invalid_input
                          : ((regular_bits >> j) & 1) != 0 ? Status::ok
                                                           : Status::singular;
-  if (rows.J1[0] != nullptr)
-    compose_jacobian_1(f, out, [&](int row, int column, const V& value) { store(rows.J1[6 * row + column], value); });
-  if (rows.J2[0] != nullptr)
-    compose_jacobian_2(f, out, [&](int row, int column, const V& value) { store(rows.J2[6 * row + column], value); });
+  const auto into = [&](const std::array<double*, 36>& J) {
+    return [&](int row, int column, const V& value) {
+      if (double* out_row = J[6 * row + column]) store(out_row, value);
+    };
+  };
+  if (any_row(rows.J1)) compose_jacobian_1(f, out, into(rows.J1));
+  if (any_row(rows.J2)) compose_jacobian_2(f, out, into(rows.J2));
 }
 
 }  // namespace kernel_detail

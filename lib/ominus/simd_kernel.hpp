@@ -61,6 +61,11 @@ SinCosOf<V> sin_cos_lane_by_lane(const V& x, SleefSinCos sleef_sin_cos) {
 
 namespace kernel_detail {
 
+// Whether any row of a J is wanted (a null row is not stored).
+inline bool any_row(const std::array<double*, 36>& J) {
+  return std::any_of(J.begin(), J.end(), [](const double* row) { return row != nullptr; });
+}
+
 // Poses i .. i+n-1 (n <= Lanes<V>::count): lanes past n are zeros in, and not
 // stored out, so one pose alone goes through the same arithmetic as in a batch.
 // Flattened: the formulas' small functions pass vectors by value, and each
@@ -94,9 +99,10 @@ template <class V>
     rows.status[i + j] = ((finite_bits >> j) & 1) == 0    ? Status::invalid_input
                          : ((regular_bits >> j) & 1) != 0 ? Status::ok
                                                           : Status::singular;
-  if (rows.J[0] == nullptr) return;
-  inverse_jacobian(e, r, p, y, a, t[kX], t[kY], t[kZ], pose[kY], pose[kZ],
-                   [&](int row, int column, const V& value) { store(rows.J[6 * row + column], value); });
+  if (!any_row(rows.J)) return;
+  inverse_jacobian(e, r, p, y, a, t[kX], t[kY], t[kZ], pose[kY], pose[kZ], [&](int row, int column, const V& value) {
+    if (double* out = rows.J[6 * row + column]) store(out, value);
+  });
 }
 
 }  // namespace kernel_detail
