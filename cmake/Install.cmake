@@ -11,6 +11,7 @@ install(TARGETS ominus_core ominus_oracle ominus_warnings EXPORT ominusTargets
 install(EXPORT ominusTargets NAMESPACE ominus:: DESTINATION ${OMINUS_CMAKE_DIR})
 install(FILES include/ominus/pose.hpp include/ominus/implementation.hpp include/ominus/compose.hpp
               include/ominus/conventions.hpp include/ominus/ominus.hpp include/ominus/oracle.hpp
+              include/ominus/simd.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ominus)
 
 # The checks: ominus::verify, ominus::cli, the tool (RapidCheck and GoogleTest on their lines).

@@ -12,6 +12,7 @@ deb=$(ls "$work"/*.deb)
 echo "package: $(basename "$deb")"
 dpkg-deb -c "$deb" > "$work/contents.txt"
 for path in ./usr/include/ominus/ominus.hpp ./usr/include/ominus/conventions.hpp ./usr/include/ominus/verify.hpp \
+            ./usr/include/ominus/simd.hpp \
             ./usr/bin/ominus ./usr/lib/libominus.so ./usr/lib/libominus_oracle.so ./usr/lib/libominus_verify.a \
             ./usr/lib/cmake/ominus/ominusConfig.cmake ./usr/lib/cmake/ominus/ominusConfigVersion.cmake \
             ./usr/lib/cmake/ominus/ominusTargets.cmake ./usr/lib/cmake/ominus/OminusChecks.cmake \

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <numbers>
 #include <ominus/ominus.hpp>
+#include <ominus/simd.hpp>
 #include <vector>
 
 int main() {
@@ -31,7 +32,14 @@ int main() {
   std::vector<ominus::Jacobian> J_landmark(landmarks.size());
   ominus::compose_many(robots, landmarks, seen, {}, J_landmark);
   const bool batch_agrees = seen.back().pose == relative.pose && J_landmark.back() == J2;
-  std::cout << "batch of " << seen.size() << " landmarks agrees with one at a time: " << std::boolalpha << batch_agrees
-            << "\n";
-  return relative.pose.allFinite() && J_relative.allFinite() && batch_agrees ? 0 : 1;
+
+  // The same in rows (structure of arrays), J compact: only its computed rows are stored.
+  ominus::simd::ComposeArrays rows(landmarks.size(), true, ominus::simd::JacobianRows::compact);
+  for (std::size_t i = 0; i < landmarks.size(); ++i) rows.set_input(i, robots[i], landmarks[i]);
+  ominus::simd::compose_rows(rows.rows(), landmarks.size());
+  const bool rows_agree = rows.result(7).pose == relative.pose && rows.jacobian_2(7) == J2;
+
+  std::cout << "batch of " << seen.size() << " landmarks agrees with one at a time: " << std::boolalpha
+            << (batch_agrees && rows_agree) << "\n";
+  return relative.pose.allFinite() && J_relative.allFinite() && batch_agrees && rows_agree ? 0 : 1;
 }

@@ -69,9 +69,11 @@ struct Lanes<Vec> {
       _mm512_mask_storeu_pd(row, first(n), value.v);
   }
   // Into a matrix (16-byte aligned at best): two 256-bit halves, of which
-  // fewer cross a cache line than 512-bit stores do.
+  // fewer cross a cache line than 512-bit stores do.  (Zero-masked
+  // extracts: the plain ones, and the cast, start from an undefined register.)
   static void store_to_matrix(double* out, Vec value, std::size_t n) {
-    const __m256d low = _mm512_castpd512_pd256(value.v), high = _mm512_extractf64x4_pd(value.v, 1);
+    const __m256d low = _mm512_maskz_extractf64x4_pd(0xF, value.v, 0);
+    const __m256d high = _mm512_maskz_extractf64x4_pd(0xF, value.v, 1);
     if (n == count) {
       _mm256_storeu_pd(out, low);
       _mm256_storeu_pd(out + 4, high);

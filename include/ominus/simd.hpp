@@ -1,9 +1,15 @@
-// The SIMD batch implementation of (-)t and (+) (lib/impl/simd*.cpp): the
-// formulas of `analytic` (inverse_rotation.hpp, lock_angles.hpp,
-// inverse_jacobian.hpp; compose_form.hpp, compose_lock.hpp) on vectors of
-// poses in structure-of-arrays layout, with SLEEF's 1-ulp sine,
+// Structure-of-arrays (+) and (-)t: the `simd` implementation's own entry
+// points, for callers that keep poses as rows (entry k of pose i in
+// row k at i) and want the fastest batch there is.  The formulas of `analytic`
+// (the recommended (-)t and (+)) on vectors of poses with SLEEF's 1-ulp sine,
 // cosine and atan2, at the widest instruction set the CPU has (chosen at run
-// time: AVX-512, AVX2 + FMA, or one lane with glibc, which is `analytic`).
+// time: AVX-512, AVX2 + FMA, or one lane with glibc, which is `analytic`);
+// every lane gives bit for bit what ominus::inverse / ominus::compose give
+// for its pose.  J may come compact: only its computed rows.
+//
+//   ominus::simd::ComposeArrays pairs(n, true, ominus::simd::JacobianRows::compact);
+//   for (i ...) pairs.set_input(i, t1[i], t2[i]);
+//   ominus::simd::compose_rows(pairs.rows(), n);   // pairs.result(i), pairs.jacobian_1(i), ...
 #pragma once
 
 #include <array>
