@@ -51,7 +51,8 @@ OutputEntriesOf<V> with_extended_entries_near_lock(OutputEntriesOf<V> e, const P
 
 // Pairs i .. i+n-1 (n <= Lanes<V>::count), as inverse_lanes: lanes past n are
 // zeros in and not stored out.
-template <class V>
+// kStored: of J1's and J2's rows together (some: each J tested, then each row).
+template <class V, StoredRows kStored>
 [[gnu::flatten]] void compose_lanes(const ComposeRows& rows, std::size_t i, std::size_t n) {
   using L = Lanes<V>;
   PoseOf<V> t1, t2;
@@ -81,20 +82,25 @@ template <class V>
     rows.status[i + j] = ((finite_bits >> j) & 1) == 0    ? Status::invalid_input
                          : ((regular_bits >> j) & 1) != 0 ? Status::ok
                                                           : Status::singular;
-  const auto into = [&](const std::array<double*, 36>& J) {
-    return [&](int row, int column, const V& value) {
-      if (double* out_row = J[6 * row + column]) store(out_row, value);
-    };
-  };
-  if (any_row(rows.J1)) compose_jacobian_1(f, out, into(rows.J1));
-  if (any_row(rows.J2)) compose_jacobian_2(f, out, into(rows.J2));
+  if constexpr (kStored == StoredRows::every) {
+    compose_jacobian_1(f, out, into_rows<kStored>(rows.J1, store));
+    compose_jacobian_2(f, out, into_rows<kStored>(rows.J2, store));
+  } else if constexpr (kStored == StoredRows::some) {
+    if (stored_rows(rows.J1) != StoredRows::none) compose_jacobian_1(f, out, into_rows<kStored>(rows.J1, store));
+    if (stored_rows(rows.J2) != StoredRows::none) compose_jacobian_2(f, out, into_rows<kStored>(rows.J2, store));
+  }
 }
 
 }  // namespace kernel_detail
 
 template <class V>
 void compose_rows_with(const ComposeRows& rows, std::size_t count) {
-  for_each_vector<V>(count, [&](std::size_t i, std::size_t n) { kernel_detail::compose_lanes<V>(rows, i, n); });
+  using kernel_detail::StoredRows;
+  const StoredRows J1 = kernel_detail::stored_rows(rows.J1), J2 = kernel_detail::stored_rows(rows.J2);
+  kernel_detail::with_stored_rows(J1 == J2 ? J1 : StoredRows::some, [&]<StoredRows kStored>() {
+    for_each_vector<V>(count,
+                       [&](std::size_t i, std::size_t n) { kernel_detail::compose_lanes<V, kStored>(rows, i, n); });
+  });
 }
 
 // The instantiations, one per level.

@@ -61,16 +61,42 @@ SinCosOf<V> sin_cos_lane_by_lane(const V& x, SleefSinCos sleef_sin_cos) {
 
 namespace kernel_detail {
 
-// Whether any row of a J is wanted (a null row is not stored).
-inline bool any_row(const std::array<double*, 36>& J) {
-  return std::any_of(J.begin(), J.end(), [](const double* row) { return row != nullptr; });
+// Which rows of a J are stored (a null row is not): decided once per call,
+// so that the full output pays no test per entry.
+enum class StoredRows : std::uint8_t { none, every, some };
+inline StoredRows stored_rows(const std::array<double*, 36>& J) {
+  const auto stored = std::count_if(J.begin(), J.end(), [](const double* row) { return row != nullptr; });
+  return stored == 0 ? StoredRows::none : stored == 36 ? StoredRows::every : StoredRows::some;
+}
+
+// put(row, column, value) for a J's entries into its rows, through `store`.
+template <StoredRows kStored, class Store>
+auto into_rows(const std::array<double*, 36>& J, Store& store) {
+  return [&J, &store](int row, int column, const auto& value) {
+    double* out = J[static_cast<std::size_t>(6 * row + column)];
+    if (kStored == StoredRows::every || out != nullptr) store(out, value);
+  };
+}
+
+// f.template operator()<kStored>() with kStored the constant of `stored`.
+template <class F>
+void with_stored_rows(StoredRows stored, F&& f) {
+  switch (stored) {
+    case StoredRows::none:
+      return f.template operator()<StoredRows::none>();
+    case StoredRows::every:
+      return f.template operator()<StoredRows::every>();
+    case StoredRows::some:
+      break;
+  }
+  f.template operator()<StoredRows::some>();
 }
 
 // Poses i .. i+n-1 (n <= Lanes<V>::count): lanes past n are zeros in, and not
 // stored out, so one pose alone goes through the same arithmetic as in a batch.
 // Flattened: the formulas' small functions pass vectors by value, and each
 // call they are not inlined into costs a trip through the stack.
-template <class V>
+template <class V, StoredRows kStored>
 [[gnu::flatten]] void inverse_lanes(const InverseRows& rows, std::size_t i, std::size_t n) {
   using L = Lanes<V>;
   std::array<V, 6> t;
@@ -99,10 +125,8 @@ template <class V>
     rows.status[i + j] = ((finite_bits >> j) & 1) == 0    ? Status::invalid_input
                          : ((regular_bits >> j) & 1) != 0 ? Status::ok
                                                           : Status::singular;
-  if (!any_row(rows.J)) return;
-  inverse_jacobian(e, r, p, y, a, t[kX], t[kY], t[kZ], pose[kY], pose[kZ], [&](int row, int column, const V& value) {
-    if (double* out = rows.J[6 * row + column]) store(out, value);
-  });
+  if constexpr (kStored != StoredRows::none)
+    inverse_jacobian(e, r, p, y, a, t[kX], t[kY], t[kZ], pose[kY], pose[kZ], into_rows<kStored>(rows.J, store));
 }
 
 }  // namespace kernel_detail
@@ -118,7 +142,10 @@ void for_each_vector(std::size_t count, F f) {
 
 template <class V>
 void inverse_rows_with(const InverseRows& rows, std::size_t count) {
-  for_each_vector<V>(count, [&](std::size_t i, std::size_t n) { kernel_detail::inverse_lanes<V>(rows, i, n); });
+  kernel_detail::with_stored_rows(kernel_detail::stored_rows(rows.J), [&]<kernel_detail::StoredRows kStored>() {
+    for_each_vector<V>(count,
+                       [&](std::size_t i, std::size_t n) { kernel_detail::inverse_lanes<V, kStored>(rows, i, n); });
+  });
 }
 
 // jacobians_from_rows (simd.hpp) at this level: a square of lanes at a time
