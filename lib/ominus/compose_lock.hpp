@@ -5,7 +5,8 @@
 // n3y, o3z, a3z) are O(c3) but sums of O(1) products of R1's and R2's entries:
 // in double they carry absolute errors ~u, relative ~u / c3.  Where the double
 // estimate of c3 is small they are therefore evaluated again from the input
-// angles with more bits (compose_lock.cpp): in double-double, whose absolute
+// angles with more bits (compose_lock.cpp; only the factor M of
+// R3 = Rz(yaw1) M Rx(roll2) needs them, from four of the six angles): in double-double, whose absolute
 // error ~2^-72 leaves them accurate to u / 16 down to c3 ~ 2^-16, and below
 // that in 113-bit floating point, absolute error ~1e-34, accurate to u down to
 // c3 ~ 1e-18 (1 - |a_x| ~ 1e-36).  The angles are then atan2 of the
@@ -77,9 +78,11 @@ OutputEntriesOf<S> output_entries_of(const ComposeProductsOf<S>& f) {
                               roll2.c);
 }
 
-// Those of R1 R2 in double-double or 113 bits, from the input angles (roll,
-// pitch, yaw of t1, then of t2).
-OutputEntries extended_output_entries(const EulerAngles<double>& angles1, const EulerAngles<double>& angles2);
+// Those of R1 R2, what cancels in double-double or 113 bits, from the input
+// angles (roll, pitch, yaw of t1, then of t2) and the double sines and
+// cosines of yaw1 and roll2 (compose_lock.cpp).
+OutputEntries extended_output_entries(const EulerAngles<double>& angles1, const EulerAngles<double>& angles2,
+                                      SinCos yaw1, SinCos roll2);
 
 // The output's three atan2 through Math (transcendentals.hpp), in one call.
 template <class Math = OneAtATime, class S>
@@ -96,7 +99,8 @@ inline EulerAngles<double> angles_of(const Pose& t) { return {t[kRoll], t[kPitch
 template <class Math = OneAtATime>
 ComposeOutput accurate_compose_output(const Pose& t1, const Pose& t2, const ComposeProducts& f) {
   OutputEntries e = output_entries_of(f);
-  if (e.cos_pitch < kComposeExtendedBelowCosPitch) e = extended_output_entries(angles_of(t1), angles_of(t2));
+  if (e.cos_pitch < kComposeExtendedBelowCosPitch)
+    e = extended_output_entries(angles_of(t1), angles_of(t2), f.a1.yaw, f.a2.roll);
   return compose_output_from_entries<Math>(e);
 }
 

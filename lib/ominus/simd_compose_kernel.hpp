@@ -26,22 +26,26 @@ std::array<S*, 10> fields_of(OutputEntriesOf<S>& e) {
 
 // e, with the lanes whose c3 is small given the extended entries of their pair.
 template <class V>
-OutputEntriesOf<V> with_extended_entries_near_lock(OutputEntriesOf<V> e, const PoseOf<V>& t1, const PoseOf<V>& t2) {
+OutputEntriesOf<V> with_extended_entries_near_lock(OutputEntriesOf<V> e, const PoseOf<V>& t1, const PoseOf<V>& t2,
+                                                   const ComposeProductsOf<V>& products) {
   using L = Lanes<V>;
   constexpr std::size_t lanes = L::count;
   const unsigned near = L::bits(e.cos_pitch < kComposeExtendedBelowCosPitch);
   if (near == 0) return e;
-  double angles[6][lanes], values[10][lanes];
+  double angles[6][lanes], yaw1[2][lanes], roll2[2][lanes], values[10][lanes];
   for (std::size_t k = 0; k < 3; ++k) {
     L::store(angles[k], t1[kRoll + k], lanes);
     L::store(angles[3 + k], t2[kRoll + k], lanes);
   }
+  L::store(yaw1[0], products.a1.yaw.s, lanes), L::store(yaw1[1], products.a1.yaw.c, lanes);
+  L::store(roll2[0], products.a2.roll.s, lanes), L::store(roll2[1], products.a2.roll.c, lanes);
   const std::array<V*, 10> fields = fields_of(e);
   for (std::size_t f = 0; f < 10; ++f) L::store(values[f], *fields[f], lanes);
   for (std::size_t j = 0; j < lanes; ++j) {
     if (((near >> j) & 1) == 0) continue;
-    OutputEntries extended = extended_output_entries({angles[0][j], angles[1][j], angles[2][j]},
-                                                     {angles[3][j], angles[4][j], angles[5][j]});
+    OutputEntries extended =
+        extended_output_entries({angles[0][j], angles[1][j], angles[2][j]}, {angles[3][j], angles[4][j], angles[5][j]},
+                                {yaw1[0][j], yaw1[1][j]}, {roll2[0][j], roll2[1][j]});
     const std::array<double*, 10> lane = fields_of(extended);
     for (std::size_t f = 0; f < 10; ++f) values[f][j] = *lane[f];
   }
@@ -72,7 +76,7 @@ template <class V, StoredRows kStored>
 
   const ComposeProductsOf<V> f = compose_products<OneAtATime>(t1, t2);
   const ComposeOutputOf<V> out =
-      compose_output_from_entries<OneAtATime>(with_extended_entries_near_lock(output_entries_of(f), t1, t2));
+      compose_output_from_entries<OneAtATime>(with_extended_entries_near_lock(output_entries_of(f), t1, t2, f));
   const std::array<V, 6> pose{f.R1p2[0] + t1[kX], f.R1p2[1] + t1[kY], f.R1p2[2] + t1[kZ],
                               out.angles.roll,    out.angles.pitch,   out.angles.yaw};
   for (std::size_t k = 0; k < 6; ++k) store(rows.pose[k], pose[k]);
