@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <new>
 #include <stdexcept>
@@ -73,6 +74,8 @@ void Implementation::inverse_many(std::span<const Pose> poses, std::span<PoseRes
 
 void Implementation::compose_many(std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
                                   std::span<Jacobian> J1, std::span<Jacobian> J2) const {
+  assert(t2.size() == t1.size() && out.size() == t1.size());
+  assert((J1.empty() || J1.size() == t1.size()) && (J2.empty() || J2.size() == t1.size()));
   if (compose_batch != nullptr) {
     compose_batch(t1, t2, out, J1, J2);
     return;

@@ -143,10 +143,15 @@ TEST(Simd, ComposeBatchEntryAgreesBitwiseWithScalarEntryAtEveryLevel) {
                                                      std::span<PoseResult> out, std::span<Jacobian> J1,
                                                      std::span<Jacobian> J2) {
     simd_impl().compose_many(t1, t2, out, J1, J2);
-    // Without J the same values.
-    std::vector<PoseResult> pose_only(t1.size());
+    // Without J, or with one of them, the same values.
+    std::vector<PoseResult> pose_only(t1.size()), with_one(t1.size());
+    std::vector<Jacobian> J_one(t1.size());
     simd_impl().compose_many(t1, t2, pose_only, {}, {});
     for (std::size_t i = 0; i < t1.size(); ++i) RC_ASSERT(same_bits(pose_only[i], out[i]));
+    simd_impl().compose_many(t1, t2, with_one, J_one, {});
+    for (std::size_t i = 0; i < t1.size(); ++i) RC_ASSERT(same_bits(with_one[i], out[i]) && same_bits(J_one[i], J1[i]));
+    simd_impl().compose_many(t1, t2, with_one, {}, J_one);
+    for (std::size_t i = 0; i < t1.size(); ++i) RC_ASSERT(same_bits(with_one[i], out[i]) && same_bits(J_one[i], J2[i]));
   });
 }
 
@@ -187,9 +192,9 @@ TEST(Simd, CompactJacobianRowsAreTheFullRowsAtEveryLevel) {
       simd::inverse_rows(full.rows(), poses.size());
       simd::inverse_rows(compact.rows(), poses.size());
       for (std::size_t i = 0; i < poses.size(); ++i) {
-        if (full.status[i] == Status::invalid_input) continue;
-        RC_ASSERT(follows_structure(full.jacobian(i), simd::kInverseJacobianStructure));
-        RC_ASSERT(same_bits(compact.jacobian(i), full.jacobian(i)));
+        RC_ASSERT(same_bits(compact.jacobian(i), full.jacobian(i)));  // NaN everywhere for invalid input
+        if (full.status[i] != Status::invalid_input)
+          RC_ASSERT(follows_structure(full.jacobian(i), simd::kInverseJacobianStructure));
       }
       const std::vector<std::pair<Pose, Pose>> pairs = *mixed_pairs();
       simd::ComposeArrays full2(pairs.size(), true), compact2(pairs.size(), true, simd::JacobianRows::compact);
@@ -200,11 +205,11 @@ TEST(Simd, CompactJacobianRowsAreTheFullRowsAtEveryLevel) {
       simd::compose_rows(full2.rows(), pairs.size());
       simd::compose_rows(compact2.rows(), pairs.size());
       for (std::size_t i = 0; i < pairs.size(); ++i) {
+        RC_ASSERT(same_bits(compact2.jacobian_1(i), full2.jacobian_1(i)));
+        RC_ASSERT(same_bits(compact2.jacobian_2(i), full2.jacobian_2(i)));
         if (full2.status[i] == Status::invalid_input) continue;
         RC_ASSERT(follows_structure(full2.jacobian_1(i), simd::kComposeJacobian1Structure));
         RC_ASSERT(follows_structure(full2.jacobian_2(i), simd::kComposeJacobian2Structure));
-        RC_ASSERT(same_bits(compact2.jacobian_1(i), full2.jacobian_1(i)));
-        RC_ASSERT(same_bits(compact2.jacobian_2(i), full2.jacobian_2(i)));
       }
     });
     EXPECT_TRUE(passed) << simd::to_string(level);

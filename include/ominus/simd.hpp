@@ -52,8 +52,8 @@ bool use_level(Level level);
 // The structure of each Jacobian, row-major (entry (r, c) at 6 r + c): the
 // value of an entry that is the same constant for every pose whose status
 // is not invalid_input (structural zeros, and the identity block of J1(+)),
-// kComputed where it depends on the pose.  Checked against the kernels by
-// props/simd_test.cpp.
+// kComputed where it depends on the pose.  props/simd_test.cpp checks that
+// the kernels give these constants where the structure says so.
 inline constexpr signed char kComputed = -1;
 using JacobianStructure = std::array<signed char, 36>;
 // From 36 characters, row by row: '0', '1', or '*' where computed.

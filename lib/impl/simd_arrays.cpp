@@ -1,5 +1,6 @@
 // Structure-of-arrays storage for the SIMD implementation.
 #include <algorithm>
+#include <limits>
 
 #include "ominus/simd.hpp"
 
@@ -33,13 +34,16 @@ void InverseArrays::set_input(std::size_t i, const Pose& input) {
 
 namespace {
 
-// Entry (r, c) of pose i's J in row 6 r + c, or the structure's constant
-// where the rows are compact.
-Jacobian jacobian_from_rows(const Rows& J, std::size_t i, JacobianRows rows_of_J, const JacobianStructure& structure) {
+// Entry (r, c) of pose i's J in row 6 r + c, or where the rows are compact
+// the structure's constant (NaN, as every entry, for invalid input).
+Jacobian jacobian_from_rows(const Rows& J, std::size_t i, Status status, JacobianRows rows_of_J,
+                            const JacobianStructure& structure) {
+  const double structural_nan = std::numeric_limits<double>::quiet_NaN();
   Jacobian M;
   for (std::size_t k = 0; k < 36; ++k) {
     const bool constant = rows_of_J == JacobianRows::compact && structure[k] != kComputed;
-    M(static_cast<Eigen::Index>(k / 6), static_cast<Eigen::Index>(k % 6)) = constant ? structure[k] : J[k][i];
+    const double value = !constant ? J[k][i] : status == Status::invalid_input ? structural_nan : structure[k];
+    M(static_cast<Eigen::Index>(k / 6), static_cast<Eigen::Index>(k % 6)) = value;
   }
   return M;
 }
@@ -64,7 +68,7 @@ PoseResult result_from_rows(const Rows& pose, const std::vector<double>& cos_pit
 PoseResult InverseArrays::result(std::size_t i) const { return result_from_rows(pose, cos_pitch, status, i); }
 
 Jacobian InverseArrays::jacobian(std::size_t i) const {
-  return jacobian_from_rows(J, i, rows_of_J, kInverseJacobianStructure);
+  return jacobian_from_rows(J, i, status[i], rows_of_J, kInverseJacobianStructure);
 }
 
 InverseRows InverseArrays::rows() {
@@ -100,10 +104,10 @@ void ComposeArrays::set_input(std::size_t i, const Pose& first, const Pose& seco
 
 PoseResult ComposeArrays::result(std::size_t i) const { return result_from_rows(pose, cos_pitch, status, i); }
 Jacobian ComposeArrays::jacobian_1(std::size_t i) const {
-  return jacobian_from_rows(J1, i, rows_of_J, kComposeJacobian1Structure);
+  return jacobian_from_rows(J1, i, status[i], rows_of_J, kComposeJacobian1Structure);
 }
 Jacobian ComposeArrays::jacobian_2(std::size_t i) const {
-  return jacobian_from_rows(J2, i, rows_of_J, kComposeJacobian2Structure);
+  return jacobian_from_rows(J2, i, status[i], rows_of_J, kComposeJacobian2Structure);
 }
 
 ComposeRows ComposeArrays::rows() {

@@ -43,8 +43,8 @@ template <class S>
 struct OutputEntriesOf {
   S nx, ny, nz, oz, az;     // first column n3 and third row (n3z, o3z, a3z) of R3
   S cos_pitch;              // c3 = |(n3x, n3y)| = |(o3z, a3z)|
-  SinCosOf<S> yaw_from_yaw1;    // of yaw3 - yaw1: (cos, sin of yaw1) . (n3x, n3y) / c3
-  SinCosOf<S> roll_from_roll2;  // of roll3 - roll2: (cos, sin of roll2) . (a3z, o3z) / c3
+  SinCosOf<S> yaw_from_yaw1;    // sin, cos of yaw3 - yaw1: (n3y, n3x) rotated by -yaw1, / c3
+  SinCosOf<S> roll_from_roll2;  // sin, cos of roll3 - roll2: (o3z, a3z) rotated by -roll2, / c3
 };
 using OutputEntries = OutputEntriesOf<double>;
 

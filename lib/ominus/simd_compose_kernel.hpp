@@ -17,12 +17,16 @@
 namespace ominus::simd {
 namespace kernel_detail {
 
+namespace {  // internal linkage, as in simd_kernel.hpp
+
 // The fields of output entries, in one order, for moving them lane by lane.
 template <class S>
 std::array<S*, 10> fields_of(OutputEntriesOf<S>& e) {
   return {&e.nx, &e.ny, &e.nz, &e.oz, &e.az, &e.cos_pitch, &e.yaw_from_yaw1.s, &e.yaw_from_yaw1.c,
           &e.roll_from_roll2.s, &e.roll_from_roll2.c};
 }
+
+}  // namespace
 
 // e, with the lanes whose c3 is small given the extended entries of their pair.
 template <class V>
@@ -55,9 +59,10 @@ OutputEntriesOf<V> with_extended_entries_near_lock(OutputEntriesOf<V> e, const P
 
 // Pairs i .. i+n-1 (n <= Lanes<V>::count), as inverse_lanes: lanes past n are
 // zeros in and not stored out.
-// kStored: of J1's and J2's rows together (some: each J tested, then each row).
+// kStored: of J1's and J2's rows together (some: whether each J is wanted,
+// J1 and J2, then a test per row).
 template <class V, StoredRows kStored>
-[[gnu::flatten]] void compose_lanes(const ComposeRows& rows, std::size_t i, std::size_t n) {
+[[gnu::flatten]] void compose_lanes(const ComposeRows& rows, std::size_t i, std::size_t n, bool J1, bool J2) {
   using L = Lanes<V>;
   PoseOf<V> t1, t2;
   for (std::size_t k = 0; k < 6; ++k) {
@@ -90,8 +95,8 @@ template <class V, StoredRows kStored>
     compose_jacobian_1(f, out, into_rows<kStored>(rows.J1, store));
     compose_jacobian_2(f, out, into_rows<kStored>(rows.J2, store));
   } else if constexpr (kStored == StoredRows::some) {
-    if (stored_rows(rows.J1) != StoredRows::none) compose_jacobian_1(f, out, into_rows<kStored>(rows.J1, store));
-    if (stored_rows(rows.J2) != StoredRows::none) compose_jacobian_2(f, out, into_rows<kStored>(rows.J2, store));
+    if (J1) compose_jacobian_1(f, out, into_rows<kStored>(rows.J1, store));
+    if (J2) compose_jacobian_2(f, out, into_rows<kStored>(rows.J2, store));
   }
 }
 
@@ -101,9 +106,11 @@ template <class V>
 void compose_rows_with(const ComposeRows& rows, std::size_t count) {
   using kernel_detail::StoredRows;
   const StoredRows J1 = kernel_detail::stored_rows(rows.J1), J2 = kernel_detail::stored_rows(rows.J2);
+  const bool wants1 = J1 != StoredRows::none, wants2 = J2 != StoredRows::none;
   kernel_detail::with_stored_rows(J1 == J2 ? J1 : StoredRows::some, [&]<StoredRows kStored>() {
-    for_each_vector<V>(count,
-                       [&](std::size_t i, std::size_t n) { kernel_detail::compose_lanes<V, kStored>(rows, i, n); });
+    for_each_vector<V>(count, [&](std::size_t i, std::size_t n) {
+      kernel_detail::compose_lanes<V, kStored>(rows, i, n, wants1, wants2);
+    });
   });
 }
 

@@ -61,10 +61,15 @@ SinCosOf<V> sin_cos_lane_by_lane(const V& x, SleefSinCos sleef_sin_cos) {
 
 namespace kernel_detail {
 
+// (The helpers here that take no lane type have internal linkage, as all
+// of each kernel file but its entry points: a copy compiled for AVX-512 must
+// never stand in for a baseline one.)
+namespace {
+
 // Which rows of a J are stored (a null row is not): decided once per call,
 // so that the full output pays no test per entry.
 enum class StoredRows : std::uint8_t { none, every, some };
-inline StoredRows stored_rows(const std::array<double*, 36>& J) {
+StoredRows stored_rows(const std::array<double*, 36>& J) {
   const auto stored = std::count_if(J.begin(), J.end(), [](const double* row) { return row != nullptr; });
   return stored == 0 ? StoredRows::none : stored == 36 ? StoredRows::every : StoredRows::some;
 }
@@ -91,6 +96,8 @@ void with_stored_rows(StoredRows stored, F&& f) {
   }
   f.template operator()<StoredRows::some>();
 }
+
+}  // namespace
 
 // Poses i .. i+n-1 (n <= Lanes<V>::count): lanes past n are zeros in, and not
 // stored out, so one pose alone goes through the same arithmetic as in a batch.
