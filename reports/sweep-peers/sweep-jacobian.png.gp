@@ -77,12 +77,10 @@ set title 'compose\_output\_lock: 8 directions'
 plot 'sweep-plot.dat' index 48 using 2:3 with linespoints lw 4.8 pt 4 ps 0.6 lc rgb '#1b9e77' title 'analytic', \
      'sweep-plot.dat' index 50 using 2:3 with linespoints lw 4.2 pt 8 ps 0.6 lc rgb '#7570b3' title 'mrpt\_pdf\_gaussian', \
      'sweep-plot.dat' index 51 using 2:3 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' title 'ceres\_jet\_value', \
-     'sweep-plot.dat' index 53 using 2:3 with linespoints lw 3.1 pt 14 ps 0.6 lc rgb '#e6ab02' title 'kdl\_frame', \
-     'sweep-plot.dat' index 48 using 6:9 with lines dt 2 lw 1.5 lc rgb '#444444' title '{/Symbol k} u (first direction)'
+     'sweep-plot.dat' index 53 using 2:3 with linespoints lw 3.1 pt 14 ps 0.6 lc rgb '#e6ab02' title 'kdl\_frame'
 set title 'compose\_pitch\_sum: 6 directions'
 plot 'sweep-plot.dat' index 60 using 2:3 with linespoints lw 4.8 pt 4 ps 0.6 lc rgb '#1b9e77' title 'analytic', \
      'sweep-plot.dat' index 62 using 2:3 with linespoints lw 4.2 pt 8 ps 0.6 lc rgb '#7570b3' title 'mrpt\_pdf\_gaussian', \
      'sweep-plot.dat' index 63 using 2:3 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' title 'ceres\_jet\_value', \
-     'sweep-plot.dat' index 65 using 2:3 with linespoints lw 3.1 pt 14 ps 0.6 lc rgb '#e6ab02' title 'kdl\_frame', \
-     'sweep-plot.dat' index 60 using 6:9 with lines dt 2 lw 1.5 lc rgb '#444444' title '{/Symbol k} u (first direction)'
+     'sweep-plot.dat' index 65 using 2:3 with linespoints lw 3.1 pt 14 ps 0.6 lc rgb '#e6ab02' title 'kdl\_frame'
 unset multiplot

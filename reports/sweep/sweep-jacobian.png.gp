@@ -58,11 +58,13 @@ plot 'sweep-plot.dat' index 28 using 2:3 with linespoints lw 3.1 pt 4 ps 0.6 lc 
      'sweep-plot.dat' index 29 using 2:3 with linespoints lw 2.8 pt 6 ps 0.6 lc rgb '#d95f02' title 'analytic', \
      'sweep-plot.dat' index 30 using 2:3 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' title 'autodiff', \
      'sweep-plot.dat' index 32 using 2:3 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' title 'numeric', \
-     'sweep-plot.dat' index 33 using 2:3 with linespoints lw 1.4 pt 14 ps 0.6 lc rgb '#e6ab02' title 'quaternion'
+     'sweep-plot.dat' index 33 using 2:3 with linespoints lw 1.4 pt 14 ps 0.6 lc rgb '#e6ab02' title 'quaternion', \
+     'sweep-plot.dat' index 34 using 2:3 with linespoints lw 1.0 pt 4 ps 0.6 lc rgb '#a6761d' title 'simd'
 set title 'compose\_pitch\_sum: 6 directions'
 plot 'sweep-plot.dat' index 35 using 2:3 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' title 'reference', \
      'sweep-plot.dat' index 36 using 2:3 with linespoints lw 2.8 pt 6 ps 0.6 lc rgb '#d95f02' title 'analytic', \
      'sweep-plot.dat' index 37 using 2:3 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' title 'autodiff', \
      'sweep-plot.dat' index 39 using 2:3 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' title 'numeric', \
-     'sweep-plot.dat' index 40 using 2:3 with linespoints lw 1.4 pt 14 ps 0.6 lc rgb '#e6ab02' title 'quaternion'
+     'sweep-plot.dat' index 40 using 2:3 with linespoints lw 1.4 pt 14 ps 0.6 lc rgb '#e6ab02' title 'quaternion', \
+     'sweep-plot.dat' index 41 using 2:3 with linespoints lw 1.0 pt 4 ps 0.6 lc rgb '#a6761d' title 'simd'
 unset multiplot
