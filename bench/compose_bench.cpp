@@ -6,6 +6,9 @@
 //   compose_soa/simd/...                     the same for simd in its own
 //                                            layout: structure of arrays
 //                                            (+J_compact: J's computed rows only)
+//   compose_near_lock/NAME/pose+J            the same over pairs whose output is
+//                                            near its lock (c' from 2e-5 to 0.2:
+//                                            analytic's double-double entries)
 //   compose_latency/NAME/pose+J              one pair at a time, each call
 //                                            waiting for the one before
 //   floor/6_sincos_3_atan2                   what any (+) costs at least: the
@@ -22,6 +25,9 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
+#include <random>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -40,7 +46,9 @@ namespace {
 class ComposeBatch {
  public:
   ComposeBatch(const Implementation* impl, bool with_jacobians)
-      : impl_(impl), t1_(generic_poses(0)), t2_(generic_poses(1)), out_(kBatch), J1_(with_jacobians ? kBatch : 0),
+      : ComposeBatch(impl, with_jacobians, generic_poses(0), generic_poses(1)) {}
+  ComposeBatch(const Implementation* impl, bool with_jacobians, std::vector<Pose> t1, std::vector<Pose> t2)
+      : impl_(impl), t1_(std::move(t1)), t2_(std::move(t2)), out_(kBatch), J1_(with_jacobians ? kBatch : 0),
         J2_(with_jacobians ? kBatch : 0), extra_(extra_poses(impl)) {}
   void run() {
     impl_->compose_many(t1_, t2_, out_, J1_, J2_);
@@ -92,6 +100,29 @@ void compose_soa(benchmark::State& state, bool with_jacobians, simd::JacobianRow
 
 void compose_batch(benchmark::State& state, const Implementation* impl, bool with_jacobians) {
   ComposeBatch batch(impl, with_jacobians);
+  for (auto _ : state) batch.run();
+  count_poses(state, kBatch);
+}
+
+// Pairs whose output's pitch is pitch1 + pitch2 (roll1 = yaw2 = 0), within
+// delta of +-pi/2, delta log-uniform from 2e-5 to 0.2; the other angles and
+// the translations generic.
+std::pair<std::vector<Pose>, std::vector<Pose>> near_lock_pairs() {
+  std::vector<Pose> t1 = generic_poses(0), t2 = generic_poses(1);
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> exponent(std::log(2e-5), std::log(0.2));
+  for (std::size_t i = 0; i < kBatch; ++i) {
+    const double pole = (i % 2 == 0 ? 1 : -1) * std::numbers::pi / 2;
+    t1[i][kRoll] = 0;
+    t2[i][kYaw] = 0;
+    t2[i][kPitch] = pole - t1[i][kPitch] - (pole > 0 ? 1 : -1) * std::exp(exponent(random));
+  }
+  return {t1, t2};
+}
+
+void compose_near_lock(benchmark::State& state, const Implementation* impl) {
+  auto [t1, t2] = near_lock_pairs();
+  ComposeBatch batch(impl, true, std::move(t1), std::move(t2));
   for (auto _ : state) batch.run();
   count_poses(state, kBatch);
 }
@@ -193,6 +224,8 @@ void register_compose_benchmarks() {
       add("compose/" + suffix, compose_batch, impl, with_jacobians);
       add("compose_latency/" + suffix, compose_latency, impl, with_jacobians);
     }
+  for (const char* name : {"analytic", "simd"})
+    add("compose_near_lock/" + std::string(name) + "/pose+J", compose_near_lock, find_implementation(name));
 #ifdef OMINUS_WITH_PEERS
   for (const Implementation* impl : peers())
     if (impl->compose != nullptr)

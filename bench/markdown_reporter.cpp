@@ -174,6 +174,12 @@ void MarkdownReporter::compose_markdown(std::ostream& md) const {
   }
   md << "\nns per composed pose; on 2 threads, both threads' pairs over the wall time. Latency: one pair at a time, "
         "each call waiting for the one before.\n\n";
+  const double near = ns_per_pose("compose_near_lock/analytic/pose+J", 1);
+  const double simd_near = ns_per_pose("compose_near_lock/simd/pose+J", 1);
+  md << "Pairs whose output is near its lock (c' from 2e-5 to 0.2, where the entries that vanish at lock are taken "
+        "again in double-double), with J1, J2 on 1 thread: analytic "
+     << number(near) << " ns (" << ratio(near, analytic_j) << "x its generic pairs), simd " << number(simd_near)
+     << " ns (" << ratio(simd_near, ns_per_pose("compose/simd/pose+J", 1)) << "x).\n\n";
 }
 
 void MarkdownReporter::big_batch_markdown(std::ostream& md) const {
