@@ -6,8 +6,8 @@
 // in double they carry absolute errors ~u, relative ~u / c3.  Where the double
 // estimate of c3 is small they are therefore evaluated again from the input
 // angles with more bits (compose_lock.cpp; only the factor M of
-// R3 = Rz(yaw1) M Rx(roll2) needs them, from four of the six angles): in double-double, whose absolute
-// error ~2^-72 leaves them accurate to u / 16 down to c3 ~ 2^-16, and below
+// R3 = Rz(yaw1) M Rx(roll2) needs them, from four of the six angles): in
+// double-double, whose absolute error ~2^-72 leaves them accurate to u / 16 down to c3 ~ 2^-16, and below
 // that in 113-bit floating point, absolute error ~1e-34, accurate to u down to
 // c3 ~ 1e-18 (1 - |a_x| ~ 1e-36).  The angles are then atan2 of the
 // rounded entries, and J's sines and cosines are ratios of entries, never
@@ -48,34 +48,22 @@ struct OutputEntriesOf {
 };
 using OutputEntries = OutputEntriesOf<double>;
 
-// From n3 and the third row in any precision E, and the sines and cosines
-// (in E) of yaw1 and roll2, to S (double, or a vector of lanes where E is
-// S).  What cancels (the entries, and the numerators of cos and sin of
-// yaw3 - yaw1, roll3 - roll2) is formed in E and rounded once; the rest (c3,
-// the divisions) is accurate in S.
-template <class S = double, class E>
-OutputEntriesOf<S> output_entries_of(const E& nx, const E& ny, const E& nz, const E& oz, const E& az,
-                                     const E& s_yaw1, const E& c_yaw1, const E& s_roll2, const E& c_roll2) {
+// Those of R3 = R1 R2 as the closed form formed them, in S (double or a
+// vector of lanes): accurate where c3 is not small.
+template <class S>
+OutputEntriesOf<S> output_entries_of(const ComposeProductsOf<S>& f) {
   using std::sqrt;
-  const auto d = [](const E& x) { return static_cast<S>(x); };
-  const S x = d(nx), y = d(ny), o = d(oz), a = d(az);
+  const S x = f.R3[0][0], y = f.R3[1][0], o = f.R3[2][1], a = f.R3[2][2];
+  const SinCosOf<S> yaw1 = f.a1.yaw, roll2 = f.a2.roll;
   const S c = sqrt(x * x + y * y), c_roll = sqrt(o * o + a * a);
   return {x,
           y,
-          d(nz),
+          f.R3[2][0],
           o,
           a,
           c,
-          {d(c_yaw1 * ny - s_yaw1 * nx) / c, d(c_yaw1 * nx + s_yaw1 * ny) / c},
-          {d(c_roll2 * oz - s_roll2 * az) / c_roll, d(c_roll2 * az + s_roll2 * oz) / c_roll}};
-}
-
-// Those of R3 in S, from the products of the closed form.
-template <class S>
-OutputEntriesOf<S> output_entries_of(const ComposeProductsOf<S>& f) {
-  const SinCosOf<S> yaw1 = f.a1.yaw, roll2 = f.a2.roll;
-  return output_entries_of<S>(f.R3[0][0], f.R3[1][0], f.R3[2][0], f.R3[2][1], f.R3[2][2], yaw1.s, yaw1.c, roll2.s,
-                              roll2.c);
+          {(yaw1.c * y - yaw1.s * x) / c, (yaw1.c * x + yaw1.s * y) / c},
+          {(roll2.c * o - roll2.s * a) / c_roll, (roll2.c * a + roll2.s * o) / c_roll}};
 }
 
 // Those of R1 R2, what cancels in double-double or 113 bits, from the input
