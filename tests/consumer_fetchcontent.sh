@@ -6,9 +6,10 @@
 set -eu
 source=$1 work=$2
 rm -rf "$work"
-# -O1: ominus is compiled again here; its consumer's tests take under a
-# second, and -O1 compiles it in about 3/4 of the time of -O3.
-cmake -S "$source/examples/consumer" -B "$work" -DOMINUS_SOURCE_DIR="$source" -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_FLAGS=-O1 \
+# -O0: ominus is compiled again here, the longest step of the release tests;
+# -O0 builds it 13 % faster than -O1 (85 s vs 98 s on 2 cores), and the
+# consumer's tests still take 6 s.
+cmake -S "$source/examples/consumer" -B "$work" -DOMINUS_SOURCE_DIR="$source" -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_FLAGS=-O0 \
   > "$work.configure.log"
 cmake --build "$work" -j "${CMAKE_BUILD_PARALLEL_LEVEL:-2}" > "$work.build.log" 2>&1 || { cat "$work.build.log"; exit 1; }
 ctest --test-dir "$work" --output-on-failure -j 2 > "$work.ctest.log" 2>&1 || { cat "$work.ctest.log"; exit 1; }
