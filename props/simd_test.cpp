@@ -22,6 +22,7 @@
 #include "generators.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/simd.hpp"
+#include "ominus/simd_records.hpp"
 
 namespace ominus::props {
 namespace {
@@ -252,6 +253,54 @@ TEST(Simd, BatchEntryAgreesBitwiseWithScalarEntryAtEveryLevel) {
       }
     });
     EXPECT_TRUE(passed) << simd::to_string(level);
+  }
+}
+
+// A batch whose results (and J) pass simd's streaming threshold, so that
+// they are written past the caches: `pattern` repeated to `count` poses.
+std::vector<Pose> repeated(const std::vector<Pose>& pattern, std::size_t count) {
+  std::vector<Pose> poses;
+  poses.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) poses.push_back(pattern[i % pattern.size()]);
+  return poses;
+}
+
+std::size_t poses_past_streaming(std::size_t bytes_per_pose) { return simd::kStreamAboveBytes / bytes_per_pose + 77; }
+
+TEST(Simd, BigBatchesStreamedPastTheCachesAgreeBitwiseWithScalarEntryAtEveryLevel) {
+  for (const Level level : supported_levels()) {
+    const AtLevel at(level);
+    ASSERT_TRUE(at.ok());
+    rc::Random seed(static_cast<std::uint64_t>(level) + 1);
+    std::vector<Pose> pattern = mixed_batch()(seed.split(), 100).value(), other = mixed_batch()(seed, 100).value();
+    pattern.push_back(Pose::Zero()), other.push_back(Pose::Ones());
+    other.push_back(other.front());  // a pattern length prime to the first's, and to the lanes
+    // (-)t with J, and the pose alone (a smaller record: more poses).
+    for (const bool with_J : {true, false}) {
+      const std::vector<Pose> poses =
+          repeated(pattern, poses_past_streaming(sizeof(PoseResult) + (with_J ? sizeof(Jacobian) : 0)));
+      std::vector<PoseResult> out(poses.size());
+      std::vector<Jacobian> J(with_J ? poses.size() : 0);
+      simd_impl().inverse_many(poses, out, J);
+      for (std::size_t i = 0; i < poses.size(); ++i) {
+        Jacobian J_scalar;
+        const PoseResult scalar = simd_impl().inverse(poses[i], &J_scalar);
+        ASSERT_TRUE(same_bits(out[i], scalar) && (!with_J || same_bits(J[i], J_scalar)))
+            << "pose " << i << " of " << poses.size() << " at " << simd::to_string(level);
+      }
+    }
+    // (+) with J1 and J2.
+    const std::size_t pairs = poses_past_streaming(sizeof(PoseResult) + 2 * sizeof(Jacobian));
+    const std::vector<Pose> t1 = repeated(pattern, pairs), t2 = repeated(other, pairs);
+    std::vector<PoseResult> out(pairs);
+    std::vector<Jacobian> J1(pairs), J2(pairs);
+    simd_impl().compose_many(t1, t2, out, J1, J2);
+    for (std::size_t i = 0; i < pairs; ++i) {
+      Jacobian J1_scalar, J2_scalar;
+      const PoseResult scalar = simd_impl().compose(t1[i], t2[i], &J1_scalar, &J2_scalar);
+      ASSERT_TRUE(same_bits(out[i], scalar) && same_bits(J1[i], J1_scalar) && same_bits(J2[i], J2_scalar))
+          << "pair " << i << " of " << pairs << " at " << simd::to_string(level);
+    }
   }
 }
 

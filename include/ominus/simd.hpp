@@ -122,10 +122,6 @@ void compose_rows(const ComposeRows& rows, std::size_t count);
 // The widest vector: rows of this many doubles hold one vector of poses at any level.
 inline constexpr std::size_t kMaxLanes = 8;
 
-// J of n <= kMaxLanes poses from rows to matrices: rows[kMaxLanes * (6 r + c) + j]
-// is entry (r, c) of pose j; out[j] gets pose j's 36 entries column-major (a
-// Jacobian's storage), transposed in registers at the active level.
-void jacobians_from_rows(const double* rows, double* const* out, std::size_t n);
 
 // What any (-)t costs at least, in the same vector math and at the same
 // level: sine and cosine of 3 input angles and 3 atan2 per pose, over rows of

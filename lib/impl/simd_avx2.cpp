@@ -7,6 +7,7 @@
 
 #include "ominus/simd_compose_kernel.hpp"
 #include "ominus/simd_kernel.hpp"
+#include "ominus/simd_record_moves.hpp"
 #include "ominus/vector_math.hpp"
 
 namespace ominus::simd {
@@ -66,6 +67,12 @@ struct Lanes<Vec> {
       _mm256_maskstore_pd(row, first(n), value.v);
   }
   static void store_to_matrix(double* out, Vec value, std::size_t n) { store(out, value, n); }
+  // The first n (even) doubles past the caches, as at AVX-512: 128-bit streams.
+  static void stream(double* out, Vec value, std::size_t n) {
+    _mm_stream_pd(out, _mm256_castpd256_pd128(value.v));
+    if (n > 2) _mm_stream_pd(out + 2, _mm256_extractf128_pd(value.v, 1));
+  }
+  static void fence() { _mm_sfence(); }
   static unsigned bits(Mask m) { return lane_bits(m); }
   // rows[a] lane b -> rows[b] lane a: pairs within 128 bits, then the halves.
   static void transpose(std::array<Vec, count>& rows) {
@@ -93,8 +100,12 @@ void inverse_rows_avx2(const InverseRows& rows, std::size_t count) { inverse_row
 
 void compose_rows_avx2(const ComposeRows& rows, std::size_t count) { compose_rows_with<Vec>(rows, count); }
 
-void jacobians_from_rows_avx2(const double* rows, double* const* out, std::size_t n) {
-  jacobians_from_rows_with<Vec>(rows, out, n);
+void inverse_records_avx2(const InverseRecords& records, std::size_t count) {
+  inverse_records_with<Vec>(records, count);
+}
+
+void compose_records_avx2(const ComposeRecords& records, std::size_t count) {
+  compose_records_with<Vec>(records, count);
 }
 
 void transcendental_floor_avx2(const std::array<const double*, 3>& angles, double* out, std::size_t count) {

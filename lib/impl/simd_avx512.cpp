@@ -8,6 +8,7 @@
 
 #include "ominus/simd_compose_kernel.hpp"
 #include "ominus/simd_kernel.hpp"
+#include "ominus/simd_record_moves.hpp"
 
 namespace ominus::simd {
 namespace {
@@ -81,6 +82,19 @@ struct Lanes<Vec> {
       _mm512_mask_storeu_pd(out, first(n), value.v);
     }
   }
+  // The first n (even) doubles past the caches, for a destination 16-byte
+  // aligned (every pair of entries of a Jacobian or PoseResult is; 32 bytes
+  // are not): 128-bit streams, which the write-combining buffers join into
+  // whole lines.
+  static void stream(double* out, Vec value, std::size_t n) {
+    const __m256d half[2] = {_mm512_maskz_extractf64x4_pd(0xF, value.v, 0),
+                             _mm512_maskz_extractf64x4_pd(0xF, value.v, 1)};
+    for (std::size_t k = 0; k < n; k += 2) {
+      const __m256d h = half[k / 4];
+      _mm_stream_pd(out + k, k % 4 == 0 ? _mm256_castpd256_pd128(h) : _mm256_extractf128_pd(h, 1));
+    }
+  }
+  static void fence() { _mm_sfence(); }
   static unsigned bits(Mask m) { return m.bits; }
   // rows[a] lane b -> rows[b] lane a: pairs within 128 bits, then 128-bit
   // lanes within 256, then the 256-bit halves.  (Zero-masked forms, as for
@@ -91,7 +105,8 @@ struct Lanes<Vec> {
       t[2 * k] = _mm512_maskz_unpacklo_pd(0xFF, rows[2 * k].v, rows[2 * k + 1].v);
       t[2 * k + 1] = _mm512_maskz_unpackhi_pd(0xFF, rows[2 * k].v, rows[2 * k + 1].v);
     }
-    const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+    const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13),
+                  odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
     for (int h = 0; h < 2; ++h)
       for (int k = 0; k < 2; ++k) {
         u[4 * h + k] = _mm512_permutex2var_pd(t[4 * h + k], even, t[4 * h + k + 2]);
@@ -119,8 +134,12 @@ void inverse_rows_avx512(const InverseRows& rows, std::size_t count) { inverse_r
 
 void compose_rows_avx512(const ComposeRows& rows, std::size_t count) { compose_rows_with<Vec>(rows, count); }
 
-void jacobians_from_rows_avx512(const double* rows, double* const* out, std::size_t n) {
-  jacobians_from_rows_with<Vec>(rows, out, n);
+void inverse_records_avx512(const InverseRecords& records, std::size_t count) {
+  inverse_records_with<Vec>(records, count);
+}
+
+void compose_records_avx512(const ComposeRecords& records, std::size_t count) {
+  compose_records_with<Vec>(records, count);
 }
 
 void transcendental_floor_avx512(const std::array<const double*, 3>& angles, double* out, std::size_t count) {

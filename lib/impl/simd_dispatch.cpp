@@ -14,6 +14,7 @@
 #include "ominus/simd.hpp"
 #include "ominus/simd_compose_kernel.hpp"
 #include "ominus/simd_kernel.hpp"
+#include "ominus/simd_record_moves.hpp"
 
 namespace ominus::simd {
 
@@ -24,6 +25,9 @@ struct Lanes<double> {
   static double load(const double* row, std::size_t) { return *row; }
   static void store(double* row, double value, std::size_t) { *row = value; }
   static void store_to_matrix(double* out, double value, std::size_t n) { store(out, value, n); }
+  // (No streams at this level: a CPU without AVX2 gets plain stores.)
+  static void stream(double* out, double value, std::size_t n) { store(out, value, n); }
+  static void fence() {}
   static unsigned bits(bool mask) { return mask ? 1u : 0u; }
   static void transpose(std::array<double, 1>&) {}
 };
@@ -32,8 +36,12 @@ void inverse_rows_scalar(const InverseRows& rows, std::size_t count) { inverse_r
 
 void compose_rows_scalar(const ComposeRows& rows, std::size_t count) { compose_rows_with<double>(rows, count); }
 
-void jacobians_from_rows_scalar(const double* rows, double* const* out, std::size_t n) {
-  jacobians_from_rows_with<double>(rows, out, n);
+void inverse_records_scalar(const InverseRecords& records, std::size_t count) {
+  inverse_records_with<double>(records, count);
+}
+
+void compose_records_scalar(const ComposeRecords& records, std::size_t count) {
+  compose_records_with<double>(records, count);
 }
 
 void transcendental_floor_scalar(const std::array<const double*, 3>& angles, double* out, std::size_t count) {
@@ -50,7 +58,8 @@ namespace {
 struct Kernels {
   void (*inverse)(const InverseRows& rows, std::size_t count);
   void (*compose)(const ComposeRows& rows, std::size_t count);
-  void (*jacobians_from_rows)(const double* rows, double* const* out, std::size_t n);
+  void (*inverse_records)(const InverseRecords& records, std::size_t count);
+  void (*compose_records)(const ComposeRecords& records, std::size_t count);
   void (*floor)(const std::array<const double*, 3>& angles, double* out, std::size_t count);
   void (*compose_floor)(const std::array<const double*, 6>& angles, double* out, std::size_t count);
 };
@@ -58,16 +67,16 @@ struct Kernels {
 Kernels kernels_of(Level level) {
   switch (level) {
     case Level::avx512:
-      return {inverse_rows_avx512, compose_rows_avx512, jacobians_from_rows_avx512, transcendental_floor_avx512,
-              compose_transcendental_floor_avx512};
+      return {inverse_rows_avx512,    compose_rows_avx512,         inverse_records_avx512,
+              compose_records_avx512, transcendental_floor_avx512, compose_transcendental_floor_avx512};
     case Level::avx2:
-      return {inverse_rows_avx2, compose_rows_avx2, jacobians_from_rows_avx2, transcendental_floor_avx2,
-              compose_transcendental_floor_avx2};
+      return {inverse_rows_avx2,    compose_rows_avx2,         inverse_records_avx2,
+              compose_records_avx2, transcendental_floor_avx2, compose_transcendental_floor_avx2};
     case Level::scalar:
       break;
   }
-  return {inverse_rows_scalar, compose_rows_scalar, jacobians_from_rows_scalar, transcendental_floor_scalar,
-              compose_transcendental_floor_scalar};
+  return {inverse_rows_scalar,    compose_rows_scalar,         inverse_records_scalar,
+          compose_records_scalar, transcendental_floor_scalar, compose_transcendental_floor_scalar};
 }
 
 Level initial_level() {
@@ -132,8 +141,12 @@ void inverse_rows(const InverseRows& rows, std::size_t count) { kernels_of(activ
 
 void compose_rows(const ComposeRows& rows, std::size_t count) { kernels_of(active_level()).compose(rows, count); }
 
-void jacobians_from_rows(const double* rows, double* const* out, std::size_t n) {
-  kernels_of(active_level()).jacobians_from_rows(rows, out, n);
+void inverse_records(const InverseRecords& records, std::size_t count) {
+  kernels_of(active_level()).inverse_records(records, count);
+}
+
+void compose_records(const ComposeRecords& records, std::size_t count) {
+  kernels_of(active_level()).compose_records(records, count);
 }
 
 void transcendental_floor_rows(const std::array<const double*, 3>& angles, double* out, std::size_t count) {

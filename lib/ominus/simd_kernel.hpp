@@ -2,8 +2,8 @@
 // lanes and instantiated per instruction set (lib/impl/simd_avx512.cpp,
 // simd_avx2.cpp; simd_dispatch.cpp for one lane, V = double).  V provides arithmetic,
 // comparisons giving masks, select / all_lanes / any_lane, abs, sqrt, sin_cos,
-// atan2, canonical_angle; Lanes<V> loads and stores the first n lanes and
-// transposes a square of count vectors.
+// atan2, canonical_angle; Lanes<V> loads and stores the first n lanes, streams
+// them past the caches (stream, fence), and transposes a square of count vectors.
 #pragma once
 
 #include <algorithm>
@@ -22,7 +22,8 @@
 namespace ominus::simd {
 
 template <class V>
-struct Lanes;  // count, load(row, n), store(row, value, n), bits(mask): lane j in bit j, transpose(square)
+struct Lanes;  // count, load(row, n), store(row, value, n), stream, fence, bits(mask): lane j in bit j,
+               // transpose(square)
 
 // euler.hpp's canonical_angle, lane by lane: (-pi, pi] from atan2's [-pi, pi].
 template <class V>
@@ -155,11 +156,14 @@ void inverse_rows_with(const InverseRows& rows, std::size_t count) {
   });
 }
 
-// jacobians_from_rows (simd.hpp) at this level: a square of lanes at a time
-// transposed in registers.  Only doubles here: the Eigen types' alignment
-// depends on the instruction set a file is compiled for, so the kernels never
-// touch a Jacobian or a Pose (simd.cpp, compiled for the baseline, does).
-template <class V>
+// J of n <= kMaxLanes poses from rows to matrices: rows[kMaxLanes * (6 r + c) + j]
+// is entry (r, c) of pose j; out[j] gets pose j's 36 entries column-major (a
+// Jacobian's storage), a square of lanes at a time transposed in registers.
+// Only doubles here: the Eigen types' alignment depends on the instruction set
+// a file is compiled for, so the kernels never touch a Jacobian or a Pose
+// (simd.cpp, compiled for the baseline, does).
+// kStream: past the caches (Lanes<V>::stream; the caller fences).
+template <class V, bool kStream = false>
 void jacobians_from_rows_with(const double* rows, double* const* out, std::size_t n) {
   using L = Lanes<V>;
   constexpr std::size_t lanes = L::count;
@@ -169,16 +173,28 @@ void jacobians_from_rows_with(const double* rows, double* const* out, std::size_
     for (std::size_t m = 0; m < 36; ++m) out[0][m] = rows[row_of(m)];
     return;
   }
+  constexpr std::size_t squares = (36 + lanes - 1) / lanes;
   for (std::size_t first_pose = 0; first_pose < n; first_pose += lanes) {
     const std::size_t width = std::min(lanes, n - first_pose);
-    for (std::size_t first = 0; first < 36; first += lanes) {
-      std::array<V, lanes> square;  // square[q]: entry first + q of each pose
-      for (std::size_t q = 0; q < lanes; ++q)
-        square[q] = first + q < 36 ? L::load(rows + row_of(first + q) + first_pose, width) : V(0.0);
-      L::transpose(square);  // now square[j]: entries first .. of pose first_pose + j
-      const std::size_t entries = std::min(lanes, 36 - first);
-      for (std::size_t j = 0; j < width; ++j) L::store_to_matrix(out[first_pose + j] + first, square[j], entries);
+    // square[s][j]: entries lanes s .. of pose first_pose + j, after the transposes.
+    std::array<std::array<V, lanes>, squares> square;
+    for (std::size_t s = 0; s < squares; ++s) {
+      for (std::size_t q = 0; q < lanes; ++q) {
+        const std::size_t m = lanes * s + q;
+        square[s][q] = m < 36 ? L::load(rows + row_of(m) + first_pose, width) : V(0.0);
+      }
+      L::transpose(square[s]);
+      if constexpr (!kStream)
+        for (std::size_t j = 0; j < width; ++j)
+          L::store_to_matrix(out[first_pose + j] + lanes * s, square[s][j], std::min(lanes, 36 - lanes * s));
     }
+    // Streams one matrix after another, each in order: the write-combining
+    // buffers then fill whole lines (a square at a time, across matrices,
+    // leaves many lines half written, and each is then read back to merge).
+    if constexpr (kStream)
+      for (std::size_t j = 0; j < width; ++j)
+        for (std::size_t s = 0; s < squares; ++s)
+          L::stream(out[first_pose + j] + lanes * s, square[s][j], std::min(lanes, 36 - lanes * s));
   }
 }
 
@@ -205,9 +221,6 @@ void transcendental_floor_with(const std::array<const double*, N>& angles, doubl
 void inverse_rows_scalar(const InverseRows& rows, std::size_t count);
 void inverse_rows_avx2(const InverseRows& rows, std::size_t count);
 void inverse_rows_avx512(const InverseRows& rows, std::size_t count);
-void jacobians_from_rows_scalar(const double* rows, double* const* out, std::size_t n);
-void jacobians_from_rows_avx2(const double* rows, double* const* out, std::size_t n);
-void jacobians_from_rows_avx512(const double* rows, double* const* out, std::size_t n);
 void transcendental_floor_scalar(const std::array<const double*, 3>& angles, double* out, std::size_t count);
 void transcendental_floor_avx2(const std::array<const double*, 3>& angles, double* out, std::size_t count);
 void transcendental_floor_avx512(const std::array<const double*, 3>& angles, double* out, std::size_t count);

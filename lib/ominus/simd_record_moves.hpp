@@ -1,0 +1,193 @@
+// The records of simd_records.hpp through the kernels, written once over the
+// lane type V (simd_kernel.hpp) and instantiated per level beside them: a
+// vector of records at a time moved into rows on the stack (in L1) by
+// transposes in registers, the rows' kernel, and the results moved back the
+// same way, J by jacobians_from_rows_with; streamed past the caches in a big
+// batch.  The last, partial vector of a span moves one double at a time.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <initializer_list>
+
+#include "ominus/simd_compose_kernel.hpp"
+#include "ominus/simd_kernel.hpp"
+#include "ominus/simd_records.hpp"
+
+namespace ominus::simd {
+namespace kernel_detail {
+
+// Entries 0 .. kWidth-1 of records 0 .. n-1 (record j at records + kStride j)
+// into rows (entry k of record j at rows[kMaxLanes k + j]).  A whole vector
+// is loaded a square at a time, each load whole where it stays inside the
+// vector's records (only the last record's is cut to kWidth).
+template <class V, std::size_t kWidth, std::size_t kStride>
+void records_to_rows(const double* records, double* rows, std::size_t n) {
+  using L = Lanes<V>;
+  constexpr std::size_t lanes = L::count;
+  if (n < lanes) {
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t k = 0; k < kWidth; ++k) rows[kMaxLanes * k + j] = records[kStride * j + k];
+    return;
+  }
+  for (std::size_t first = 0; first < kWidth; first += lanes) {
+    const std::size_t entries = std::min(lanes, kWidth - first);
+    std::array<V, lanes> square;  // square[j]: entries first .. of record j
+    for (std::size_t j = 0; j < lanes; ++j) {
+      const bool inside = kStride * j + first + lanes <= kStride * (lanes - 1) + kWidth;
+      square[j] = L::load(records + kStride * j + first, inside ? lanes : entries);
+    }
+    L::transpose(square);  // now square[q]: entry first + q of each record
+    for (std::size_t q = 0; q < entries; ++q) L::store(rows + kMaxLanes * (first + q), square[q], lanes);
+  }
+}
+
+// The way back, whole records of kWidth entries; kStream: past the caches
+// (the caller fences).
+template <class V, std::size_t kWidth, bool kStream>
+void rows_to_records(const double* rows, double* records, std::size_t n) {
+  using L = Lanes<V>;
+  constexpr std::size_t lanes = L::count;
+  if (n < lanes) {
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t k = 0; k < kWidth; ++k) records[kWidth * j + k] = rows[kMaxLanes * k + j];
+    return;
+  }
+  // square[s][j]: entries lanes s .. of record j, after the transposes.
+  constexpr std::size_t squares = (kWidth + lanes - 1) / lanes;
+  std::array<std::array<V, lanes>, squares> square;
+  for (std::size_t s = 0; s < squares; ++s) {
+    for (std::size_t q = 0; q < lanes; ++q) {
+      const std::size_t k = lanes * s + q;
+      square[s][q] = k < kWidth ? L::load(rows + kMaxLanes * k, lanes) : V(0.0);
+    }
+    L::transpose(square[s]);
+  }
+  // Record after record, each in order (for streams: whole lines, as in jacobians_from_rows_with).
+  for (std::size_t j = 0; j < lanes; ++j)
+    for (std::size_t s = 0; s < squares; ++s) {
+      double* out = records + kWidth * j + lanes * s;
+      const std::size_t entries = std::min(lanes, kWidth - lanes * s);
+      if constexpr (kStream)
+        L::stream(out, square[s][j], entries);
+      else
+        L::store(out, square[s][j], entries);
+    }
+}
+
+// The result rows of one vector: pose, c' and the status words (8 rows in a
+// row: simd_records.hpp's records), and the kernel's statuses.
+struct alignas(64) ResultRows {
+  double words[kResultWords][kMaxLanes];
+  Status status[kMaxLanes];
+};
+
+namespace {  // no lane type: internal linkage (simd_kernel.hpp)
+
+void point_rows_at(ResultRows& results, std::array<double*, 6>& pose, double*& cos_pitch, Status*& status) {
+  for (std::size_t k = 0; k < 6; ++k) pose[k] = results.words[k];
+  cos_pitch = results.words[6];
+  status = results.status;
+}
+
+// Records i .. i+n-1 from the result rows, the statuses as their words.
+template <class V, bool kStream>
+void results_to_records(ResultRows& results, double* records, std::size_t i, std::size_t n) {
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::uint64_t word = static_cast<std::uint8_t>(results.status[j]);
+    std::memcpy(&results.words[7][j], &word, sizeof word);
+  }
+  rows_to_records<V, kResultWords, kStream>(&results.words[0][0], records + kResultWords * i, n);
+}
+
+// J of n poses from its rows to the matrices at J, J + 36, ...
+template <class V, bool kStream>
+void jacobians_to_records(const double (&rows)[36][kMaxLanes], double* J, std::size_t n) {
+  double* matrices[kMaxLanes];
+  for (std::size_t j = 0; j < n; ++j) matrices[j] = J + 36 * j;
+  jacobians_from_rows_with<V, kStream>(&rows[0][0], matrices, n);
+}
+
+StoredRows stored_if(const double* J) { return J != nullptr ? StoredRows::every : StoredRows::none; }
+
+// f.template operator()<kStream>(): streams for a batch of `count` records
+// of `bytes` each past kStreamAboveBytes, into destinations that all are
+// 16-byte aligned (a PoseResult and a Jacobian are; a stream needs it).
+template <class F>
+void with_streams_if_big(std::size_t count, std::size_t bytes, std::initializer_list<const double*> destinations,
+                         F&& f) {
+  const bool aligned = std::all_of(destinations.begin(), destinations.end(),
+                                   [](const double* p) { return reinterpret_cast<std::uintptr_t>(p) % 16 == 0; });
+  if (aligned && count * bytes > kStreamAboveBytes) return f.template operator()<true>();
+  f.template operator()<false>();
+}
+
+}  // namespace
+
+}  // namespace kernel_detail
+
+template <class V>
+void inverse_records_with(const InverseRecords& records, std::size_t count) {
+  using namespace kernel_detail;
+  struct alignas(64) Block {
+    double t[6][kMaxLanes];
+    ResultRows results;
+    double J[36][kMaxLanes];
+  } block;
+  InverseRows rows{};
+  for (std::size_t k = 0; k < 6; ++k) rows.t[k] = block.t[k];
+  point_rows_at(block.results, rows.pose, rows.cos_pitch, rows.status);
+  if (records.J != nullptr)
+    for (std::size_t k = 0; k < 36; ++k) rows.J[k] = block.J[k];
+  const std::size_t bytes = sizeof(double) * (kResultWords + (records.J != nullptr ? 36 : 0));
+  with_streams_if_big(count, bytes, {records.result, records.J}, [&]<bool kStream>() {
+    with_stored_rows(stored_if(records.J), [&]<StoredRows kStored>() {
+      for_each_vector<V>(count, [&](std::size_t i, std::size_t n) {
+        records_to_rows<V, 6, 6>(records.t + 6 * i, &block.t[0][0], n);
+        inverse_lanes<V, kStored>(rows, 0, n);
+        results_to_records<V, kStream>(block.results, records.result, i, n);
+        if constexpr (kStored != StoredRows::none) jacobians_to_records<V, kStream>(block.J, records.J + 36 * i, n);
+      });
+    });
+    if constexpr (kStream) Lanes<V>::fence();
+  });
+}
+
+template <class V>
+void compose_records_with(const ComposeRecords& records, std::size_t count) {
+  using namespace kernel_detail;
+  struct alignas(64) Block {
+    double t1[6][kMaxLanes], t2[6][kMaxLanes];
+    ResultRows results;
+    double J1[36][kMaxLanes], J2[36][kMaxLanes];
+  } block;
+  ComposeRows rows{};
+  for (std::size_t k = 0; k < 6; ++k) rows.t1[k] = block.t1[k], rows.t2[k] = block.t2[k];
+  point_rows_at(block.results, rows.pose, rows.cos_pitch, rows.status);
+  for (std::size_t k = 0; k < 36; ++k) {
+    if (records.J1 != nullptr) rows.J1[k] = block.J1[k];
+    if (records.J2 != nullptr) rows.J2[k] = block.J2[k];
+  }
+  const bool wants1 = records.J1 != nullptr, wants2 = records.J2 != nullptr;
+  // As compose_rows_with: the one constant when both J are wanted or neither.
+  const StoredRows stored = wants1 == wants2 ? stored_if(records.J1) : StoredRows::some;
+  const std::size_t bytes = sizeof(double) * (kResultWords + (wants1 ? 36 : 0) + (wants2 ? 36 : 0));
+  with_streams_if_big(count, bytes, {records.result, records.J1, records.J2}, [&]<bool kStream>() {
+    with_stored_rows(stored, [&]<StoredRows kStored>() {
+      for_each_vector<V>(count, [&](std::size_t i, std::size_t n) {
+        records_to_rows<V, 6, 6>(records.t1 + 6 * i, &block.t1[0][0], n);
+        records_to_rows<V, 6, 6>(records.t2 + 6 * i, &block.t2[0][0], n);
+        compose_lanes<V, kStored>(rows, 0, n, wants1, wants2);
+        results_to_records<V, kStream>(block.results, records.result, i, n);
+        if (wants1) jacobians_to_records<V, kStream>(block.J1, records.J1 + 36 * i, n);
+        if (wants2) jacobians_to_records<V, kStream>(block.J2, records.J2 + 36 * i, n);
+      });
+    });
+    if constexpr (kStream) Lanes<V>::fence();
+  });
+}
+
+}  // namespace ominus::simd
