@@ -24,7 +24,6 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <memory>
 #include <numbers>
 #include <random>
 #include <utility>
@@ -34,6 +33,7 @@
 #include "ominus/implementation.hpp"
 #include "ominus/simd.hpp"
 #include "registration.hpp"
+#include "simd_subjects.hpp"
 #ifdef OMINUS_WITH_PEERS
 #include "peers.hpp"
 #endif
@@ -71,29 +71,8 @@ class ComposeBatch {
   std::size_t extra_;
 };
 
-// simd's (+) in its own layout: rows, no conversion.  (Shared by copies, as
-// benchmarks are registered by value.)
-class ComposeSoaBatch {
- public:
-  explicit ComposeSoaBatch(bool with_jacobians, simd::JacobianRows rows_of_J = simd::JacobianRows::full)
-      : arrays_(std::make_shared<simd::ComposeArrays>(kBatch, with_jacobians, rows_of_J)) {
-    const std::vector<Pose> t1 = generic_poses(0), t2 = generic_poses(1);
-    for (std::size_t i = 0; i < kBatch; ++i) arrays_->set_input(i, t1[i], t2[i]);
-    rows_ = arrays_->rows();
-  }
-  void run() {
-    simd::compose_rows(rows_, kBatch);
-    benchmark::DoNotOptimize(rows_.pose[0]);
-    benchmark::ClobberMemory();
-  }
-
- private:
-  std::shared_ptr<simd::ComposeArrays> arrays_;
-  simd::ComposeRows rows_;
-};
-
 void compose_soa(benchmark::State& state, bool with_jacobians, simd::JacobianRows rows_of_J) {
-  ComposeSoaBatch batch(with_jacobians, rows_of_J);
+  SoaBatch<simd::ComposeArrays> batch(with_jacobians, rows_of_J);
   for (auto _ : state) batch.run();
   count_poses(state, kBatch);
 }
@@ -177,31 +156,8 @@ void floor_6_sincos_3_atan2(benchmark::State& state) {
   count_poses(state, kBatch);
 }
 
-// The same in simd's vector math (SLEEF at the active level), over rows.
-class ComposeVectorFloor {
- public:
-  ComposeVectorFloor() : angles_(std::make_shared<simd::Rows>(6, kBatch)), out_(kBatch) {
-    const std::vector<Pose> t1 = generic_poses(0), t2 = generic_poses(1);
-    for (std::size_t i = 0; i < kBatch; ++i)
-      for (std::size_t k = 0; k < 3; ++k) {
-        (*angles_)[k][i] = t1[i][static_cast<Eigen::Index>(3 + k)];
-        (*angles_)[3 + k][i] = t2[i][static_cast<Eigen::Index>(3 + k)];
-      }
-  }
-  void run() {
-    const simd::Rows& a = *angles_;
-    simd::compose_transcendental_floor_rows({a[0], a[1], a[2], a[3], a[4], a[5]}, out_.data(), kBatch);
-    benchmark::DoNotOptimize(out_.data());
-    benchmark::ClobberMemory();
-  }
-
- private:
-  std::shared_ptr<simd::Rows> angles_;
-  std::vector<double> out_;
-};
-
 void floor_6_sincos_3_atan2_vector(benchmark::State& state) {
-  ComposeVectorFloor floor;
+  VectorFloor<6> floor;
   for (auto _ : state) floor.run();
   count_poses(state, kBatch);
 }
@@ -245,14 +201,14 @@ void register_compose_benchmarks() {
     if (impl == reference)
       add_on(1, 1, "versus_floor" + name, paired<ComposeBatch, ComposeFloor>, ComposeBatch(impl, true), ComposeFloor());
     else if (impl->compose_batch != nullptr) {
-      add_on(1, 1, "paired" + name, paired<ComposeBatch, ComposeVectorFloor>, ComposeBatch(impl, true),
-             ComposeVectorFloor());
+      add_on(1, 1, "paired" + name, paired<ComposeBatch, VectorFloor<6>>, ComposeBatch(impl, true),
+             VectorFloor<6>());
       add_on(1, 1, "versus_floor" + name, paired<ComposeBatch, ComposeFloor>, ComposeBatch(impl, true), ComposeFloor());
     } else
       add_on(1, 1, "paired" + name, paired<ComposeBatch, ComposeFloor>, ComposeBatch(impl, true), ComposeFloor());
   }
-  add_on(1, 1, "versus_floor/compose/simd_soa/pose+J", paired<ComposeSoaBatch, ComposeFloor>, ComposeSoaBatch(true),
-         ComposeFloor());
+  add_on(1, 1, "versus_floor/compose/simd_soa/pose+J", paired<SoaBatch<simd::ComposeArrays>, ComposeFloor>,
+         SoaBatch<simd::ComposeArrays>(true), ComposeFloor());
 #ifdef OMINUS_WITH_PEERS
   for (const Implementation* impl : peers())
     if (impl->compose != nullptr && impl->name == "ceres_jet_value")

@@ -18,13 +18,13 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "ominus/implementation.hpp"
 #include "ominus/simd.hpp"
 #include "registration.hpp"
+#include "simd_subjects.hpp"
 #ifdef OMINUS_WITH_PEERS
 #include "peers.hpp"
 #endif
@@ -63,29 +63,8 @@ void inverse_batch(benchmark::State& state, const Implementation* impl, bool wit
   count_poses(state, kBatch);
 }
 
-// simd in its own layout: rows padded apart (ominus/simd.hpp), no conversion.
-// (The rows are shared by copies: benchmarks are registered by value.)
-class SoaBatch {
- public:
-  explicit SoaBatch(bool with_jacobian, simd::JacobianRows rows_of_J = simd::JacobianRows::full)
-      : arrays_(std::make_shared<simd::InverseArrays>(kBatch, with_jacobian, rows_of_J)) {
-    const std::vector<Pose> poses = generic_poses();
-    for (std::size_t i = 0; i < kBatch; ++i) arrays_->set_input(i, poses[i]);
-    rows_ = arrays_->rows();
-  }
-  void run() {
-    simd::inverse_rows(rows_, kBatch);
-    benchmark::DoNotOptimize(rows_.pose[0]);
-    benchmark::ClobberMemory();
-  }
-
- private:
-  std::shared_ptr<simd::InverseArrays> arrays_;
-  simd::InverseRows rows_;
-};
-
 void inverse_soa(benchmark::State& state, bool with_jacobian, simd::JacobianRows rows_of_J) {
-  SoaBatch batch(with_jacobian, rows_of_J);
+  SoaBatch<simd::InverseArrays> batch(with_jacobian, rows_of_J);
   for (auto _ : state) batch.run();
   count_poses(state, kBatch);
 }
@@ -136,29 +115,8 @@ void floor_3_sincos_3_atan2(benchmark::State& state) {
   count_poses(state, kBatch);
 }
 
-// The same in simd's vector math (SLEEF at the active level), over rows.
-// (The rows are shared by copies: benchmarks are registered by value.)
-class VectorFloor {
- public:
-  VectorFloor() : angles_(std::make_shared<simd::Rows>(3, kBatch)), out_(kBatch) {
-    const std::vector<Pose> poses = generic_poses();
-    for (std::size_t i = 0; i < kBatch; ++i)
-      for (std::size_t k = 0; k < 3; ++k) (*angles_)[k][i] = poses[i][static_cast<Eigen::Index>(3 + k)];
-  }
-  void run() {
-    const simd::Rows& a = *angles_;
-    simd::transcendental_floor_rows({a[0], a[1], a[2]}, out_.data(), kBatch);
-    benchmark::DoNotOptimize(out_.data());
-    benchmark::ClobberMemory();
-  }
-
- private:
-  std::shared_ptr<simd::Rows> angles_;
-  std::vector<double> out_;
-};
-
 void floor_3_sincos_3_atan2_vector(benchmark::State& state) {
-  VectorFloor floor;
+  VectorFloor<3> floor;
   for (auto _ : state) floor.run();
   count_poses(state, kBatch);
 }
@@ -197,7 +155,7 @@ void register_inverse_benchmarks() {
     if (impl == reference) continue;
     const std::string name = "paired/" + std::string(impl->name) + "/pose+J";
     if (impl->inverse_batch != nullptr)
-      add_on(1, 1, name, paired<Batch, VectorFloor>, Batch(impl, true), VectorFloor());
+      add_on(1, 1, name, paired<Batch, VectorFloor<3>>, Batch(impl, true), VectorFloor<3>());
     else
       add_on(1, 1, name, paired<Batch, ScalarFloor>, Batch(impl, true), ScalarFloor());
   }
@@ -209,7 +167,8 @@ void register_inverse_benchmarks() {
   // between implementations that bench.md's targets take from these pairs
   // survive the machine's changes of pace, which separate medians do not.
   add_on(1, 1, "versus_floor/reference/pose+J", paired<Batch, ScalarFloor>, Batch(reference, true), ScalarFloor());
-  add_on(1, 1, "versus_floor/simd_soa/pose+J", paired<SoaBatch, ScalarFloor>, SoaBatch(true), ScalarFloor());
+  add_on(1, 1, "versus_floor/simd_soa/pose+J", paired<SoaBatch<simd::InverseArrays>, ScalarFloor>,
+         SoaBatch<simd::InverseArrays>(true), ScalarFloor());
 #ifdef OMINUS_WITH_PEERS
   for (const Implementation* impl : peers())
     if (impl->name == "ceres_jet_value")
