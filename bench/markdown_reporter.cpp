@@ -192,16 +192,19 @@ void MarkdownReporter::big_batch_markdown(std::ostream& md) const {
      << "One batch of 10^6 poses with J through the registry's spans (" << number(bytes, 0)
      << " bytes a pose: Pose in, PoseResult and Jacobian out, " << number(bytes, 0)
      << " MB a batch), each thread its half. Floor in the same run: the same bytes read and written, nothing "
-        "computed. GB/s counts bytes in + out.\n\n"
+        "computed, through the caches. simd writes a batch of more than 8 MiB of results past the caches "
+        "(non-temporal stores, a whole matrix after another). GB/s counts bytes in + out. The last row is simd on "
+        "a batch of 4096 poses, in the caches: what the arithmetic alone costs, the least a big batch can take.\n\n"
      << "| target | wanted | measured | |\n|---|---|---|---|\n"
      << "| simd, 10^6 poses with J / memory floor, 2 threads | <= 1.25x | " << ratio(simd2, floor2) << "x | "
      << (simd2 > 0 && floor2 > 0 ? (simd2 / floor2 <= 1.25 ? "met" : "**not met**") : "not measured") << " |\n\n"
      << "| code | ns/pose, 1 thread | GB/s | ns/pose, 2 threads | GB/s | / floor, 1 thread | / floor, 2 threads |\n"
      << "|---|---|---|---|---|---|---|\n";
-  for (const char* base : {"floor/memory", "big/analytic", "big/simd"}) {
+  for (const char* base : {"floor/memory", "big/analytic", "big/simd", "inverse/simd"}) {
     const double one = ns_per_pose(std::string(base) + "/pose+J", 1), two = ns_per_pose(std::string(base) + "/pose+J", 2);
-    md << "| " << base << " | " << number(one) << " | " << gbs(one) << " | " << number(two) << " | " << gbs(two) << " | "
-       << ratio(one, floor1) << " | " << ratio(two, floor2) << " |\n";
+    const std::string name = std::string(base) == "inverse/simd" ? "simd, 4096 poses in the caches" : base;
+    md << "| " << name << " | " << number(one) << " | " << gbs(one) << " | " << number(two) << " | " << gbs(two)
+       << " | " << ratio(one, floor1) << " | " << ratio(two, floor2) << " |\n";
   }
   md << "\n";
 }
@@ -245,9 +248,10 @@ void MarkdownReporter::Finalize() {
   for (const Implementation* impl : registry())
     batch_row(std::string(impl->name), "AoS", "inverse/" + std::string(impl->name));
   batch_row("simd", "SoA", "inverse_soa/simd");
-  md << "\nAoS: the registry's spans of `Pose`, `PoseResult`, `Jacobian` (simd moves one vector of poses at a time "
-        "into its rows and back, J transposed in registers); SoA: simd's own rows, padded so that they are not a power of two apart. The last "
-        "column is the throughput gained by a second thread (2.0 = perfect scaling).\n\n";
+  md << "\nAoS: the registry's spans of `Pose`, `PoseResult`, `Jacobian` (simd moves each vector of poses into its "
+        "rows, and the results and J's 36 entries back, by transposes in registers); SoA: simd's own rows, padded so "
+        "that they are not a power of two apart. The last column is the throughput gained by a second thread (2.0 = "
+        "perfect scaling).\n\n";
 
   md << "## Latency: one pose at a time\n\n"
      << "The scalar entry, each call waiting for the result of the one before; ns per call (on 2 threads: per call "
