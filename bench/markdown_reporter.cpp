@@ -192,8 +192,8 @@ void MarkdownReporter::big_batch_markdown(std::ostream& md) const {
      << "One batch of 10^6 poses with J through the registry's spans (" << number(bytes, 0)
      << " bytes a pose: Pose in, PoseResult and Jacobian out, " << number(bytes, 0)
      << " MB a batch), each thread its half. Floor in the same run: the same bytes read and written, nothing "
-        "computed, through the caches. simd writes a batch of more than 8 MiB of results past the caches "
-        "(non-temporal stores, a whole matrix after another). GB/s counts bytes in + out. The last row is simd on "
+        "computed, through the caches. simd writes a batch of more than 8 MiB of results and J past the caches "
+        "(non-temporal stores, one record after another, at the AVX2 and AVX-512 levels). GB/s counts bytes in + out. The last row is simd on "
         "a batch of 4096 poses, in the caches: what the arithmetic alone costs, the least a big batch can take.\n\n"
      << "| target | wanted | measured | |\n|---|---|---|---|\n"
      << "| simd, 10^6 poses with J / memory floor, 2 threads | <= 1.25x | " << ratio(simd2, floor2) << "x | "

@@ -57,6 +57,7 @@ void register_implementation(const Implementation& implementation) {
 
 void Implementation::inverse_many(std::span<const Pose> poses, std::span<PoseResult> out,
                                   std::span<Jacobian> J_inv_t) const {
+  assert(out.size() == poses.size() && (J_inv_t.empty() || J_inv_t.size() == poses.size()));
   if (inverse_batch != nullptr) {
     inverse_batch(poses, out, J_inv_t);
     return;

@@ -11,12 +11,16 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 #include <span>
+#include <tuple>
 #include <vector>
 
 #include "generators.hpp"
@@ -256,8 +260,9 @@ TEST(Simd, BatchEntryAgreesBitwiseWithScalarEntryAtEveryLevel) {
   }
 }
 
-// A batch whose results (and J) pass simd's streaming threshold, so that
-// they are written past the caches: `pattern` repeated to `count` poses.
+// Big batches, whose results and J pass simd's streaming threshold
+// (simd_records.hpp), so that the vector levels write them past the caches:
+// `pattern` repeated to `count` poses.
 std::vector<Pose> repeated(const std::vector<Pose>& pattern, std::size_t count) {
   std::vector<Pose> poses;
   poses.reserve(count);
@@ -265,7 +270,27 @@ std::vector<Pose> repeated(const std::vector<Pose>& pattern, std::size_t count) 
   return poses;
 }
 
-std::size_t poses_past_streaming(std::size_t bytes_per_pose) { return simd::kStreamAboveBytes / bytes_per_pose + 77; }
+// More records of `bytes` than streaming needs, ending in a partial vector
+// of `tail` (mod 8) records.
+std::size_t streamed_count(std::size_t bytes, std::size_t tail) {
+  return (simd::kStreamAboveBytes / bytes / 8 + 1) * 8 + tail;
+}
+
+// Arrays of `count` records and one more, a guard that must stay as it is.
+template <class T>
+struct Guarded {
+  std::vector<T> all;
+  explicit Guarded(std::size_t count) : all(count + 1) {
+    std::memset(static_cast<void*>(&all.back()), 0x5A, sizeof(T));
+  }
+  std::span<T> records() { return std::span(all).first(all.size() - 1); }
+  bool guard_kept() const {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(&all.back());
+    return std::all_of(bytes, bytes + sizeof(T), [](unsigned char b) { return b == 0x5A; });
+  }
+};
+
+const double* words(const void* records) { return static_cast<const double*>(records); }
 
 TEST(Simd, BigBatchesStreamedPastTheCachesAgreeBitwiseWithScalarEntryAtEveryLevel) {
   for (const Level level : supported_levels()) {
@@ -274,32 +299,41 @@ TEST(Simd, BigBatchesStreamedPastTheCachesAgreeBitwiseWithScalarEntryAtEveryLeve
     rc::Random seed(static_cast<std::uint64_t>(level) + 1);
     std::vector<Pose> pattern = mixed_batch()(seed.split(), 100).value(), other = mixed_batch()(seed, 100).value();
     pattern.push_back(Pose::Zero()), other.push_back(Pose::Ones());
-    other.push_back(other.front());  // a pattern length prime to the first's, and to the lanes
-    // (-)t with J, and the pose alone (a smaller record: more poses).
+    // (-)t with J (a tail of one pose), and the pose alone (a smaller record: more poses; a tail of 7).
     for (const bool with_J : {true, false}) {
-      const std::vector<Pose> poses =
-          repeated(pattern, poses_past_streaming(sizeof(PoseResult) + (with_J ? sizeof(Jacobian) : 0)));
-      std::vector<PoseResult> out(poses.size());
-      std::vector<Jacobian> J(with_J ? poses.size() : 0);
-      simd_impl().inverse_many(poses, out, J);
+      const std::size_t bytes = sizeof(PoseResult) + (with_J ? sizeof(Jacobian) : 0);
+      const std::vector<Pose> poses = repeated(pattern, streamed_count(bytes, with_J ? 1 : 7));
+      Guarded<PoseResult> out(poses.size());
+      Guarded<Jacobian> J(with_J ? poses.size() : 0);
+      const std::span<Jacobian> J_records = with_J ? J.records() : std::span<Jacobian>();
+      EXPECT_TRUE(simd::streams_past_caches(poses.size(), bytes, {words(out.all.data()), words(J.all.data())}));
+      simd_impl().inverse_many(poses, out.records(), J_records);
+      ASSERT_TRUE(out.guard_kept() && J.guard_kept()) << simd::to_string(level);
       for (std::size_t i = 0; i < poses.size(); ++i) {
         Jacobian J_scalar;
         const PoseResult scalar = simd_impl().inverse(poses[i], &J_scalar);
-        ASSERT_TRUE(same_bits(out[i], scalar) && (!with_J || same_bits(J[i], J_scalar)))
+        ASSERT_TRUE(same_bits(out.all[i], scalar) && (!with_J || same_bits(J.all[i], J_scalar)))
             << "pose " << i << " of " << poses.size() << " at " << simd::to_string(level);
       }
     }
-    // (+) with J1 and J2.
-    const std::size_t pairs = poses_past_streaming(sizeof(PoseResult) + 2 * sizeof(Jacobian));
-    const std::vector<Pose> t1 = repeated(pattern, pairs), t2 = repeated(other, pairs);
-    std::vector<PoseResult> out(pairs);
-    std::vector<Jacobian> J1(pairs), J2(pairs);
-    simd_impl().compose_many(t1, t2, out, J1, J2);
-    for (std::size_t i = 0; i < pairs; ++i) {
-      Jacobian J1_scalar, J2_scalar;
-      const PoseResult scalar = simd_impl().compose(t1[i], t2[i], &J1_scalar, &J2_scalar);
-      ASSERT_TRUE(same_bits(out[i], scalar) && same_bits(J1[i], J1_scalar) && same_bits(J2[i], J2_scalar))
-          << "pair " << i << " of " << pairs << " at " << simd::to_string(level);
+    // (+) with J1 and J2, J1 alone and J2 alone, with tails of 1, 7 and 5 pairs.
+    for (const auto& [with1, with2, tail] : {std::tuple{true, true, 1}, {true, false, 7}, {false, true, 5}}) {
+      const std::size_t bytes = sizeof(PoseResult) + (with1 + with2) * sizeof(Jacobian);
+      const std::size_t pairs = streamed_count(bytes, static_cast<std::size_t>(tail));
+      const std::vector<Pose> t1 = repeated(pattern, pairs), t2 = repeated(other, pairs);
+      Guarded<PoseResult> out(pairs);
+      Guarded<Jacobian> J1(with1 ? pairs : 0), J2(with2 ? pairs : 0);
+      EXPECT_TRUE(simd::streams_past_caches(pairs, bytes, {words(out.all.data()), words(J1.all.data())}));
+      simd_impl().compose_many(t1, t2, out.records(), with1 ? J1.records() : std::span<Jacobian>(),
+                               with2 ? J2.records() : std::span<Jacobian>());
+      ASSERT_TRUE(out.guard_kept() && J1.guard_kept() && J2.guard_kept()) << simd::to_string(level);
+      for (std::size_t i = 0; i < pairs; ++i) {
+        Jacobian J1_scalar, J2_scalar;
+        const PoseResult scalar = simd_impl().compose(t1[i], t2[i], &J1_scalar, &J2_scalar);
+        ASSERT_TRUE(same_bits(out.all[i], scalar) && (!with1 || same_bits(J1.all[i], J1_scalar)) &&
+                    (!with2 || same_bits(J2.all[i], J2_scalar)))
+            << "pair " << i << " of " << pairs << " at " << simd::to_string(level);
+      }
     }
   }
 }

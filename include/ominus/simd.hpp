@@ -122,7 +122,6 @@ void compose_rows(const ComposeRows& rows, std::size_t count);
 // The widest vector: rows of this many doubles hold one vector of poses at any level.
 inline constexpr std::size_t kMaxLanes = 8;
 
-
 // What any (-)t costs at least, in the same vector math and at the same
 // level: sine and cosine of 3 input angles and 3 atan2 per pose, over rows of
 // angles (roll, pitch, yaw); out[i] sums the atan2s.  For the benchmarks.

@@ -2,8 +2,8 @@
 // (simd_kernel.hpp, simd_compose_kernel.hpp), at the
 // widest level the CPU supports (simd_dispatch.cpp).  The batch entry hands
 // the spans to the kernels as records (simd_records.hpp), which move each
-// vector of poses into rows and the results back by transposes in registers,
-// and stream a big batch's results past the caches.  The scalar entry is analytic's, which
+// vector of poses into rows and the results and J back by transposes in
+// registers, and stream a big batch's results and J past the caches.  The scalar entry is analytic's, which
 // at every level gives what the kernel gives for one lane (vector_math.hpp) at
 // half the cost of a batch of one; the catalogue checks the batch entry by
 // batch_entry_matches_oracle (props/properties.cpp), props/simd_test.cpp
@@ -11,6 +11,7 @@
 #include <bit>
 #include <cstddef>
 #include <span>
+#include <type_traits>
 
 #include "ominus/compose_lock.hpp"
 #include "ominus/implementation.hpp"
@@ -25,26 +26,28 @@ namespace {
 namespace lanes = ::ominus::simd;
 
 // The spans as the kernels' records (simd_records.hpp): a Pose is its 6
-// entries, a Jacobian its 36, a PoseResult 8 words: pose, cos_pitch, and the
-// status in the low byte of the last (little-endian), padding after it.
-static_assert(sizeof(Pose) == 6 * sizeof(double) && sizeof(Jacobian) == 36 * sizeof(double));
-static_assert(sizeof(PoseResult) == lanes::kResultWords * sizeof(double) && offsetof(PoseResult, pose) == 0 &&
-              offsetof(PoseResult, cos_pitch) == sizeof(Pose) &&
+// entries, a Jacobian its 36 (column-major), a PoseResult 8 words: pose,
+// cos_pitch, and the status in the low byte of the last (little-endian),
+// padding after it.
+static_assert(sizeof(Pose) == 6 * sizeof(double) && sizeof(Jacobian) == 36 * sizeof(double) && !Jacobian::IsRowMajor);
+static_assert(std::is_standard_layout_v<PoseResult> && sizeof(PoseResult) == lanes::kResultWords * sizeof(double) &&
+              offsetof(PoseResult, pose) == 0 && offsetof(PoseResult, cos_pitch) == sizeof(Pose) &&
               offsetof(PoseResult, status) == sizeof(Pose) + sizeof(double) && sizeof(Status) == 1 &&
               std::endian::native == std::endian::little);
 
-double* words_of(std::span<PoseResult> out) { return out.data()->pose.data(); }
-double* matrices_of(std::span<Jacobian> J) { return J.empty() ? nullptr : J.data()->data(); }
+const double* words_of(std::span<const Pose> poses) { return reinterpret_cast<const double*>(poses.data()); }
+double* words_of(std::span<PoseResult> out) { return reinterpret_cast<double*>(out.data()); }
+double* words_of(std::span<Jacobian> J) { return J.empty() ? nullptr : reinterpret_cast<double*>(J.data()); }
 
 void simd_inverse_batch(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) {
   if (poses.empty()) return;
-  lanes::inverse_records({poses.data()->data(), words_of(out), matrices_of(J_inv_t)}, poses.size());
+  lanes::inverse_records({words_of(poses), words_of(out), words_of(J_inv_t)}, poses.size());
 }
 
 void simd_compose_batch(std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
                         std::span<Jacobian> J1, std::span<Jacobian> J2) {
   if (t1.empty()) return;
-  lanes::compose_records({t1.data()->data(), t2.data()->data(), words_of(out), matrices_of(J1), matrices_of(J2)},
+  lanes::compose_records({words_of(t1), words_of(t2), words_of(out), words_of(J1), words_of(J2)},
                          t1.size());
 }
 

@@ -1,7 +1,7 @@
 // The SIMD kernel on 8 lanes of AVX-512F, with SLEEF's avx512f functions
 // (sin, cos, atan2 within 1 ulp).  Compiled with -mavx512f -mfma (Eigen, seen
 // through pose.hpp, insists on both; every AVX-512 CPU has FMA) and called only
-// when the CPU has it (simd_dispatch.cpp); everything here but the entry point has
+// when the CPU has it (simd_dispatch.cpp); everything here but the entry points has
 // internal linkage, so no AVX-512 code can stand in for a baseline function.
 #include <immintrin.h>
 #include <sleef.h>

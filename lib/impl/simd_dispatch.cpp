@@ -8,7 +8,10 @@
 // (atan2), xsimd 8.1 1.4 ulp (cos) and 2.3 ulp (atan2), both with a faster
 // atan2 (1.0-1.1 ns).  Only SLEEF keeps within 1 ulp, which is what lets
 // this kernel hold analytic's claim; the slower atan2 costs ~4 ns per pose.
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
+#include <cstring>
 #include <cstdlib>
 
 #include "ominus/simd.hpp"
@@ -23,7 +26,8 @@ template <>
 struct Lanes<double> {
   static constexpr std::size_t count = 1;
   static double load(const double* row, std::size_t) { return *row; }
-  static void store(double* row, double value, std::size_t) { *row = value; }
+  // (Bytes copied: a record's last word holds a PoseResult's status.)
+  static void store(double* row, double value, std::size_t) { std::memcpy(row, &value, sizeof value); }
   static void store_to_matrix(double* out, double value, std::size_t n) { store(out, value, n); }
   // (No streams at this level: a CPU without AVX2 gets plain stores.)
   static void stream(double* out, double value, std::size_t n) { store(out, value, n); }
@@ -140,6 +144,12 @@ bool use_level(Level level) {
 void inverse_rows(const InverseRows& rows, std::size_t count) { kernels_of(active_level()).inverse(rows, count); }
 
 void compose_rows(const ComposeRows& rows, std::size_t count) { kernels_of(active_level()).compose(rows, count); }
+
+bool streams_past_caches(std::size_t count, std::size_t bytes, std::initializer_list<const double*> destinations) {
+  const bool aligned = std::all_of(destinations.begin(), destinations.end(),
+                                   [](const double* p) { return reinterpret_cast<std::uintptr_t>(p) % 16 == 0; });
+  return aligned && count * bytes > kStreamAboveBytes;
+}
 
 void inverse_records(const InverseRecords& records, std::size_t count) {
   kernels_of(active_level()).inverse_records(records, count);

@@ -3,7 +3,8 @@
 // vector of records at a time moved into rows on the stack (in L1) by
 // transposes in registers, the rows' kernel, and the results moved back the
 // same way, J by jacobians_from_rows_with; streamed past the caches in a big
-// batch.  The last, partial vector of a span moves one double at a time.
+// batch.  The poses and results of the last, partial vector of a span move
+// one double at a time (its J through the squares, as any).
 #pragma once
 
 #include <algorithm>
@@ -51,9 +52,10 @@ template <class V, std::size_t kWidth, bool kStream>
 void rows_to_records(const double* rows, double* records, std::size_t n) {
   using L = Lanes<V>;
   constexpr std::size_t lanes = L::count;
-  if (n < lanes) {
+  static_assert(!kStream || kWidth % 2 == 0, "Lanes<V>::stream writes pairs");
+  if (n < lanes) {  // (bytes copied: a record's last word holds a PoseResult's status)
     for (std::size_t j = 0; j < n; ++j)
-      for (std::size_t k = 0; k < kWidth; ++k) records[kWidth * j + k] = rows[kMaxLanes * k + j];
+      for (std::size_t k = 0; k < kWidth; ++k) std::memcpy(&records[kWidth * j + k], &rows[kMaxLanes * k + j], 8);
     return;
   }
   // square[s][j]: entries lanes s .. of record j, after the transposes.
@@ -113,16 +115,27 @@ void jacobians_to_records(const double (&rows)[36][kMaxLanes], double* J, std::s
 
 StoredRows stored_if(const double* J) { return J != nullptr ? StoredRows::every : StoredRows::none; }
 
-// f.template operator()<kStream>(): streams for a batch of `count` records
-// of `bytes` each past kStreamAboveBytes, into destinations that all are
-// 16-byte aligned (a PoseResult and a Jacobian are; a stream needs it).
-template <class F>
-void with_streams_if_big(std::size_t count, std::size_t bytes, std::initializer_list<const double*> destinations,
-                         F&& f) {
-  const bool aligned = std::all_of(destinations.begin(), destinations.end(),
-                                   [](const double* p) { return reinterpret_cast<std::uintptr_t>(p) % 16 == 0; });
-  if (aligned && count * bytes > kStreamAboveBytes) return f.template operator()<true>();
-  f.template operator()<false>();
+// per_vector.template operator()<kStored, kStream>(i, n) for the vectors of
+// lanes i .. i+n-1 that cover 0 .. count-1, kStored the constant of
+// `stored`, kStream whether the batch streams (streams_past_caches), and the
+// streams fenced after the last.
+template <class V, class F>
+void for_each_record_vector(std::size_t count, std::size_t bytes, std::initializer_list<const double*> destinations,
+                            StoredRows stored, F&& per_vector) {
+  const auto run = [&]<bool kStream>() {
+    with_stored_rows(stored, [&]<StoredRows kStored>() {
+      for_each_vector<V>(count,
+                         [&](std::size_t i, std::size_t n) { per_vector.template operator()<kStored, kStream>(i, n); });
+    });
+    if constexpr (kStream) Lanes<V>::fence();
+  };
+  if (streams_past_caches(count, bytes, destinations)) return run.template operator()<true>();
+  run.template operator()<false>();
+}
+
+// rows[k] = the row of entry k of J in `block`.
+void point_rows_at(double (&block)[36][kMaxLanes], std::array<double*, 36>& rows) {
+  for (std::size_t k = 0; k < 36; ++k) rows[k] = block[k];
 }
 
 }  // namespace
@@ -140,20 +153,16 @@ void inverse_records_with(const InverseRecords& records, std::size_t count) {
   InverseRows rows{};
   for (std::size_t k = 0; k < 6; ++k) rows.t[k] = block.t[k];
   point_rows_at(block.results, rows.pose, rows.cos_pitch, rows.status);
-  if (records.J != nullptr)
-    for (std::size_t k = 0; k < 36; ++k) rows.J[k] = block.J[k];
+  if (records.J != nullptr) point_rows_at(block.J, rows.J);
   const std::size_t bytes = sizeof(double) * (kResultWords + (records.J != nullptr ? 36 : 0));
-  with_streams_if_big(count, bytes, {records.result, records.J}, [&]<bool kStream>() {
-    with_stored_rows(stored_if(records.J), [&]<StoredRows kStored>() {
-      for_each_vector<V>(count, [&](std::size_t i, std::size_t n) {
+  for_each_record_vector<V>(
+      count, bytes, {records.result, records.J}, stored_if(records.J),
+      [&]<StoredRows kStored, bool kStream>(std::size_t i, std::size_t n) {
         records_to_rows<V, 6, 6>(records.t + 6 * i, &block.t[0][0], n);
         inverse_lanes<V, kStored>(rows, 0, n);
         results_to_records<V, kStream>(block.results, records.result, i, n);
         if constexpr (kStored != StoredRows::none) jacobians_to_records<V, kStream>(block.J, records.J + 36 * i, n);
       });
-    });
-    if constexpr (kStream) Lanes<V>::fence();
-  });
 }
 
 template <class V>
@@ -167,17 +176,15 @@ void compose_records_with(const ComposeRecords& records, std::size_t count) {
   ComposeRows rows{};
   for (std::size_t k = 0; k < 6; ++k) rows.t1[k] = block.t1[k], rows.t2[k] = block.t2[k];
   point_rows_at(block.results, rows.pose, rows.cos_pitch, rows.status);
-  for (std::size_t k = 0; k < 36; ++k) {
-    if (records.J1 != nullptr) rows.J1[k] = block.J1[k];
-    if (records.J2 != nullptr) rows.J2[k] = block.J2[k];
-  }
   const bool wants1 = records.J1 != nullptr, wants2 = records.J2 != nullptr;
+  if (wants1) point_rows_at(block.J1, rows.J1);
+  if (wants2) point_rows_at(block.J2, rows.J2);
   // As compose_rows_with: the one constant when both J are wanted or neither.
   const StoredRows stored = wants1 == wants2 ? stored_if(records.J1) : StoredRows::some;
   const std::size_t bytes = sizeof(double) * (kResultWords + (wants1 ? 36 : 0) + (wants2 ? 36 : 0));
-  with_streams_if_big(count, bytes, {records.result, records.J1, records.J2}, [&]<bool kStream>() {
-    with_stored_rows(stored, [&]<StoredRows kStored>() {
-      for_each_vector<V>(count, [&](std::size_t i, std::size_t n) {
+  for_each_record_vector<V>(
+      count, bytes, {records.result, records.J1, records.J2}, stored,
+      [&]<StoredRows kStored, bool kStream>(std::size_t i, std::size_t n) {
         records_to_rows<V, 6, 6>(records.t1 + 6 * i, &block.t1[0][0], n);
         records_to_rows<V, 6, 6>(records.t2 + 6 * i, &block.t2[0][0], n);
         compose_lanes<V, kStored>(rows, 0, n, wants1, wants2);
@@ -185,9 +192,6 @@ void compose_records_with(const ComposeRecords& records, std::size_t count) {
         if (wants1) jacobians_to_records<V, kStream>(block.J1, records.J1 + 36 * i, n);
         if (wants2) jacobians_to_records<V, kStream>(block.J2, records.J2 + 36 * i, n);
       });
-    });
-    if constexpr (kStream) Lanes<V>::fence();
-  });
 }
 
 }  // namespace ominus::simd

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <initializer_list>
 
 #include "ominus/pose.hpp"
 
@@ -41,6 +42,13 @@ struct ComposeRecords {
 // would only evict what its caller still uses, and a stream needs no read of
 // the lines it writes (a cached store reads each line first).
 inline constexpr std::size_t kStreamAboveBytes = std::size_t{8} << 20;
+
+// Whether a batch of `count` records of `bytes` each is streamed into
+// `destinations` (null ones ignored): past kStreamAboveBytes, and only where
+// every destination is 16-byte aligned, as a stream needs (a PoseResult and
+// a Jacobian are).  At the AVX2 and AVX-512 levels; the one-lane level
+// writes through the caches.  (Defined in the baseline's simd_dispatch.cpp.)
+bool streams_past_caches(std::size_t count, std::size_t bytes, std::initializer_list<const double*> destinations);
 
 // Records 0 .. count-1 at the active level (simd_dispatch.cpp).
 void inverse_records(const InverseRecords& records, std::size_t count);
