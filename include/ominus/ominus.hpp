@@ -31,6 +31,9 @@ PoseResult inverse(const Pose& t, Jacobian* J_inv_t = nullptr);
 // The recommended batch (-)t (the `simd` implementation: AVX-512, AVX2 or one
 // lane, chosen at run time; bit-identical to its one-pose entry):
 // out[i] = (-)poses[i]; J_inv_t is empty (no Jacobians) or as long as poses.
+// A call that writes more than 8 MiB of results and J writes them past the
+// caches (non-temporal stores): a big batch's output then evicts nothing the
+// caller still uses, and costs no read of the lines it writes.
 void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t = {});
 
 // t1 (+) t2 with J1 = d/dt1 and J2 = d/dt2 is ominus::compose, and its batch
