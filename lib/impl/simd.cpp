@@ -3,11 +3,12 @@
 // widest level the CPU supports (simd_dispatch.cpp).  The batch entry hands
 // the spans to the kernels as records (simd_records.hpp), which move each
 // vector of poses into rows and the results and J back by transposes in
-// registers, and stream a big batch's results and J past the caches.  The scalar entry is analytic's, which
-// at every level gives what the kernel gives for one lane (vector_math.hpp) at
-// half the cost of a batch of one; the catalogue checks the batch entry by
-// batch_entry_matches_oracle (props/properties.cpp), props/simd_test.cpp
-// bit for bit against the scalar entry.
+// registers, and stream a big batch's results and J past the caches.  The
+// scalar entry is analytic's, which at every level gives what the kernel
+// gives for one lane (vector_math.hpp) at half the cost of a batch of one;
+// the catalogue checks the batch entry by batch_entry_matches_oracle
+// (props/properties.cpp), props/simd_test.cpp bit for bit against the scalar
+// entry.
 #include <bit>
 #include <cstddef>
 #include <span>
@@ -47,8 +48,7 @@ void simd_inverse_batch(std::span<const Pose> poses, std::span<PoseResult> out, 
 void simd_compose_batch(std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
                         std::span<Jacobian> J1, std::span<Jacobian> J2) {
   if (t1.empty()) return;
-  lanes::compose_records({words_of(t1), words_of(t2), words_of(out), words_of(J1), words_of(J2)},
-                         t1.size());
+  lanes::compose_records({words_of(t1), words_of(t2), words_of(out), words_of(J1), words_of(J2)}, t1.size());
 }
 
 }  // namespace

@@ -156,6 +156,45 @@ void inverse_rows_with(const InverseRows& rows, std::size_t count) {
   });
 }
 
+// The rows of kEntries entries (row_of(k): entry k of every record) as
+// squares transposed in registers: square[s][j] holds entries lanes s .. of
+// record j (zeros past kEntries).
+template <class V, std::size_t kEntries, class Row>
+auto transposed_squares(Row row_of) {
+  constexpr std::size_t lanes = Lanes<V>::count;
+  std::array<std::array<V, lanes>, (kEntries + lanes - 1) / lanes> square;
+  for (std::size_t s = 0; s < square.size(); ++s) {
+    for (std::size_t q = 0; q < lanes; ++q) {
+      const std::size_t k = lanes * s + q;
+      square[s][q] = k < kEntries ? row_of(k) : V(0.0);
+    }
+    Lanes<V>::transpose(square[s]);
+  }
+  return square;
+}
+
+// Transposed squares (square[s][j]: entries lanes s .. of record j) to
+// records 0 .. width-1 of kEntries entries, record j at destination(j):
+// record after record, each in order.  kStream: past the caches
+// (Lanes<V>::stream, pairs; the caller fences), where that order lets the
+// write-combining buffers fill whole lines (a square at a time, across
+// records, leaves many lines half written, each then read back to merge).
+template <class V, bool kStream, std::size_t kEntries, std::size_t kSquares, class Destination>
+void store_in_order(const std::array<std::array<V, Lanes<V>::count>, kSquares>& square, std::size_t width,
+                    Destination destination) {
+  constexpr std::size_t lanes = Lanes<V>::count;
+  static_assert(!kStream || kEntries % 2 == 0, "Lanes<V>::stream writes pairs");
+  for (std::size_t j = 0; j < width; ++j)
+    for (std::size_t s = 0; s < kSquares; ++s) {
+      double* out = destination(j) + lanes * s;
+      const std::size_t entries = std::min(lanes, kEntries - lanes * s);
+      if constexpr (kStream)
+        Lanes<V>::stream(out, square[s][j], entries);
+      else
+        Lanes<V>::store_to_matrix(out, square[s][j], entries);
+    }
+}
+
 // J of n <= kMaxLanes poses from rows to matrices: rows[kMaxLanes * (6 r + c) + j]
 // is entry (r, c) of pose j; out[j] gets pose j's 36 entries column-major (a
 // Jacobian's storage), a square of lanes at a time transposed in registers.
@@ -173,28 +212,11 @@ void jacobians_from_rows_with(const double* rows, double* const* out, std::size_
     for (std::size_t m = 0; m < 36; ++m) out[0][m] = rows[row_of(m)];
     return;
   }
-  constexpr std::size_t squares = (36 + lanes - 1) / lanes;
   for (std::size_t first_pose = 0; first_pose < n; first_pose += lanes) {
     const std::size_t width = std::min(lanes, n - first_pose);
-    // square[s][j]: entries lanes s .. of pose first_pose + j, after the transposes.
-    std::array<std::array<V, lanes>, squares> square;
-    for (std::size_t s = 0; s < squares; ++s) {
-      for (std::size_t q = 0; q < lanes; ++q) {
-        const std::size_t m = lanes * s + q;
-        square[s][q] = m < 36 ? L::load(rows + row_of(m) + first_pose, width) : V(0.0);
-      }
-      L::transpose(square[s]);
-      if constexpr (!kStream)
-        for (std::size_t j = 0; j < width; ++j)
-          L::store_to_matrix(out[first_pose + j] + lanes * s, square[s][j], std::min(lanes, 36 - lanes * s));
-    }
-    // Streams one matrix after another, each in order: the write-combining
-    // buffers then fill whole lines (a square at a time, across matrices,
-    // leaves many lines half written, and each is then read back to merge).
-    if constexpr (kStream)
-      for (std::size_t j = 0; j < width; ++j)
-        for (std::size_t s = 0; s < squares; ++s)
-          L::stream(out[first_pose + j] + lanes * s, square[s][j], std::min(lanes, 36 - lanes * s));
+    const auto square =
+        transposed_squares<V, 36>([&](std::size_t m) { return L::load(rows + row_of(m) + first_pose, width); });
+    store_in_order<V, kStream, 36>(square, width, [&](std::size_t j) { return out[first_pose + j]; });
   }
 }
 

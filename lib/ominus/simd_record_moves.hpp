@@ -52,32 +52,14 @@ template <class V, std::size_t kWidth, bool kStream>
 void rows_to_records(const double* rows, double* records, std::size_t n) {
   using L = Lanes<V>;
   constexpr std::size_t lanes = L::count;
-  static_assert(!kStream || kWidth % 2 == 0, "Lanes<V>::stream writes pairs");
   if (n < lanes) {  // (bytes copied: a record's last word holds a PoseResult's status)
     for (std::size_t j = 0; j < n; ++j)
       for (std::size_t k = 0; k < kWidth; ++k) std::memcpy(&records[kWidth * j + k], &rows[kMaxLanes * k + j], 8);
     return;
   }
-  // square[s][j]: entries lanes s .. of record j, after the transposes.
-  constexpr std::size_t squares = (kWidth + lanes - 1) / lanes;
-  std::array<std::array<V, lanes>, squares> square;
-  for (std::size_t s = 0; s < squares; ++s) {
-    for (std::size_t q = 0; q < lanes; ++q) {
-      const std::size_t k = lanes * s + q;
-      square[s][q] = k < kWidth ? L::load(rows + kMaxLanes * k, lanes) : V(0.0);
-    }
-    L::transpose(square[s]);
-  }
-  // Record after record, each in order (for streams: whole lines, as in jacobians_from_rows_with).
-  for (std::size_t j = 0; j < lanes; ++j)
-    for (std::size_t s = 0; s < squares; ++s) {
-      double* out = records + kWidth * j + lanes * s;
-      const std::size_t entries = std::min(lanes, kWidth - lanes * s);
-      if constexpr (kStream)
-        L::stream(out, square[s][j], entries);
-      else
-        L::store(out, square[s][j], entries);
-    }
+  const auto square =
+      transposed_squares<V, kWidth>([&](std::size_t k) { return L::load(rows + kMaxLanes * k, lanes); });
+  store_in_order<V, kStream, kWidth>(square, lanes, [&](std::size_t j) { return records + kWidth * j; });
 }
 
 // The result rows of one vector: pose, c' and the status words (8 rows in a
@@ -155,14 +137,14 @@ void inverse_records_with(const InverseRecords& records, std::size_t count) {
   point_rows_at(block.results, rows.pose, rows.cos_pitch, rows.status);
   if (records.J != nullptr) point_rows_at(block.J, rows.J);
   const std::size_t bytes = sizeof(double) * (kResultWords + (records.J != nullptr ? 36 : 0));
-  for_each_record_vector<V>(
-      count, bytes, {records.result, records.J}, stored_if(records.J),
-      [&]<StoredRows kStored, bool kStream>(std::size_t i, std::size_t n) {
-        records_to_rows<V, 6, 6>(records.t + 6 * i, &block.t[0][0], n);
-        inverse_lanes<V, kStored>(rows, 0, n);
-        results_to_records<V, kStream>(block.results, records.result, i, n);
-        if constexpr (kStored != StoredRows::none) jacobians_to_records<V, kStream>(block.J, records.J + 36 * i, n);
-      });
+  for_each_record_vector<V>(count, bytes, {records.result, records.J}, stored_if(records.J),
+                            [&]<StoredRows kStored, bool kStream>(std::size_t i, std::size_t n) {
+                              records_to_rows<V, 6, 6>(records.t + 6 * i, &block.t[0][0], n);
+                              inverse_lanes<V, kStored>(rows, 0, n);
+                              results_to_records<V, kStream>(block.results, records.result, i, n);
+                              if constexpr (kStored != StoredRows::none)
+                                jacobians_to_records<V, kStream>(block.J, records.J + 36 * i, n);
+                            });
 }
 
 template <class V>
@@ -182,16 +164,15 @@ void compose_records_with(const ComposeRecords& records, std::size_t count) {
   // As compose_rows_with: the one constant when both J are wanted or neither.
   const StoredRows stored = wants1 == wants2 ? stored_if(records.J1) : StoredRows::some;
   const std::size_t bytes = sizeof(double) * (kResultWords + (wants1 ? 36 : 0) + (wants2 ? 36 : 0));
-  for_each_record_vector<V>(
-      count, bytes, {records.result, records.J1, records.J2}, stored,
-      [&]<StoredRows kStored, bool kStream>(std::size_t i, std::size_t n) {
-        records_to_rows<V, 6, 6>(records.t1 + 6 * i, &block.t1[0][0], n);
-        records_to_rows<V, 6, 6>(records.t2 + 6 * i, &block.t2[0][0], n);
-        compose_lanes<V, kStored>(rows, 0, n, wants1, wants2);
-        results_to_records<V, kStream>(block.results, records.result, i, n);
-        if (wants1) jacobians_to_records<V, kStream>(block.J1, records.J1 + 36 * i, n);
-        if (wants2) jacobians_to_records<V, kStream>(block.J2, records.J2 + 36 * i, n);
-      });
+  for_each_record_vector<V>(count, bytes, {records.result, records.J1, records.J2}, stored,
+                            [&]<StoredRows kStored, bool kStream>(std::size_t i, std::size_t n) {
+                              records_to_rows<V, 6, 6>(records.t1 + 6 * i, &block.t1[0][0], n);
+                              records_to_rows<V, 6, 6>(records.t2 + 6 * i, &block.t2[0][0], n);
+                              compose_lanes<V, kStored>(rows, 0, n, wants1, wants2);
+                              results_to_records<V, kStream>(block.results, records.result, i, n);
+                              if (wants1) jacobians_to_records<V, kStream>(block.J1, records.J1 + 36 * i, n);
+                              if (wants2) jacobians_to_records<V, kStream>(block.J2, records.J2 + 36 * i, n);
+                            });
 }
 
 }  // namespace ominus::simd
