@@ -38,7 +38,8 @@ target_compile_options(ominus_core PRIVATE -fno-semantic-interposition)
 # The SIMD kernels: one file per instruction set, compiled for it and called
 # only where the CPU has it (simd_dispatch.cpp); SLEEF's 1-ulp vector math.
 # No contraction into fma, so that the exact two-sums and the Cody-Waite
-# reduction of inverse_rotation.hpp stay exact, as in the scalar build.
+# reduction of inverse_rotation.hpp stay exact, as in the scalar build; nor in
+# analytic.cpp, whose one-pose entries are compiled for AVX2 + FMA.
 find_library(SLEEF_LIBRARY sleef REQUIRED)
 find_path(SLEEF_INCLUDE_DIR sleef.h REQUIRED)
 target_include_directories(ominus_core PRIVATE ${SLEEF_INCLUDE_DIR})
@@ -47,7 +48,7 @@ set(simd_avx512_flags -mavx512f -mfma -ffp-contract=off)
 set(simd_avx2_flags -mavx2 -mfma -ffp-contract=off)
 set_source_files_properties(impl/simd_avx512.cpp PROPERTIES COMPILE_OPTIONS "${simd_avx512_flags}")
 set_source_files_properties(impl/simd_avx2.cpp PROPERTIES COMPILE_OPTIONS "${simd_avx2_flags}")
-set_source_files_properties(impl/simd_dispatch.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(impl/simd_dispatch.cpp impl/analytic.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 string(JOIN " " avx512 ${simd_avx512_flags})
 string(JOIN " " avx2 ${simd_avx2_flags})
 set_property(GLOBAL PROPERTY OMINUS_SIMD_KERNEL_FLAGS "simd_avx512.cpp: ${avx512}, simd_avx2.cpp: ${avx2}")

@@ -34,12 +34,25 @@ PoseResult analytic_compose_with(const Pose& t1, const Pose& t2, Jacobian* J1, J
   return compose_closed_form<Math>(t1, t2, J1, J2, accurate_compose_output<Math>);
 }
 
+// The FourLanes paths compiled for AVX2 + FMA as one function each, every
+// helper inlined, so that the vector calls of vector_math.hpp take their
+// arguments from registers (-ffp-contract=off for this file: no fma that the
+// plain path or simd's batch lane would not have).  Called only where
+// vector_math::available().
+[[gnu::target("avx2,fma"), gnu::flatten]] PoseResult inverse_in_four_lanes(const Pose& t, Jacobian* J_inv_t) {
+  return inverse_with<FourLanes>(t, J_inv_t);
+}
+[[gnu::target("avx2,fma"), gnu::flatten]] PoseResult compose_in_four_lanes(const Pose& t1, const Pose& t2, Jacobian* J1,
+                                                                           Jacobian* J2) {
+  return analytic_compose_with<FourLanes>(t1, t2, J1, J2);
+}
+
 }  // namespace
 
 // Also simd's scalar (+) entry, which gives what one lane of its batch gives.
 PoseResult analytic_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2);
 PoseResult analytic_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
-  return vector_math::available() ? analytic_compose_with<FourLanes>(t1, t2, J1, J2)
+  return vector_math::available() ? compose_in_four_lanes(t1, t2, J1, J2)
                                   : analytic_compose_with<OneAtATime>(t1, t2, J1, J2);
 }
 
@@ -50,7 +63,7 @@ PoseResult analytic_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobi
 // scalar entry.
 PoseResult analytic_inverse(const Pose& t, Jacobian* J_inv_t);
 PoseResult analytic_inverse(const Pose& t, Jacobian* J_inv_t) {
-  return vector_math::available() ? inverse_with<FourLanes>(t, J_inv_t) : inverse_with<OneAtATime>(t, J_inv_t);
+  return vector_math::available() ? inverse_in_four_lanes(t, J_inv_t) : inverse_with<OneAtATime>(t, J_inv_t);
 }
 
 extern const Implementation analytic;

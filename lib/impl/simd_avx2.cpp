@@ -121,18 +121,11 @@ void compose_transcendental_floor_avx2(const std::array<const double*, 6>& angle
 // vector_math.hpp: one pose's few values through the kernel's functions.
 namespace ominus::vector_math {
 
-SinCosFour sin_cos_4(double a0, double a1, double a2, double a3) {
-  const SinCosOf<simd::Vec> r = sin_cos(simd::Vec(_mm256_setr_pd(a0, a1, a2, a3)));
-  SinCosFour out;
-  _mm256_storeu_pd(out.s.lane, r.s.v);
-  _mm256_storeu_pd(out.c.lane, r.c.v);
-  return out;
+SinCosLanes sin_cos_4(__m256d angles) {
+  const SinCosOf<simd::Vec> r = sin_cos(simd::Vec(angles));
+  return {r.s.v, r.c.v};
 }
 
-Four atan2_4(double y0, double y1, double y2, double y3, double x0, double x1, double x2, double x3) {
-  Four out;
-  _mm256_storeu_pd(out.lane, Sleef_atan2d4_u10avx2(_mm256_setr_pd(y0, y1, y2, y3), _mm256_setr_pd(x0, x1, x2, x3)));
-  return out;
-}
+__m256d atan2_4(__m256d y, __m256d x) { return Sleef_atan2d4_u10avx2(y, x); }
 
 }  // namespace ominus::vector_math

@@ -1,12 +1,15 @@
 // Sines, cosines and atan2s of up to four arguments in one 4-lane vector call
 // (AVX2 + FMA, SLEEF's u10 functions: within 1 ulp, as glibc's), for code
 // that computes a few of them for one pose, and the FourLanes policy of
-// transcendentals.hpp that puts (-)t's three and three through them.  Defined
-// in lib/impl/simd_avx2.cpp, with the kernel's lane-by-lane sine and cosine,
-// so that one pose gives what it gives as one lane of simd's batch.  Callable
+// transcendentals.hpp that puts (-)t's three and three through them.  The
+// vector calls are defined in lib/impl/simd_avx2.cpp, with the kernel's
+// lane-by-lane sine and cosine, so that one pose gives what it gives as one
+// lane of simd's batch.  Callable
 // only where available() is true; a caller keeps the plain path (glibc) for
 // the other case, chosen per call by that one predictable branch.
 #pragma once
+
+#include <immintrin.h>
 
 #include <array>
 
@@ -15,23 +18,38 @@
 
 namespace ominus::vector_math {
 
-struct Four {
-  double lane[4];
-};
-struct SinCosFour {
-  Four s, c;
-};
-
-// sin and cos of a0 .. a3: SLEEF for |a| < 8, glibc for the others, lane by
-// lane (SLEEF would switch the whole vector to another reduction).
-SinCosFour sin_cos_4(double a0, double a1, double a2, double a3);
-// atan2(y_k, x_k) for k = 0 .. 3.
-Four atan2_4(double y0, double y1, double y2, double y3, double x0, double x1, double x2, double x3);
-
 // True when the SIMD level is not scalar: the CPU has AVX2 and FMA (every
 // AVX-512F CPU has both) and OMINUS_SIMD_LEVEL or simd::use_level did not
-// force the plain path.
+// force the plain path.  Compiled for the baseline: it makes the choice.
 inline bool available() { return simd::active_level() != simd::Level::scalar; }
+
+}  // namespace ominus::vector_math
+
+// Everything below compiled for AVX2 + FMA wherever this header is included,
+// so that its __m256d arguments and results pass in registers: a caller
+// compiled for the same target (analytic.cpp's one-pose entries) takes the
+// policy's functions inlined, with no pass through memory on either side of
+// the vector call.
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+
+namespace ominus::vector_math {
+
+struct SinCosLanes {
+  __m256d s, c;
+};
+
+// sin and cos of 4 lanes: SLEEF for |a| < 8, glibc for the others, lane by
+// lane (SLEEF would switch the whole vector to another reduction).  Hidden:
+// called within the library only, directly rather than through the PLT.
+[[gnu::visibility("hidden")]] SinCosLanes sin_cos_4(__m256d angles);
+// atan2(y, x), lane by lane.
+[[gnu::visibility("hidden")]] __m256d atan2_4(__m256d y, __m256d x);
+
+inline std::array<double, 3> first_three(__m256d lanes) {
+  const __m128d low = _mm256_castpd256_pd128(lanes), high = _mm256_extractf128_pd(lanes, 1);
+  return {_mm_cvtsd_f64(low), _mm_cvtsd_f64(_mm_unpackhi_pd(low, low)), _mm_cvtsd_f64(high)};
+}
 
 }  // namespace ominus::vector_math
 
@@ -43,17 +61,20 @@ namespace ominus {
 // call each, so that every value is the one the batch kernel's lane gives.
 struct FourLanes {
   static SinCos sin_cos_of(double angle) {
-    const vector_math::SinCosFour r = vector_math::sin_cos_4(angle, 0.0, 0.0, 0.0);
-    return {r.s.lane[0], r.c.lane[0]};
+    const vector_math::SinCosLanes r = vector_math::sin_cos_4(_mm256_set_pd(0.0, 0.0, 0.0, angle));
+    return {_mm256_cvtsd_f64(r.s), _mm256_cvtsd_f64(r.c)};
   }
   static std::array<SinCos, 3> sin_cos_of(double a, double b, double c) {
-    const vector_math::SinCosFour r = vector_math::sin_cos_4(a, b, c, 0.0);
-    return {SinCos{r.s.lane[0], r.c.lane[0]}, SinCos{r.s.lane[1], r.c.lane[1]}, SinCos{r.s.lane[2], r.c.lane[2]}};
+    const vector_math::SinCosLanes r = vector_math::sin_cos_4(_mm256_setr_pd(a, b, c, 0.0));
+    const std::array<double, 3> s = vector_math::first_three(r.s), co = vector_math::first_three(r.c);
+    return {SinCos{s[0], co[0]}, SinCos{s[1], co[1]}, SinCos{s[2], co[2]}};
   }
   static std::array<double, 3> atan2_of(const std::array<double, 3>& y, const std::array<double, 3>& x) {
-    const vector_math::Four r = vector_math::atan2_4(y[0], y[1], y[2], 0.0, x[0], x[1], x[2], 1.0);
-    return {r.lane[0], r.lane[1], r.lane[2]};
+    return vector_math::first_three(
+        vector_math::atan2_4(_mm256_setr_pd(y[0], y[1], y[2], 0.0), _mm256_setr_pd(x[0], x[1], x[2], 1.0)));
   }
 };
 
 }  // namespace ominus
+
+#pragma GCC pop_options
