@@ -15,15 +15,20 @@ namespace {
 template <class Math>
 PoseResult inverse_with(const Pose& t, Jacobian* J_inv_t) {
   if (!all_finite(t)) return invalid_input_result(J_inv_t);
-  // Eq. 3: p' = -R^T p; the angles of R^T.
-  const InverseValue v = evaluate_inverse<Math>(t);
+  // Eq. 3: p' = -R^T p; the angles of R^T (inverse_value.hpp's steps).
+  const auto [roll, pitch, yaw] = Math::sin_cos_of(t[kRoll], t[kPitch], t[kYaw]);
+  const RotationEntries R = rotation_entries<Math>(t[kRoll], t[kYaw], roll, pitch, yaw);
+  const double cos_pitch = cos_pitch_of(R);
+  const Vector3<double> translation = inverse_translation_of(R, t[kX], t[kY], t[kZ]);
+  // Eqs. 6-7 (inverse_jacobian.hpp), which need c' but not the angles: before
+  // the atan2s, so that J's work fills the wait on their chain rather than
+  // keeping the next pose's start out of the core's window.
   if (J_inv_t != nullptr) {
-    // Eqs. 6-7 (inverse_jacobian.hpp).
     Jacobian& J = *J_inv_t;
-    inverse_jacobian(v.R, v.roll, v.pitch, v.yaw, v.angles, t[kX], t[kY], t[kZ], v.translation[1], v.translation[2],
+    inverse_jacobian(R, roll, pitch, yaw, cos_pitch, t[kX], t[kY], t[kZ], translation[1], translation[2],
                      [&J](int row, int column, double value) { J(row, column) = value; });
   }
-  return pose_result(v);
+  return pose_result(translation, inverse_angles<Math>(R, cos_pitch));
 }
 
 // (+) with the output angles and J's angle rows accurate at any distance to

@@ -17,12 +17,11 @@ namespace ominus {
 // each is stored once, where the caller wants it (a returned array copied
 // afterwards costs a spill and a reload per entry).  Where c' = 0 the angle
 // rows' angle columns do not exist and are NaN (the status is then singular).
-// r, p, y: sines and cosines of t's angles; x, yy, z: t's translation; yp, zp:
-// y' and z' of (-)t.
+// r, p, y: sines and cosines of t's angles; cos_pitch: c' of (-)t; x, yy, z:
+// t's translation; yp, zp: y' and z' of (-)t.
 template <class S, class Put>
-void inverse_jacobian(const RotationEntriesOf<S>& e, SinCosOf<S> r, SinCosOf<S> p, SinCosOf<S> y,
-                      const InverseAnglesOf<S>& a, const S& x, const S& yy, const S& z, const S& yp, const S& zp,
-                      Put&& put) {
+void inverse_jacobian(const RotationEntriesOf<S>& e, SinCosOf<S> r, SinCosOf<S> p, SinCosOf<S> y, const S& cos_pitch,
+                      const S& x, const S& yy, const S& z, const S& yp, const S& zp, Put&& put) {
   const S zero(0.0);
   // Eq. 6 (N(3,2) corrected): x cos(phi) + y sin(phi) is shared by column 2.
   const S xy_yaw = x * y.c + yy * y.s;
@@ -33,8 +32,8 @@ void inverse_jacobian(const RotationEntriesOf<S>& e, SinCosOf<S> r, SinCosOf<S> 
   put(2, 0, -e.ax), put(2, 1, -e.ay), put(2, 2, -e.az);
   put(2, 3, -yp), put(2, 4, -e.az * xy_yaw + z * p.s * r.c), put(2, 5, e.ay * x - e.ax * yy);
   // Eq. 7 with 1 - a_x^2 = c'^2.
-  const S inv_c = 1 / a.cos_pitch, inv_c2 = inv_c * inv_c;
-  const auto exists = a.cos_pitch > 0;
+  const S inv_c = 1 / cos_pitch, inv_c2 = inv_c * inv_c;
+  const auto exists = cos_pitch > 0;
   const auto nan_at_lock = [&](const S& value) {
     return select(exists, value, S(std::numeric_limits<double>::quiet_NaN()));
   };

@@ -48,13 +48,15 @@ InverseValue evaluate_inverse(const Pose& t, SinCos roll, SinCos pitch, SinCos y
 // c' is 0 (there the angle rows of J(-) do not exist).  Written entry by entry
 // into the caller's result: a Pose assembled elsewhere and copied in was
 // stored as single doubles and reloaded in pairs, which stalls the load.
-inline PoseResult pose_result(const InverseValue& v) {
+inline PoseResult pose_result(const Vector3<double>& translation, const InverseAngles& angles) {
   PoseResult r;
-  r.pose << v.translation[0], v.translation[1], v.translation[2], v.angles.roll, v.angles.pitch, v.angles.yaw;
-  r.cos_pitch = v.angles.cos_pitch;
-  r.status = v.angles.cos_pitch > 0 ? Status::ok : Status::singular;
+  r.pose << translation[0], translation[1], translation[2], angles.roll, angles.pitch, angles.yaw;
+  r.cos_pitch = angles.cos_pitch;
+  r.status = angles.cos_pitch > 0 ? Status::ok : Status::singular;
   return r;
 }
+
+inline PoseResult pose_result(const InverseValue& v) { return pose_result(v.translation, v.angles); }
 
 // The three sine-cosine pairs together (transcendentals.hpp).
 template <class Math = OneAtATime>

@@ -122,8 +122,14 @@ template <class V, StoredRows kStored>
   // One vector call per angle (OneAtATime, transcendentals.hpp): a lane per pose.
   const auto [r, p, y] = OneAtATime::sin_cos_of(t[kRoll], t[kPitch], t[kYaw]);
   const RotationEntriesOf<V> e = rotation_entries<OneAtATime>(t[kRoll], t[kYaw], r, p, y);
-  const InverseAnglesOf<V> a = inverse_angles<OneAtATime>(e);
+  const V cos_pitch = cos_pitch_of(e);
   const Vector3<V> translation = inverse_translation_of(e, t[kX], t[kY], t[kZ]);
+  // J before the atan2s, which it does not need (as analytic.cpp's scalar
+  // entry): its work fills the wait on their chain.
+  if constexpr (kStored != StoredRows::none)
+    inverse_jacobian(e, r, p, y, cos_pitch, t[kX], t[kY], t[kZ], translation[1], translation[2],
+                     into_rows<kStored>(rows.J, store));
+  const InverseAnglesOf<V> a = inverse_angles<OneAtATime>(e, cos_pitch);
   const std::array<V, 6> pose{translation[0], translation[1], translation[2], a.roll, a.pitch, a.yaw};
   for (std::size_t k = 0; k < 6; ++k) store(rows.pose[k], pose[k]);
   store(rows.cos_pitch, a.cos_pitch);
@@ -133,8 +139,6 @@ template <class V, StoredRows kStored>
     rows.status[i + j] = ((finite_bits >> j) & 1) == 0    ? Status::invalid_input
                          : ((regular_bits >> j) & 1) != 0 ? Status::ok
                                                           : Status::singular;
-  if constexpr (kStored != StoredRows::none)
-    inverse_jacobian(e, r, p, y, a, t[kX], t[kY], t[kZ], pose[kY], pose[kZ], into_rows<kStored>(rows.J, store));
 }
 
 }  // namespace kernel_detail
