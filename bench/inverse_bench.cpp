@@ -9,6 +9,9 @@
 //   floor/3_sincos_3_atan2                   what any (-)t costs at least: glibc,
 //                                            one pose at a time
 //   floor/3_sincos_3_atan2_vector            the same in simd's vector math, SoA
+//   floor/latency_3_sincos_3_atan2           the same in the scalar entries'
+//                                            calls, each pose waiting for the one
+//                                            before (latency/*'s floor)
 //   paired/NAME/pose+J                       NAME's batches alternating with the
 //                                            floor's, scalar or vector (the
 //                                            gate's measure)
@@ -17,6 +20,7 @@
 //                                            targets)
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -121,11 +125,25 @@ void floor_3_sincos_3_atan2_vector(benchmark::State& state) {
   count_poses(state, kBatch);
 }
 
+// The least a pose can take when each waits for the one before, as in
+// latency/*: the six functions in the scalar entries' calls, chained
+// (simd::transcendental_chain_floor).
+void floor_latency_3_sincos_3_atan2(benchmark::State& state) {
+  const std::vector<Pose> poses = generic_poses();
+  std::array<std::vector<double>, 3> angles;
+  for (std::size_t k = 0; k < 3; ++k)
+    for (const Pose& t : poses) angles[k].push_back(t[static_cast<Eigen::Index>(3 + k)]);
+  const std::array<const double*, 3> rows{angles[0].data(), angles[1].data(), angles[2].data()};
+  for (auto _ : state) benchmark::DoNotOptimize(simd::transcendental_chain_floor(rows, kBatch));
+  count_poses(state, kBatch);
+}
+
 }  // namespace
 
 void register_inverse_benchmarks() {
   add("floor/3_sincos_3_atan2", floor_3_sincos_3_atan2);
   add("floor/3_sincos_3_atan2_vector", floor_3_sincos_3_atan2_vector);
+  add("floor/latency_3_sincos_3_atan2", floor_latency_3_sincos_3_atan2);
   for (const Implementation* impl : registry())
     for (bool with_jacobian : {false, true}) {
       const std::string suffix = std::string(impl->name) + (with_jacobian ? "/pose+J" : "/pose");

@@ -24,6 +24,23 @@ std::string number(double v, int digits = 1) {
 // a / b to 2 decimals, "-" when either did not run.
 std::string ratio(double a, double b) { return a > 0 && b > 0 ? number(a / b, 2) : "-"; }
 
+double quotient(double a, double b) { return a > 0 && b > 0 ? a / b : 0.0; }
+
+// A row of a targets table: wanted at most `bound` (a time ratio) or at least
+// `bound` (a speed-up); the verdict is the pairs' where they ran, else the medians'.
+enum class Want { at_most, at_least };
+void target_row(std::ostream& md, const std::string& what, Want want, double bound, double paired, double medians) {
+  const auto shown = [](double v) { return v > 0 ? number(v, 2) + "x" : std::string("-"); };
+  const double judged = paired > 0 ? paired : medians;
+  const bool met = want == Want::at_most ? judged <= bound : judged >= bound;
+  md << "| " << what << " | " << (want == Want::at_most ? "<= " : ">= ") << number(bound, bound < 2 ? 2 : 0) << "x | "
+     << shown(paired) << " | " << shown(medians) << " | "
+     << (judged <= 0 ? "not measured"
+         : met       ? "met"
+                     : "**not met**")
+     << " |\n";
+}
+
 }  // namespace
 
 bool MarkdownReporter::ReportContext(const Context& context) {
@@ -66,17 +83,8 @@ double MarkdownReporter::time_ratio(const std::string& name) const {
 // medians of the batches, which change of pace within the run moves.
 void MarkdownReporter::targets_markdown(std::ostream& md, double analytic_j, double scalar_floor, double reference,
                                         double soa_j, double simd_target) const {
-  const auto quotient = [](double a, double b) { return a > 0 && b > 0 ? a / b : 0.0; };
-  const auto shown = [](double v) { return v > 0 ? number(v, 2) + "x" : std::string("-"); };
-  // Wanted: at most `bound` (a time ratio) or at least `bound` (a speed-up).
-  // The verdict is the pairs' where they ran, else the medians'.
-  enum class Want { at_most, at_least };
   const auto row = [&](const std::string& what, Want want, double bound, double paired, double medians) {
-    const double judged = paired > 0 ? paired : medians;
-    const bool met = want == Want::at_most ? judged <= bound : judged >= bound;
-    md << "| " << what << " | " << (want == Want::at_most ? "<= " : ">= ") << number(bound, bound < 2 ? 2 : 0)
-       << "x | " << shown(paired) << " | " << shown(medians) << " | "
-       << (judged <= 0 ? "not measured" : met ? "met" : "**not met**") << " |\n";
+    target_row(md, what, want, bound, paired, medians);
   };
   // The median scaling over our batches (the peers' are theirs), with and
   // without J: the worst of 16 is mostly the noise of one of them.
@@ -115,6 +123,33 @@ void MarkdownReporter::targets_markdown(std::ostream& md, double analytic_j, dou
         "stored doubles.\n\n";
 }
 
+// One pose through the scalar entry, and simd's batches, against the floors
+// of the same run.
+void MarkdownReporter::one_pose_markdown(std::ostream& md, double scalar_floor, double vector_floor) const {
+  const double chain = ns_per_pose("floor/latency_3_sincos_3_atan2", 1);
+  const double analytic_latency = ns_per_pose("latency/analytic/pose+J", 1);
+  md << "## One pose, and simd's batches, against their floors\n\n"
+     << "Pose + J on 1 thread. One pose: analytic's scalar entry (the recommended one; its sine-cosine pairs in one "
+        "4-lane call and its atan2s in another where the CPU has AVX2 and FMA), over a batch (throughput) and each "
+        "call waiting for the one before (latency). simd's one-pose entry is the same function.\n\n"
+     << "| target | wanted | paired | medians | |\n|---|---|---|---|---|\n";
+  target_row(md, "one pose, throughput / scalar floor", Want::at_most, 0.75, time_ratio("paired/analytic/pose+J"),
+             quotient(ns_per_pose("inverse/analytic/pose+J", 1), scalar_floor));
+  target_row(md, "one pose, latency / scalar floor", Want::at_most, 0.75, 0, quotient(analytic_latency, scalar_floor));
+  target_row(md, "simd's one-pose latency / analytic's (the same function: no slower, 5 % allowed for noise)",
+             Want::at_most, 1.05, 0, quotient(ns_per_pose("latency/simd/pose+J", 1), analytic_latency));
+  target_row(md, "simd batch, its own rows (SoA) / vector floor, at " + machine_.simd_level, Want::at_most, 1.3, 0,
+             quotient(ns_per_pose("inverse_soa/simd/pose+J", 1), vector_floor));
+  target_row(md, "simd batch, the registry's spans (AoS) / vector floor, at " + machine_.simd_level, Want::at_most, 1.6,
+             time_ratio("paired/simd/pose+J"), quotient(ns_per_pose("inverse/simd/pose+J", 1), vector_floor));
+  md << "\nThe latency's own floor: the same six functions in the scalar entry's two calls, each pose waiting for "
+        "the one before, nothing else computed (`floor/latency_3_sincos_3_atan2`): "
+     << number(chain) << " ns, " << ratio(chain, scalar_floor)
+     << "x the scalar floor, whose calls overlap from pose to pose. analytic's latency is "
+     << ratio(analytic_latency, chain)
+     << "x that chain: R's entries, c' (a square root) and the result lie on it between the two calls.\n\n";
+}
+
 void MarkdownReporter::compose_markdown(std::ostream& md) const {
   const double floor = ns_per_pose("floor/6_sincos_3_atan2", 1);
   const double vector_floor = ns_per_pose("floor/6_sincos_3_atan2_vector", 1);
@@ -122,7 +157,6 @@ void MarkdownReporter::compose_markdown(std::ostream& md) const {
   const double analytic_j = ns_per_pose("compose/analytic/pose+J", 1);
   const double ceres_pair = time_ratio("versus_floor/compose/ceres_jet_value/pose+J");
   const double ceres_j = ns_per_pose("compose/ceres_jet_value/pose+J", 1);
-  const auto quotient = [](double a, double b) { return a > 0 && b > 0 ? a / b : 0.0; };
   const auto shown = [](double v) { return v > 0 ? number(v, 2) + "x" : std::string("-"); };
   const auto verdict = [](double v, bool met) { return v <= 0 ? "not measured" : met ? "met" : "**not met**"; };
   md << "## (+): compounding with J1 and J2\n\n"
@@ -230,6 +264,7 @@ void MarkdownReporter::Finalize() {
   const double soa_j2 = get("inverse_soa/simd/pose+J", 2);
   const double target = machine_.simd_level == "avx512" ? 6 : machine_.simd_level == "avx2" ? 3 : 1;
   targets_markdown(md, analytic_j, scalar_floor, reference, soa_j, target);
+  one_pose_markdown(md, scalar_floor, vector_floor);
 
   compose_markdown(md);
   big_batch_markdown(md);

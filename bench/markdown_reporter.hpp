@@ -37,6 +37,8 @@ class MarkdownReporter : public benchmark::ConsoleReporter {
   double time_ratio(const std::string& name) const;
   void targets_markdown(std::ostream& md, double analytic_j, double scalar_floor, double reference, double soa_j,
                         double simd_target) const;
+  // One pose's throughput and latency, simd's batches, against their floors.
+  void one_pose_markdown(std::ostream& md, double scalar_floor, double vector_floor) const;
   // The section of (+): its floor, targets, batches and latency.
   void compose_markdown(std::ostream& md) const;
   // 10^6 poses against the memory floor.

@@ -5,6 +5,7 @@ add_library(ominus_core ${OMINUS_LIBRARY_TYPE}
   registry.cpp
   recommended.cpp
   compose_lock.cpp
+  transcendental_chain_floor.cpp
   double_double_sin_cos.cpp
   conventions.cpp
   impl/reference.cpp

@@ -128,6 +128,12 @@ inline constexpr std::size_t kMaxLanes = 8;
 void transcendental_floor_rows(const std::array<const double*, 3>& angles, double* out, std::size_t count);
 // The same for (+): sine and cosine of 6 angles (t1's, then t2's) and 3 atan2.
 void compose_transcendental_floor_rows(const std::array<const double*, 6>& angles, double* out, std::size_t count);
+// What one pose costs at least when each waits for the one before (latency):
+// its 3 sine-cosine pairs in one call and its 3 atan2 in another, the calls
+// of the scalar entries (4 lanes of SLEEF where the CPU has AVX2 and FMA,
+// glibc otherwise), the next pose's angles offset by 0 times this one's
+// atan2s.  Returns that 0.  For the benchmarks.
+double transcendental_chain_floor(const std::array<const double*, 3>& angles, std::size_t count);
 
 // Rows of `count` doubles that own their storage.  Rows that are an exact power
 // of two apart (4096 doubles, say) map the same index of every row to the same
