@@ -121,9 +121,20 @@ void compose_transcendental_floor_avx2(const std::array<const double*, 6>& angle
 // vector_math.hpp: one pose's few values through the kernel's functions.
 namespace ominus::vector_math {
 
-SinCosLanes sin_cos_4(__m256d angles) {
+namespace {
+// The rare vector, a lane at 8 or more: its own function, so that the common
+// one needs no stack frame for the lanes' arrays.
+[[gnu::noinline]] SinCosLanes sin_cos_4_lane_by_lane(__m256d angles) {
   const SinCosOf<simd::Vec> r = sin_cos(simd::Vec(angles));
   return {r.s.v, r.c.v};
+}
+}  // namespace
+
+SinCosLanes sin_cos_4(__m256d angles) {
+  if (!simd::all_lanes(abs(simd::Vec(angles)) < simd::kSleefOrdinaryBelow)) [[unlikely]]
+    return sin_cos_4_lane_by_lane(angles);
+  const Sleef___m256d_2 r = Sleef_sincosd4_u10avx2(angles);
+  return {r.x, r.y};
 }
 
 __m256d atan2_4(__m256d y, __m256d x) { return Sleef_atan2d4_u10avx2(y, x); }

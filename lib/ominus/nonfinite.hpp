@@ -8,7 +8,12 @@
 
 namespace ominus {
 
-inline bool all_finite(const Pose& t) { return t.allFinite(); }
+// x * 0 is 0 for a finite x and NaN for NaN or +-inf: one comparison for the
+// six entries, not a branch per entry.
+inline bool all_finite(const Pose& t) {
+  const double zero_if_finite = t[0] * 0.0 + t[1] * 0.0 + t[2] * 0.0 + t[3] * 0.0 + t[4] * 0.0 + t[5] * 0.0;
+  return zero_if_finite == 0.0;
+}
 
 inline PoseResult invalid_input_result(Jacobian* J) {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();

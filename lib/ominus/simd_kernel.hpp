@@ -41,10 +41,12 @@ V canonical_angle_of_lanes(const V& atan2_result) {
 // 1e300, non-finite) take glibc's sin and cos one lane at a time: each lane's
 // result depends on its own argument only, and one pose alone gives what it
 // gives in any batch (props/simd_test.cpp checks it).  atan2 has no such switch.
+inline constexpr double kSleefOrdinaryBelow = 8.0;
+
 template <class V, class SleefSinCos>
 SinCosOf<V> sin_cos_lane_by_lane(const V& x, SleefSinCos sleef_sin_cos) {
   using L = Lanes<V>;
-  const auto ordinary = abs(x) < 8.0;
+  const auto ordinary = abs(x) < kSleefOrdinaryBelow;
   if (all_lanes(ordinary)) return sleef_sin_cos(x);
   const SinCosOf<V> vector = sleef_sin_cos(select(ordinary, x, V(0.0)));
   double lanes[L::count], s[L::count], c[L::count];
