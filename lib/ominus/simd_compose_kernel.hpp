@@ -86,11 +86,7 @@ template <class V, StoredRows kStored>
                               out.angles.roll,    out.angles.pitch,   out.angles.yaw};
   for (std::size_t k = 0; k < 6; ++k) store(rows.pose[k], pose[k]);
   store(rows.cos_pitch, reported_cos_pitch(out.cos_pitch));
-  const unsigned finite_bits = L::bits(finite), regular_bits = L::bits(out.cos_pitch > 0.0);
-  for (std::size_t j = 0; j < n; ++j)
-    rows.status[i + j] = ((finite_bits >> j) & 1) == 0    ? Status::invalid_input
-                         : ((regular_bits >> j) & 1) != 0 ? Status::ok
-                                                          : Status::singular;
+  store_statuses<L::count>(rows.status + i, L::bits(finite), L::bits(out.cos_pitch > 0.0), n);
   if constexpr (kStored == StoredRows::every) {
     compose_jacobian_1(f, out, into_rows<kStored>(rows.J1, store));
     compose_jacobian_2(f, out, into_rows<kStored>(rows.J2, store));

@@ -11,6 +11,7 @@
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 
 #include "ominus/inverse_jacobian.hpp"
@@ -68,6 +69,25 @@ namespace kernel_detail {
 // of each kernel file but its entry points: a copy compiled for AVX-512 must
 // never stand in for a baseline one.)
 namespace {
+
+// The statuses of lanes 0 .. n-1 (of kLanes) from the lanes' bits:
+// invalid_input where an input is not finite, else ok where c' > 0, else
+// singular (pose_result, inverse_value.hpp).  A whole vector all ok, the
+// common case, in one store.
+template <std::size_t kLanes>
+void store_statuses(Status* status, unsigned finite_bits, unsigned regular_bits, std::size_t n) {
+  constexpr unsigned all = (1U << kLanes) - 1;
+  if (n == kLanes && (finite_bits & regular_bits & all) == all) {
+    std::array<Status, kLanes> ok;
+    ok.fill(Status::ok);
+    std::memcpy(status, ok.data(), kLanes);
+    return;
+  }
+  for (std::size_t j = 0; j < n; ++j)
+    status[j] = ((finite_bits >> j) & 1) == 0    ? Status::invalid_input
+                : ((regular_bits >> j) & 1) != 0 ? Status::ok
+                                                 : Status::singular;
+}
 
 // Which rows of a J are stored (a null row is not): decided once per call,
 // so that the full output pays no test per entry.
@@ -135,12 +155,7 @@ template <class V, StoredRows kStored>
   const std::array<V, 6> pose{translation[0], translation[1], translation[2], a.roll, a.pitch, a.yaw};
   for (std::size_t k = 0; k < 6; ++k) store(rows.pose[k], pose[k]);
   store(rows.cos_pitch, a.cos_pitch);
-  // The statuses of pose_result (inverse_value.hpp), and invalid_input.
-  const unsigned finite_bits = L::bits(finite), regular_bits = L::bits(a.cos_pitch > 0);
-  for (std::size_t j = 0; j < n; ++j)
-    rows.status[i + j] = ((finite_bits >> j) & 1) == 0    ? Status::invalid_input
-                         : ((regular_bits >> j) & 1) != 0 ? Status::ok
-                                                          : Status::singular;
+  store_statuses<L::count>(rows.status + i, L::bits(finite), L::bits(a.cos_pitch > 0), n);
 }
 
 }  // namespace kernel_detail
