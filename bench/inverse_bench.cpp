@@ -161,13 +161,12 @@ void register_inverse_benchmarks() {
   // The gate's pairs: pose + J of every implementation but the reference
   // against the floor in its own kind of math, on 1 thread: the scalar floor
   // for those that loop over the scalar entry, the vector floor for those with
-  // a batch entry of their own (simd).  The ratios still have two levels, as
-  // whatever shares the core comes and goes (over 6-8 runs each: analytic 1.28
-  // or 1.34 of the scalar floor, kinematic 1.57 or 1.67, simd 2.01-2.06 of the
-  // vector floor).  Against the other partners they moved more: simd 0.27 or
-  // 0.33 of the scalar floor, analytic 0.79 or 0.87 of the reference, which is
-  // the code that changes most (1.48 or 1.71 of the scalar floor).  The
-  // reference, the seed as printed, is not gated for speed.
+  // a batch entry of their own (simd).  The ratios still have levels, as
+  // whatever shares the core comes and goes (reports/baseline/speed.csv holds
+  // each one's highest over several runs).  Against the other partners they
+  // moved more when this was chosen: simd 0.27 or 0.33 of the scalar floor,
+  // analytic 0.79 or 0.87 of the reference, which is the code that changes
+  // most.  The reference, the seed as printed, is not gated for speed.
   const Implementation* reference = find_implementation("reference");
   for (const Implementation* impl : registry()) {
     if (impl == reference) continue;

@@ -131,7 +131,8 @@ void MarkdownReporter::one_pose_markdown(std::ostream& md, double scalar_floor, 
   md << "## One pose, and simd's batches, against their floors\n\n"
      << "Pose + J on 1 thread. One pose: analytic's scalar entry (the recommended one; its sine-cosine pairs in one "
         "4-lane call and its atan2s in another where the CPU has AVX2 and FMA), over a batch (throughput) and each "
-        "call waiting for the one before (latency). simd's one-pose entry is the same function.\n\n"
+        "call waiting for the one before (latency). simd's one-pose entry is the same function. The first row "
+        "judges the pair that the Targets table judges against 1.15x, against this tighter bound.\n\n"
      << "| target | wanted | paired | medians | |\n|---|---|---|---|---|\n";
   target_row(md, "one pose, throughput / scalar floor", Want::at_most, 0.75, time_ratio("paired/analytic/pose+J"),
              quotient(ns_per_pose("inverse/analytic/pose+J", 1), scalar_floor));

@@ -39,8 +39,7 @@ target_compile_options(ominus_core PRIVATE -fno-semantic-interposition)
 # The SIMD kernels: one file per instruction set, compiled for it and called
 # only where the CPU has it (simd_dispatch.cpp); SLEEF's 1-ulp vector math.
 # No contraction into fma, so that the exact two-sums and the Cody-Waite
-# reduction of inverse_rotation.hpp stay exact, as in the scalar build; nor in
-# analytic.cpp, whose one-pose entries are compiled for AVX2 + FMA.
+# reduction of inverse_rotation.hpp stay exact, as in the scalar build.
 find_library(SLEEF_LIBRARY sleef REQUIRED)
 find_path(SLEEF_INCLUDE_DIR sleef.h REQUIRED)
 target_include_directories(ominus_core PRIVATE ${SLEEF_INCLUDE_DIR})
@@ -50,11 +49,17 @@ set(simd_avx2_flags -mavx2 -mfma -ffp-contract=off)
 set_source_files_properties(impl/simd_avx512.cpp PROPERTIES COMPILE_OPTIONS "${simd_avx512_flags}")
 set_source_files_properties(impl/simd_avx2.cpp PROPERTIES COMPILE_OPTIONS "${simd_avx2_flags}")
 set_source_files_properties(impl/simd_dispatch.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-# (and no errno from sqrt there: its one-pose entries need no branch to a library call)
-set_source_files_properties(impl/analytic.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
+# The one-pose entries, compiled for AVX2 + FMA as functions (target
+# attribute) in files built for the baseline: no contraction either, and no
+# errno from sqrt (no branch to a library call).
+set(one_pose_flags -ffp-contract=off -fno-math-errno)
+set_source_files_properties(impl/analytic.cpp transcendental_chain_floor.cpp PROPERTIES COMPILE_OPTIONS
+                            "${one_pose_flags}")
 string(JOIN " " avx512 ${simd_avx512_flags})
 string(JOIN " " avx2 ${simd_avx2_flags})
-set_property(GLOBAL PROPERTY OMINUS_SIMD_KERNEL_FLAGS "simd_avx512.cpp: ${avx512}, simd_avx2.cpp: ${avx2}")
+string(JOIN " " one_pose ${one_pose_flags})
+set_property(GLOBAL PROPERTY OMINUS_SIMD_KERNEL_FLAGS
+             "simd_avx512.cpp: ${avx512}, simd_avx2.cpp: ${avx2}, analytic.cpp's one-pose entries: target avx2,fma ${one_pose}")
 
 # ominus::oracle.  Not a competitor: a separate library, linked by the
 # properties, the reports and the command-line tool.  Its header has only the

@@ -18,7 +18,7 @@ PoseResult inverse_with(const Pose& t, Jacobian* J_inv_t) {
   // Eq. 3: p' = -R^T p; the angles of R^T (inverse_value.hpp's steps).
   const auto [roll, pitch, yaw] = Math::sin_cos_of(t[kRoll], t[kPitch], t[kYaw]);
   const RotationEntries R = rotation_entries<Math>(t[kRoll], t[kYaw], roll, pitch, yaw);
-  const double cos_pitch = cos_pitch_of(R);
+  const double cos_pitch = cos_pitch_of_inverse(R);
   const Vector3<double> translation = inverse_translation_of(R, t[kX], t[kY], t[kZ]);
   // Eqs. 6-7 (inverse_jacobian.hpp), which need c' but not the angles: before
   // the atan2s, so that J's work fills the wait on their chain rather than

@@ -1,7 +1,8 @@
 // The SIMD kernel on 4 lanes of AVX2, with SLEEF's avx2 functions (sin, cos,
 // atan2 within 1 ulp; they use FMA, so this level needs AVX2 and FMA).
 // Compiled with -mavx2 -mfma and called only when the CPU has both
-// (simd_dispatch.cpp); everything here but the entry points has internal linkage.
+// (simd_dispatch.cpp); everything here but the entry points (and
+// vector_math.hpp's sin_cos_4 and atan2_4) has internal linkage.
 #include <immintrin.h>
 #include <sleef.h>
 

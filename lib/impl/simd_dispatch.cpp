@@ -108,8 +108,8 @@ std::string_view to_string(Level level) {
 bool supported(Level level) {
   __builtin_cpu_init();  // may run before the constructors that would do it
   switch (level) {
-    case Level::avx512:
-      return __builtin_cpu_supports("avx512f");
+    case Level::avx512:  // (the one-pose path, vector_math.hpp, takes AVX2 and FMA at any level above scalar)
+      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     case Level::avx2:
       return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     case Level::scalar:

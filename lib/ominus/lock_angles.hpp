@@ -18,14 +18,14 @@ struct InverseAnglesOf {
 };
 using InverseAngles = InverseAnglesOf<double>;
 
-// c' = cos(theta') = |(n_x, o_x)|.
+// c' = cos(theta') of (-)t: |(n_x, o_x)|, from t's R.
 template <class S>
-S cos_pitch_of(const RotationEntriesOf<S>& e) {
+S cos_pitch_of_inverse(const RotationEntriesOf<S>& e) {
   using std::sqrt;
   return sqrt(e.nx * e.nx + e.ox * e.ox);
 }
 
-// The angles from R's entries and c' (cos_pitch_of): a caller with work that
+// The angles from R's entries and c' (cos_pitch_of_inverse): a caller with work that
 // needs c' only (J(-)) can put it before this call, where it fills the wait
 // on the atan2s' long chain instead of coming after it.
 template <class Math = OneAtATime, class S>
@@ -41,7 +41,7 @@ InverseAnglesOf<S> inverse_angles(const RotationEntriesOf<S>& e, const S& cos_pi
 
 template <class Math = OneAtATime, class S>
 InverseAnglesOf<S> inverse_angles(const RotationEntriesOf<S>& e) {
-  return inverse_angles<Math>(e, cos_pitch_of(e));
+  return inverse_angles<Math>(e, cos_pitch_of_inverse(e));
 }
 
 }  // namespace ominus

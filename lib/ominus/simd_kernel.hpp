@@ -26,6 +26,9 @@ template <class V>
 struct Lanes;  // count, load(row, n), store(row, value, n), stream, fence, bits(mask): lane j in bit j,
                // transpose(square)
 
+// The lanes SLEEF's sincos takes (sin_cos_lane_by_lane): |x| below this.
+inline constexpr double kSleefOrdinaryBelow = 8.0;
+
 // euler.hpp's canonical_angle, lane by lane: (-pi, pi] from atan2's [-pi, pi].
 template <class V>
 V canonical_angle_of_lanes(const V& atan2_result) {
@@ -42,8 +45,6 @@ V canonical_angle_of_lanes(const V& atan2_result) {
 // 1e300, non-finite) take glibc's sin and cos one lane at a time: each lane's
 // result depends on its own argument only, and one pose alone gives what it
 // gives in any batch (props/simd_test.cpp checks it).  atan2 has no such switch.
-inline constexpr double kSleefOrdinaryBelow = 8.0;
-
 template <class V, class SleefSinCos>
 SinCosOf<V> sin_cos_lane_by_lane(const V& x, SleefSinCos sleef_sin_cos) {
   using L = Lanes<V>;
@@ -80,7 +81,7 @@ void store_statuses(Status* status, unsigned finite_bits, unsigned regular_bits,
   if (n == kLanes && (finite_bits & regular_bits & all) == all) {
     std::array<Status, kLanes> ok;
     ok.fill(Status::ok);
-    std::memcpy(status, ok.data(), kLanes);
+    std::memcpy(status, ok.data(), sizeof ok);
     return;
   }
   for (std::size_t j = 0; j < n; ++j)
@@ -144,7 +145,7 @@ template <class V, StoredRows kStored>
   // One vector call per angle (OneAtATime, transcendentals.hpp): a lane per pose.
   const auto [r, p, y] = OneAtATime::sin_cos_of(t[kRoll], t[kPitch], t[kYaw]);
   const RotationEntriesOf<V> e = rotation_entries<OneAtATime>(t[kRoll], t[kYaw], r, p, y);
-  const V cos_pitch = cos_pitch_of(e);
+  const V cos_pitch = cos_pitch_of_inverse(e);
   const Vector3<V> translation = inverse_translation_of(e, t[kX], t[kY], t[kZ]);
   // J before the atan2s, which it does not need (as analytic.cpp's scalar
   // entry): its work fills the wait on their chain.

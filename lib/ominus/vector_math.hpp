@@ -1,12 +1,13 @@
 // Sines, cosines and atan2s of up to four arguments in one 4-lane vector call
 // (AVX2 + FMA, SLEEF's u10 functions: within 1 ulp, as glibc's), for code
 // that computes a few of them for one pose, and the FourLanes policy of
-// transcendentals.hpp that puts (-)t's three and three through them.  The
+// transcendentals.hpp that puts them through those calls three at a time (the
+// one-pose (-) and (+) of analytic.cpp, the benchmarks' chain floor).  The
 // vector calls are defined in lib/impl/simd_avx2.cpp, with the kernel's
 // lane-by-lane sine and cosine, so that one pose gives what it gives as one
-// lane of simd's batch.  Callable
-// only where available() is true; a caller keeps the plain path (glibc) for
-// the other case, chosen per call by that one predictable branch.
+// lane of simd's batch.  Callable only where available() is true; a caller
+// keeps the plain path (glibc) for the other case, chosen per call by that
+// one predictable branch.
 #pragma once
 
 #include <immintrin.h>
@@ -26,10 +27,12 @@ inline bool available() { return simd::active_level() != simd::Level::scalar; }
 }  // namespace ominus::vector_math
 
 // Everything below compiled for AVX2 + FMA wherever this header is included,
-// so that its __m256d arguments and results pass in registers: a caller
-// compiled for the same target (analytic.cpp's one-pose entries) takes the
-// policy's functions inlined, with no pass through memory on either side of
-// the vector call.
+// so that a function compiled for the same target (analytic.cpp's one-pose
+// entries) takes the policy's functions inlined and passes the vector calls
+// their arguments in registers (sin_cos_4's two results come back in memory,
+// as SLEEF's do: 64 bytes).  FourLanes and its helper have internal linkage:
+// a copy compiled for another target (in a kernel file built for AVX-512, say)
+// never stands in for this one.
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")
 
@@ -43,17 +46,20 @@ struct SinCosLanes {
 // lane (SLEEF would switch the whole vector to another reduction).  Hidden:
 // called within the library only, directly rather than through the PLT.
 [[gnu::visibility("hidden")]] SinCosLanes sin_cos_4(__m256d angles);
-// atan2(y, x), lane by lane.
+// atan2(y, x) of each lane, in one vector call.
 [[gnu::visibility("hidden")]] __m256d atan2_4(__m256d y, __m256d x);
 
+namespace {
 inline std::array<double, 3> first_three(__m256d lanes) {
   const __m128d low = _mm256_castpd256_pd128(lanes), high = _mm256_extractf128_pd(lanes, 1);
   return {_mm_cvtsd_f64(low), _mm_cvtsd_f64(_mm_unpackhi_pd(low, low)), _mm_cvtsd_f64(high)};
 }
+}  // namespace
 
 }  // namespace ominus::vector_math
 
 namespace ominus {
+namespace {
 
 // The transcendentals of transcendentals.hpp for one pose in double: the
 // three of a kind in one call, the fourth lane idle.  The single sine-cosine
@@ -74,6 +80,7 @@ struct FourLanes {
         vector_math::atan2_4(_mm256_setr_pd(y[0], y[1], y[2], 0.0), _mm256_setr_pd(x[0], x[1], x[2], 1.0)));
   }
 };
+}  // namespace
 
 }  // namespace ominus
 
