@@ -31,7 +31,7 @@ target_link_libraries(ominus_bench PRIVATE ominus_bench_inputs benchmark::benchm
 # 10^6-pose ones: 0.4 GB under TSan's shadow memory, for the same batch
 # entries on disjoint halves that the others run.
 if(OMINUS_BUILD_TESTS)
-  add_test(NAME bench.threads COMMAND ominus_bench --benchmark_min_time=0.001 "--benchmark_filter=-^big/|^floor/memory")
+  add_test(NAME bench.threads COMMAND ominus_bench --benchmark_min_time=0.001 "--benchmark_filter=-^big|^floor/memory")
   set_tests_properties(bench.threads PROPERTIES LABELS threads)
 endif()
 

@@ -61,6 +61,8 @@ void MarkdownReporter::ReportRuns(const std::vector<Run>& runs) {
     const auto items = run.counters.find("items_per_second");
     if (items == run.counters.end() || items->second.value <= 0) continue;
     ns_per_pose_[run.run_name.function_name][run.threads] = 1e9 / items->second.value;
+    const auto bytes = run.counters.find("bytes_per_second");
+    if (bytes != run.counters.end()) gb_per_s_[run.run_name.function_name][run.threads] = bytes->second.value / 1e9;
     repetitions_ = run.repetitions;
   }
 }
@@ -221,25 +223,40 @@ void MarkdownReporter::big_batch_markdown(std::ostream& md) const {
   const double floor1 = ns_per_pose("floor/memory/pose+J", 1), floor2 = ns_per_pose("floor/memory/pose+J", 2);
   if (floor1 <= 0) return;
   constexpr double bytes = sizeof(Pose) + sizeof(PoseResult) + sizeof(Jacobian);
-  const auto gbs = [&](double ns) { return ns > 0 ? number(bytes / ns, 1) : std::string("-"); };
-  const double simd2 = ns_per_pose("big/simd/pose+J", 2);
+  // The run's own GB/s (its bytes_per_second), or from the spans' bytes a pose.
+  const auto gbs = [&](const std::string& name, std::int64_t threads, double ns) {
+    const auto it = gb_per_s_.find(name);
+    if (it != gb_per_s_.end() && it->second.count(threads) != 0) return number(it->second.at(threads), 1);
+    return ns > 0 ? number(bytes / ns, 1) : std::string("-");
+  };
+  const auto target = [&](const std::string& what, const std::string& name) {
+    const double two = ns_per_pose(name, 2);
+    md << "| " << what << " | <= 1.25x | " << ratio(two, floor2) << "x | "
+       << (two > 0 ? (two / floor2 <= 1.25 ? "met" : "**not met**") : "not measured") << " |\n";
+  };
   md << "## 10^6 poses: the memory floor\n\n"
      << "One batch of 10^6 poses with J through the registry's spans (" << number(bytes, 0)
      << " bytes a pose: Pose in, PoseResult and Jacobian out, " << number(bytes, 0)
      << " MB a batch), each thread its half. Floor in the same run: the same bytes read and written, nothing "
         "computed, through the caches. simd writes a batch of more than 8 MiB of results and J past the caches "
-        "(non-temporal stores, one record after another, at the AVX2 and AVX-512 levels). GB/s counts bytes in + out. The last row is simd on "
-        "a batch of 4096 poses, in the caches: what the arithmetic alone costs, the least a big batch can take.\n\n"
-     << "| target | wanted | measured | |\n|---|---|---|---|\n"
-     << "| simd, 10^6 poses with J / memory floor, 2 threads | <= 1.25x | " << ratio(simd2, floor2) << "x | "
-     << (simd2 > 0 && floor2 > 0 ? (simd2 / floor2 <= 1.25 ? "met" : "**not met**") : "not measured") << " |\n\n"
-     << "| code | ns/pose, 1 thread | GB/s | ns/pose, 2 threads | GB/s | / floor, 1 thread | / floor, 2 threads |\n"
+        "(non-temporal stores, one record after another, at the AVX2 and AVX-512 levels). `big_soa`: simd on its "
+        "own rows (structure of arrays: 6 + 7 doubles and a status byte a pose, and J's 36 rows, or its 26 "
+        "computed rows in the compact output), ordinary stores. GB/s counts each code's own bytes in + out. The "
+        "last row is simd on a batch of 4096 poses through the spans, in the caches: what the arithmetic alone "
+        "costs there.\n\n"
+     << "| target | wanted | measured | |\n|---|---|---|---|\n";
+  target("simd, 10^6 poses with J / memory floor, 2 threads, the registry's spans", "big/simd/pose+J");
+  target("simd, 10^6 poses with J / memory floor, 2 threads, its own rows", "big_soa/simd/pose+J");
+  md << "\n| code | ns/pose, 1 thread | GB/s | ns/pose, 2 threads | GB/s | / floor, 1 thread | / floor, 2 threads |\n"
      << "|---|---|---|---|---|---|---|\n";
-  for (const char* base : {"floor/memory", "big/analytic", "big/simd", "inverse/simd"}) {
-    const double one = ns_per_pose(std::string(base) + "/pose+J", 1), two = ns_per_pose(std::string(base) + "/pose+J", 2);
-    const std::string name = std::string(base) == "inverse/simd" ? "simd, 4096 poses in the caches" : base;
-    md << "| " << name << " | " << number(one) << " | " << gbs(one) << " | " << number(two) << " | " << gbs(two)
-       << " | " << ratio(one, floor1) << " | " << ratio(two, floor2) << " |\n";
+  for (const char* base :
+       {"floor/memory", "big/analytic", "big/simd", "big_soa/simd", "big_soa/simd/compact", "inverse/simd"}) {
+    const std::string name =
+        std::string(base) == "big_soa/simd/compact" ? "big_soa/simd/pose+J_compact" : std::string(base) + "/pose+J";
+    const double one = ns_per_pose(name, 1), two = ns_per_pose(name, 2);
+    const std::string label = std::string(base) == "inverse/simd" ? "simd, 4096 poses in the caches" : base;
+    md << "| " << label << " | " << number(one) << " | " << gbs(name, 1, one) << " | " << number(two) << " | "
+       << gbs(name, 2, two) << " | " << ratio(one, floor1) << " | " << ratio(two, floor2) << " |\n";
   }
   md << "\n";
 }

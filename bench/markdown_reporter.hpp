@@ -50,6 +50,7 @@ class MarkdownReporter : public benchmark::ConsoleReporter {
   std::int64_t repetitions_ = 1;
   std::map<std::string, std::map<std::int64_t, double>> ns_per_pose_;
   std::map<std::string, double> time_ratio_;
+  std::map<std::string, std::map<std::int64_t, double>> gb_per_s_;  // where a benchmark counts bytes
 };
 
 }  // namespace ominus::bench
