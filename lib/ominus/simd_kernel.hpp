@@ -217,31 +217,6 @@ void store_in_order(const std::array<std::array<V, Lanes<V>::count>, kSquares>& 
     }
 }
 
-// J of n <= kMaxLanes poses from rows to matrices: rows[kMaxLanes * (6 r + c) + j]
-// is entry (r, c) of pose j; out[j] gets pose j's 36 entries column-major (a
-// Jacobian's storage), a square of lanes at a time transposed in registers.
-// Only doubles here: the Eigen types' alignment depends on the instruction set
-// a file is compiled for, so the kernels never touch a Jacobian or a Pose
-// (simd.cpp, compiled for the baseline, does).
-// kStream: past the caches (Lanes<V>::stream; the caller fences).
-template <class V, bool kStream = false>
-void jacobians_from_rows_with(const double* rows, double* const* out, std::size_t n) {
-  using L = Lanes<V>;
-  constexpr std::size_t lanes = L::count;
-  // Row 6 r + c holds entry (r, c); a column-major matrix holds it at m = 6 c + r.
-  const auto row_of = [](std::size_t m) { return kMaxLanes * (6 * (m % 6) + m / 6); };
-  if (n == 1) {  // the scalar entry: 36 moves cost less than the squares' shuffles
-    for (std::size_t m = 0; m < 36; ++m) out[0][m] = rows[row_of(m)];
-    return;
-  }
-  for (std::size_t first_pose = 0; first_pose < n; first_pose += lanes) {
-    const std::size_t width = std::min(lanes, n - first_pose);
-    const auto square =
-        transposed_squares<V, 36>([&](std::size_t m) { return L::load(rows + row_of(m) + first_pose, width); });
-    store_in_order<V, kStream, 36>(square, width, [&](std::size_t j) { return out[first_pose + j]; });
-  }
-}
-
 // The floors in the kernel's own functions: sine and cosine of each of N rows
 // of angles (3 for (-)t, 6 for (+): t1's then t2's) and 3 atan2 per pose,
 // atan2(sum of the sines of angle k, sum of the cosines of angle k + 1).

@@ -2,7 +2,7 @@
 // lane type V (simd_kernel.hpp) and instantiated per level beside them: a
 // vector of records at a time moved into rows on the stack (in L1) by
 // transposes in registers, the rows' kernel, and the results moved back the
-// same way, J by jacobians_from_rows_with; streamed past the caches in a big
+// same way, J by jacobians_to_records; streamed past the caches in a big
 // batch.  The poses and results of the last, partial vector of a span move
 // one double at a time (its J through the squares, as any).
 #pragma once
@@ -87,12 +87,22 @@ void results_to_records(ResultRows& results, double* records, std::size_t i, std
   rows_to_records<V, kResultWords, kStream>(&results.words[0][0], records + kResultWords * i, n);
 }
 
-// J of n poses from its rows to the matrices at J, J + 36, ...
+// J of n <= lanes poses from its rows (row 6 r + c: entry (r, c) of each pose)
+// to the column-major matrices at J, J + 36, ...: a square of lanes at a time
+// transposed in registers.  Only doubles here: the Eigen types' alignment
+// depends on the instruction set a file is compiled for, so the kernels never
+// touch a Jacobian (simd.cpp, compiled for the baseline, does).  kStream: past
+// the caches (the caller fences).
 template <class V, bool kStream>
 void jacobians_to_records(const double (&rows)[36][kMaxLanes], double* J, std::size_t n) {
-  double* matrices[kMaxLanes];
-  for (std::size_t j = 0; j < n; ++j) matrices[j] = J + 36 * j;
-  jacobians_from_rows_with<V, kStream>(&rows[0][0], matrices, n);
+  // A column-major matrix holds entry (r, c) at m = 6 c + r.
+  const auto row_of = [&rows](std::size_t m) { return rows[6 * (m % 6) + m / 6]; };
+  if (n == 1) {  // 36 moves cost less than the squares' shuffles
+    for (std::size_t m = 0; m < 36; ++m) J[m] = row_of(m)[0];
+    return;
+  }
+  const auto square = transposed_squares<V, 36>([&](std::size_t m) { return Lanes<V>::load(row_of(m), n); });
+  store_in_order<V, kStream, 36>(square, n, [J](std::size_t j) { return J + 36 * j; });
 }
 
 StoredRows stored_if(const double* J) { return J != nullptr ? StoredRows::every : StoredRows::none; }
