@@ -161,28 +161,22 @@ void MarkdownReporter::compose_markdown(std::ostream& md) const {
   const double ceres_pair = time_ratio("versus_floor/compose/ceres_jet_value/pose+J");
   const double ceres_j = ns_per_pose("compose/ceres_jet_value/pose+J", 1);
   const auto shown = [](double v) { return v > 0 ? number(v, 2) + "x" : std::string("-"); };
-  const auto verdict = [](double v, bool met) { return v <= 0 ? "not measured" : met ? "met" : "**not met**"; };
   md << "## (+): compounding with J1 and J2\n\n"
      << "4096 pairs of generic poses, t1[i] (+) t2[i]. Floors in the same run, 6 sincos + 3 atan2 per pair: "
      << number(floor) << " ns scalar (glibc, one pair at a time), " << number(vector_floor) << " ns vectorized (SLEEF at "
      << machine_.simd_level << ", structure of arrays), on 1 thread.\n\n"
      << "| target | wanted | paired | medians | |\n|---|---|---|---|---|\n";
-  const double own = paired > 0 ? paired : quotient(analytic_j, floor);
-  md << "| analytic (+) with J1, J2 / its scalar floor | <= 1.30x | " << shown(paired) << " | "
-     << shown(quotient(analytic_j, floor)) << " | " << verdict(own, own <= 1.3) << " |\n";
-  const double versus_ceres = ceres_pair > 0 && paired > 0 ? ceres_pair / paired : quotient(ceres_j, analytic_j);
-  md << "| analytic (+) faster than Ceres Jet (+) (ceres_jet_value) | >= 1.7x | " << shown(quotient(ceres_pair, paired))
-     << " | " << shown(quotient(ceres_j, analytic_j)) << " | " << verdict(versus_ceres, versus_ceres >= 1.7) << " |\n";
+  target_row(md, "analytic (+) with J1, J2 / its scalar floor", Want::at_most, 1.3, paired,
+             quotient(analytic_j, floor));
+  target_row(md, "analytic (+) faster than Ceres Jet (+) (ceres_jet_value)", Want::at_least, 1.7,
+             quotient(ceres_pair, paired), quotient(ceres_j, analytic_j));
   // simd's batch against analytic's, each paired with the scalar floor.
   for (const auto& [layout, pair, batch] :
        {std::tuple<std::string, std::string, std::string>{"the registry's spans (AoS)", "simd", "compose/simd"},
         {"its own rows (SoA)", "simd_soa", "compose_soa/simd"}}) {
-    const double simd_pair = quotient(paired, time_ratio("versus_floor/compose/" + pair + "/pose+J"));
-    const double simd_medians = quotient(analytic_j, ns_per_pose(batch + "/pose+J", 1));
-    const double judged = simd_pair > 0 ? simd_pair : simd_medians;
-    md << "| simd batch (+) with J1, J2 faster than analytic (+), " << layout << ", at " << machine_.simd_level
-       << " | >= 5x | " << shown(simd_pair) << " | " << shown(simd_medians) << " | " << verdict(judged, judged >= 5)
-       << " |\n";
+    target_row(md, "simd batch (+) with J1, J2 faster than analytic (+), " + layout + ", at " + machine_.simd_level,
+               Want::at_least, 5, quotient(paired, time_ratio("versus_floor/compose/" + pair + "/pose+J")),
+               quotient(analytic_j, ns_per_pose(batch + "/pose+J", 1)));
   }
   md << "| simd batch (+) with J1, J2, own rows / its vector floor | - | - | "
      << shown(quotient(ns_per_pose("compose_soa/simd/pose+J", 1), vector_floor)) << " | |\n"
