@@ -3,8 +3,8 @@
 // definitions of euler.hpp on double-double where its ~2^-72 absolute error
 // is enough, on 113-bit floating point (libquadmath, private to this
 // library) closer to the lock and for angles beyond the double-double table.
-// The entries are rounded once to double.  (sincosq is ~1 us; the six of them
-// are most of the 113-bit path's cost, ~8 us against ~0.3 us in double-double.)
+// The entries are rounded once to double.  (sincosq is most of the 113-bit
+// path's cost, far above double-double's: hence double-double first.)
 #include <quadmath.h>
 
 #include <boost/multiprecision/float128.hpp>

@@ -1,4 +1,4 @@
-// The canonical output angles of the conventions (design notes §1), as one
+// The canonical output angles of the conventions (docs/design.md §1.5), as one
 // predicate the contract properties share.
 #pragma once
 

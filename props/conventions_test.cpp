@@ -1,4 +1,4 @@
-// The shared conventions (design notes §1) and the singularity contract of the
+// The shared conventions (docs/design.md §1) and the singularity contract of the
 // reference at the places a random generator never hits exactly.
 #include <gtest/gtest.h>
 
@@ -120,7 +120,7 @@ TEST(Registry, BatchEntryMatchesScalarEntry) {
 namespace ominus {
 namespace {
 
-// Design notes §2 for every registered implementation, at the inputs no
+// The contract of docs/design.md §2 for every registered implementation, at the inputs no
 // generator draws: non-finite values, and angles of 1e300 rad.
 TEST(EveryImplementation, NonFiniteInputIsInvalidAndAllNaN) {
   for (const Implementation* impl : registry())

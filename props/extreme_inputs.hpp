@@ -1,6 +1,5 @@
 // The contract at the edges of the doubles: NaN, +-inf, subnormals, +-0,
-// angles of 1e300 rad and translations of 1e300 (design notes §2; README,
-// "Conventions").
+// angles of 1e300 rad and translations of 1e300 (docs/design.md §2.1).
 #pragma once
 
 #include <rapidcheck.h>

@@ -79,7 +79,7 @@ void batch_entry_matches_oracle(const Subject& s) {
   }
 }
 
-// Design notes §2, everywhere (inside the claimed domain or not).
+// The contract of docs/design.md §2, everywhere (inside the claimed domain or not).
 void singularity_contract(const Subject& s) {
   const Case c = draw_case();
   Jacobian J;
@@ -293,7 +293,7 @@ void compose_batch_entry_matches_oracle(const Subject& s) {
   }
 }
 
-// Design notes §2 for (+): everywhere on the pair generator, and for
+// The contract of docs/design.md §2 for (+): everywhere on the pair generator, and for
 // non-finite input.
 void compose_singularity_contract(const Subject& s) {
   auto [t1, t2] = *compose_pair();

@@ -16,7 +16,7 @@ namespace ominus {
 using InverseFunction = PoseResult (*)(const Pose& t, Jacobian* J_inv_t);
 
 // Compose entry: t1 (+) t2; when J1 / J2 are not null, also d(t1 (+) t2)/dt1
-// and d(t1 (+) t2)/dt2 (design notes §1).
+// and d(t1 (+) t2)/dt2 (docs/design.md §1.4).
 using ComposeFunction = PoseResult (*)(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2);
 
 // Batch entry: out[i] = inverse(poses[i]); J_inv_t is empty or as long as poses.
@@ -29,7 +29,7 @@ using ComposeBatchFunction = void (*)(std::span<const Pose> t1, std::span<const 
                                       std::span<Jacobian> J1, std::span<Jacobian> J2);
 
 // What an implementation claims about its accuracy against the exact result
-// (design notes §2), as bounds in units of u = 2^-53 that may grow toward
+// (docs/design.md §3), as bounds in units of u = 2^-53 that may grow toward
 // gimbal lock as (1/c')^power, c' = cos(theta') of the output ((-)t's, or
 // t1 (+) t2's for the claim about compose).  The properties
 // hold each implementation to its own claim, inside its own domain; the

@@ -1,4 +1,4 @@
-// Pose and Jacobian types shared by every implementation (design notes §1).
+// Pose and Jacobian types shared by every implementation (docs/design.md §1).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// The recommended implementation of (-) and (+).  (-): the closed form of eqs. 3-7 (corrected),
+// The recommended implementation of (-) and (+).  (-): eqs. 3-7 of the paper (corrected; docs/design.md §5),
 // with R's vanishing entries computed without cancellation next to the
 // output's gimbal lock (inverse_rotation.hpp), c'^2 = n_x^2 + o_x^2 instead of
 // 1 - a_x^2, one sine-cosine pair per angle and one division.
@@ -20,7 +20,7 @@ PoseResult inverse_with(const Pose& t, Jacobian* J_inv_t) {
   const RotationEntries R = rotation_entries<Math>(t[kRoll], t[kYaw], roll, pitch, yaw);
   const double cos_pitch = cos_pitch_of_inverse(R);
   const Vector3<double> translation = inverse_translation_of(R, t[kX], t[kY], t[kZ]);
-  // Eqs. 6-7 (inverse_jacobian.hpp), which need c' but not the angles: before
+  // Eqs. 6-7 of the paper (inverse_jacobian.hpp, docs/design.md §5.4), which need c' but not the angles: before
   // the atan2s, so that J's work fills the wait on their chain rather than
   // keeping the next pose's start out of the core's window.
   if (J_inv_t != nullptr) {

@@ -1,5 +1,5 @@
 // The Jacobian from the maps between Euler-angle rates and angular velocity
-// (angular_rates.hpp), a derivation independent of eqs. 5-7:
+// (angular_rates.hpp), a derivation independent of eqs. 5-7 of the paper (docs/design.md §4.2):
 // a change of the input angles, da, turns R by [w]x R with w = E_s(a) da
 // (space frame).  Then R' = R^T turns by -R^T [w]x = R^T [-w]x R R^T, i.e. by
 // the body-frame velocity -w of R', so  da' = E_b(a')^-1 (-w):

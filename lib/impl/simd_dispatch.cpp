@@ -1,13 +1,10 @@
 // The levels of the SIMD implementation and the choice among them at run
 // time; the one-lane kernel (glibc's functions: the arithmetic of `analytic`).
 //
-// Vector math: SLEEF 3.5.1 (Debian's libsleef-dev), the u10 sin/cos/atan2.
-// Measured here on 65536 arguments (AVX-512, against long double): SLEEF
-// u10 max 0.85 ulp (sin, cos) and 0.79 ulp (atan2), 1.2 ns per sincos and
-// 2.5 ns per atan2 value; glibc's libmvec is 3.1 ulp (cos) and 2.1 ulp
-// (atan2), xsimd 8.1 1.4 ulp (cos) and 2.3 ulp (atan2), both with a faster
-// atan2 (1.0-1.1 ns).  Only SLEEF keeps within 1 ulp, which is what lets
-// this kernel hold analytic's claim; the slower atan2 costs ~4 ns per pose.
+// Vector math: SLEEF (Debian's libsleef-dev), the u10 sin/cos/atan2, within
+// 1 ulp.  glibc's libmvec and xsimd have faster vector atan2s but do not keep
+// within 1 ulp; SLEEF's bound is what lets this kernel hold analytic's claim
+// (docs/design.md §3.4, §10).
 #include <algorithm>
 #include <atomic>
 #include <cstdint>

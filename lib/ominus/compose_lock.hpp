@@ -23,9 +23,9 @@
 
 namespace ominus {
 
-// c3 (double estimate) below which the entries are evaluated again.  Above it
-// the double entries' rotation error stays within 13 u (measured: ~2.7 u / c3,
-// 18 u at c3 = 0.2); 3.1 % of uniformly random pairs fall below.
+// c3 (double estimate) below which the entries are evaluated again
+// (docs/design.md §6.4).  Above it the double entries' rotation error, which
+// grows as u / c3, stays within the claim; few random pairs fall below it.
 inline constexpr double kComposeExtendedBelowCosPitch = 0.25;
 // c3 (double-double estimate) below which the 113-bit entries are used; and
 // for angles beyond the double-double table (|angle| > 4).

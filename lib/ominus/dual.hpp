@@ -88,7 +88,7 @@ Dual<S, N> sqrt(const Dual<S, N>& x) {
   const S r = sqrt(x.value);
   return dual_detail::chain(r, S(1) / (2 * r), x);
 }
-// Seed eq. 2: d atan2(y, x) = (x dy - y dx) / (x^2 + y^2).
+// Eq. 2 of the paper (docs/design.md §4.2): d atan2(y, x) = (x dy - y dx) / (x^2 + y^2).
 template <class S, int N>
 Dual<S, N> atan2(const Dual<S, N>& y, const Dual<S, N>& x) {
   using std::atan2;

@@ -1,6 +1,6 @@
 // Rotation <-> Euler angles, written once for any scalar type (double, the
 // oracle's 113-bit float, dual numbers over either).  These are the
-// definitions of design notes §1; implementations may compute the same things
+// definitions of docs/design.md §1; implementations may compute the same things
 // differently, but are judged against these.
 #pragma once
 
@@ -29,7 +29,7 @@ struct EulerAngles {
   S roll, pitch, yaw;
 };
 
-// R = Rz(yaw) * Ry(pitch) * Rx(roll); columns n, o, a (seed eq. 8, transposed),
+// R = Rz(yaw) * Ry(pitch) * Rx(roll); columns n, o, a (eq. 8 of the paper transposed, docs/design.md §1.1),
 // from the sines and cosines of the angles.
 template <class S>
 Matrix3<S> rotation_from_sines_cosines(const S& sr, const S& cr, const S& sp, const S& cp, const S& sy, const S& cy) {
@@ -63,7 +63,7 @@ S cos_pitch_of(const Matrix3<S>& R) {
   return sqrt(R[0][0] * R[0][0] + R[1][0] * R[1][0]);
 }
 
-// Canonical Euler angles of R (design notes §1): roll, yaw in (-pi, pi],
+// Canonical Euler angles of R (docs/design.md §1.5): roll, yaw in (-pi, pi],
 // pitch in [-pi/2, pi/2].  The plain definition; at exact lock it returns
 // yaw = atan2(0, 0) and roll from the remaining entries.
 template <class S>
@@ -95,7 +95,7 @@ Vector3<S> multiply(const Matrix3<S>& A, const Vector3<S>& v) {
           A[2][0] * v[0] + A[2][1] * v[1] + A[2][2] * v[2]};
 }
 
-// The value functions of design notes §1, for any scalar.  A pose is 6
+// The value functions of docs/design.md §1.2-1.3, for any scalar.  A pose is 6
 // scalars in the order x y z psi theta phi.
 template <class S>
 using PoseOf = std::array<S, 6>;

@@ -1,4 +1,4 @@
-// J(-) = d((-)t)/dt in closed form (eqs. 6-7 of the seed, N(3,2) corrected)
+// J(-) = d((-)t)/dt in closed form (eqs. 6-7 of the paper, N(3,2) corrected: docs/design.md §4.3, §5.4)
 // from the value of (-)t and what it was computed from, written once for
 // S = double and for vectors of lanes.  With R's entries cancellation-free
 // (inverse_rotation.hpp) and 1 - a_x^2 = c'^2, every entry is a short sum of
@@ -23,7 +23,7 @@ template <class S, class Put>
 void inverse_jacobian(const RotationEntriesOf<S>& e, SinCosOf<S> r, SinCosOf<S> p, SinCosOf<S> y, const S& cos_pitch,
                       const S& x, const S& yy, const S& z, const S& yp, const S& zp, Put&& put) {
   const S zero(0.0);
-  // Eq. 6 (N(3,2) corrected): x cos(phi) + y sin(phi) is shared by column 2.
+  // Eq. 6 of the paper (N(3,2) corrected, docs/design.md §4.3): x cos(phi) + y sin(phi) is shared by column 2.
   const S xy_yaw = x * y.c + yy * y.s;
   put(0, 0, -e.nx), put(0, 1, -e.ny), put(0, 2, -e.nz);
   put(0, 3, zero), put(0, 4, -e.nz * xy_yaw + z * p.c), put(0, 5, e.ny * x - e.nx * yy);
@@ -31,7 +31,7 @@ void inverse_jacobian(const RotationEntriesOf<S>& e, SinCosOf<S> r, SinCosOf<S> 
   put(1, 3, zp), put(1, 4, -e.oz * xy_yaw + z * p.s * r.s), put(1, 5, e.oy * x - e.ox * yy);
   put(2, 0, -e.ax), put(2, 1, -e.ay), put(2, 2, -e.az);
   put(2, 3, -yp), put(2, 4, -e.az * xy_yaw + z * p.s * r.c), put(2, 5, e.ay * x - e.ax * yy);
-  // Eq. 7 with 1 - a_x^2 = c'^2.
+  // Eq. 7 of the paper with 1 - a_x^2 = c'^2 (docs/design.md §5.4).
   const S inv_c = 1 / cos_pitch, inv_c2 = inv_c * inv_c;
   const auto exists = cos_pitch > 0;
   const auto nan_at_lock = [&](const S& value) {

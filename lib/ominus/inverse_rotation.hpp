@@ -2,7 +2,7 @@
 // vanish at the output's gimbal lock (n_x, o_x, a_y, a_z: those that decide the
 // output angles and cos(theta')) keep a small *relative* error there.
 //
-// The plain products (eq. 8) cancel: next to lock o_x = c_phi s_theta s_psi -
+// The plain products (eq. 8 of the paper; docs/design.md §5) cancel: next to lock o_x = c_phi s_theta s_psi -
 // s_phi c_psi is a difference of O(1) terms, so its absolute error u becomes a
 // relative error u / c' (c' = cos(theta')).  The output is at lock only on two
 // families of inputs (a = R e_z = +-e_x needs c_psi c_theta = 0):
@@ -38,12 +38,11 @@ struct RotationEntriesOf {
 };
 using RotationEntries = RotationEntriesOf<double>;
 
-// |a_x| above which the cancellation-free form is used: c' < 0.243, where the
-// plain products would lose more than a factor 4.  Below it the plain products
-// are as accurate as the other entries (the gate's accuracy by decade of
-// 1 - |a_x| did not move from 0.9 to 0.97; at 0.99 the J error of the decade
-// 1e-2 doubled).  3% of generic poses take the longer form, so 22% of 8-lane
-// vectors have a lane that does, instead of 11% and 60% at 0.9.
+// |a_x| above which the cancellation-free form is used (docs/design.md §5.2).
+// Below it the plain products are as accurate as the other entries; above it
+// their error grows as u / c'.  A lower threshold sends more poses, and more
+// vectors of lanes, down the longer form; a higher one lets the plain products'
+// error show in the accuracy by decade of 1 - |a_x|, which judges a change.
 inline constexpr double kNearLockAx = 0.97;
 
 namespace rotation_detail {

@@ -1,7 +1,7 @@
 // The value of (-)t in double precision, as accurate as R's entries allow:
 // R's entries without cancellation next to the output's gimbal lock
 // (inverse_rotation.hpp), the angles of R^T from them (lock_angles.hpp), and
-// p' = -R^T p (eq. 3).  Written once for the implementations that share it.
+// p' = -R^T p (eq. 3 of the paper, docs/design.md §1.2).  Written once for the implementations that share it.
 #pragma once
 
 #include <array>
@@ -14,7 +14,7 @@
 
 namespace ominus {
 
-// Eq. 3: p' = -R^T p, whose components are -n.p, -o.p, -a.p.
+// Eq. 3 of the paper (docs/design.md §1.2): p' = -R^T p, whose components are -n.p, -o.p, -a.p.
 template <class S>
 Vector3<S> inverse_translation_of(const RotationEntriesOf<S>& e, const S& x, const S& y, const S& z) {
   return {-(e.nx * x + e.ny * y + e.nz * z), -(e.ox * x + e.oy * y + e.oz * z), -(e.ax * x + e.ay * y + e.az * z)};

@@ -1,4 +1,4 @@
-// The defined result for non-finite input (design notes §2): every output NaN,
+// The defined result for non-finite input (docs/design.md §2.3): every output NaN,
 // status invalid_input.  Shared by all implementations.
 #pragma once
 

@@ -3,7 +3,7 @@
 // point (boost::multiprecision::float128), with derivatives by forward-mode
 // dual numbers through the value functions of euler.hpp.  It shares no
 // hand-derived Jacobian with any implementation: its only inputs are the
-// definitions of design notes §1 and the chain rule.
+// definitions of docs/design.md §1 and the chain rule (docs/design.md §7).
 //
 // Next to gimbal lock the entries of R that vanish there are differences of
 // O(1) products, so 113 bits leave them a relative accuracy of ~1e-34 / c'.

@@ -1,4 +1,4 @@
-// The reference implementation: the seed's closed form (eqs. 3-7), line by
+// The reference implementation: the paper's closed form (eqs. 3-7 of the paper, docs/design.md §4), line by
 // line.  Exposed beyond the registry so that the seed's printed form, which
 // differs from the corrected one (reports/errata.md), can be run as a mutant.
 #pragma once
@@ -8,8 +8,8 @@
 namespace ominus::reference {
 
 enum class SeedForm {
-  corrected,   // eqs. 3-7 with the errata of reports/errata.md fixed
-  as_printed,  // eqs. 3-7 exactly as the seed prints them
+  corrected,   // eqs. 3-7 of the paper with the erratum fixed (docs/design.md §4.3)
+  as_printed,  // eqs. 3-7 exactly as the paper prints them (docs/design.md §4.3)
 };
 
 PoseResult inverse(const Pose& t, Jacobian* J_inv_t, SeedForm form);

@@ -2,7 +2,7 @@
 // compose_form.hpp and the output of compose_lock.hpp on vectors of pairs,
 // written once over the lane type V of simd_kernel.hpp and instantiated per
 // instruction set beside the (-)t kernel.  Lanes whose output is near lock
-// (c3 < kComposeExtendedBelowCosPitch: 3 % of random pairs) get their
+// (c3 < kComposeExtendedBelowCosPitch: a small share of random pairs) get their
 // entries in double-double or 113 bits one lane at a time, as analytic does
 // for one pair, so that every lane gives what analytic gives for its pair.
 #pragma once
