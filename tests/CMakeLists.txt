@@ -24,3 +24,12 @@ set_tests_properties(tests.names_are_stable tests.names_check_rejects_a_dump PRO
 
 add_test(NAME tests.readme_snippets COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippets.cmake)
 set_tests_properties(tests.readme_snippets PROPERTIES LABELS names)
+
+# Every "docs/design.md §N", "eq. N" and "design notes" in the tree resolves to
+# docs/design.md; and the check itself fails on citations that do not.
+add_test(NAME tests.design_references COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/design_references.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME tests.design_references_rejects_bad_ones
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/design_references.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/design_references_bad.txt)
+set_tests_properties(tests.design_references_rejects_bad_ones PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(tests.design_references tests.design_references_rejects_bad_ones PROPERTIES LABELS names)
