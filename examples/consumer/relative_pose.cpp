@@ -8,6 +8,7 @@
 #include <vector>
 
 int main() {
+  // [inverse]
   ominus::Pose robot, landmark;
   robot << 1.0, 2.0, 0.5, 0.1, std::numbers::pi / 2 - 1e-9, -0.3;  // pitched up next to gimbal lock
   landmark << 4.0, -1.0, 2.0, 0.0, 0.2, 1.0;
@@ -21,6 +22,7 @@ int main() {
   ominus::Jacobian J1, J2;
   const ominus::PoseResult relative = ominus::compose(inverse.pose, landmark, &J1, &J2);
   const ominus::Jacobian J_relative = J1 * J_inverse;  // d(relative) / d(robot)
+  // [inverse]
 
   std::cout << "relative pose: " << relative.pose.transpose() << "\n"
             << "distance to gimbal lock of (-)robot: cos(pitch') = " << inverse.cos_pitch << "\n"
