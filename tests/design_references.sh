@@ -30,6 +30,8 @@ if [ $# -eq 0 ]; then
              ! -path tests/design_references.sh ! -path tests/design_references_bad.txt 2>/dev/null | sort) \
          README.md CONTRIBUTING.md CHANGELOG.md CMakeLists.txt $(ls scripts/* 2>/dev/null)
 fi
+# Only the files that cite something at all are read line by line.
+set -- $(grep -l -i -e '§' -e '\beqs\{0,1\}\.' -e 'design notes' -e '\.\./shared' -e '/work/shared' "$@" 2>/dev/null || true)
 
 for file in "$@"; do
   [ -f "$file" ] || continue
