@@ -3,6 +3,7 @@
 # followed by a fenced block is, line for line, the text between the two
 # `[TAG]` marker lines of FILE, so that what users are told to type is what
 # the example builds.  Run as: cmake -DROOT=<source dir> -P readme_snippets.cmake
+get_filename_component(ROOT "${ROOT}" ABSOLUTE)
 file(GLOB documents RELATIVE "${ROOT}" "${ROOT}/docs/*.md")
 set(readme_checked 0)
 set(checked 0)
