@@ -1,4 +1,4 @@
-# The consumer's view, typed as README's "Using ominus in your project" tells
+# The consumer's view, typed as docs/using.md tells
 # a user to type it: the installed package, FetchContent, the .deb, and the
 # stable test names a CI tracks.  (Label `package`: these build other
 # projects, so the sanitizer run leaves them out.)

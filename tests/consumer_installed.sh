@@ -1,5 +1,5 @@
 #!/bin/sh
-# package.consumer_installed: what README's "Using ominus in your project"
+# package.consumer_installed: what docs/using.md
 # tells a user to do, against an install of this build into a temporary
 # prefix.  Installs, builds examples/consumer with find_package(ominus), runs
 # its tests (its implementation passes every property, its wrong variant
@@ -27,7 +27,7 @@ grep -q "Falsifiable after" "$work/wrong.log" && grep -q 'RC_PARAMS="reproduce='
   { echo "FAIL: no counterexample or reproduce string for the wrong variant"; cat "$work/wrong.log"; exit 1; }
 grep -m 1 -A 1 "FAILED  \]" "$work/wrong.log" || true
 
-# README's two gate commands: record a baseline, then gate against it with JUnit.
+# docs/using.md's two gate commands: record a baseline, then gate against it with JUnit.
 (cd "$work" && RC_PARAMS=max_success=30 build/ypr_ominus_tool gate --impl consumer_ypr_degrees --baseline ominus-baseline \
    --samples 500 --no-mutation --out gate-record --update-baseline > gate-record.log 2>&1) ||
   { echo "FAIL: recording the consumer's baseline"; cat "$work/gate-record.log"; exit 1; }

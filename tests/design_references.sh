@@ -3,8 +3,9 @@
 #   - a section sign followed by a number (e.g. "docs/design.md §5.2") names a
 #     numbered heading of docs/design.md;
 #   - "eq. N" / "eqs. N-M" names equations listed in docs/design.md §4.2;
+#   - a link to docs/design.md#anchor names one of its headings;
 #   - "design notes" appears only beside a docs/design.md citation;
-#   - nothing cites the workplace's shared folder.
+#   - nothing cites a folder outside the repository (../shared).
 # Usage: design_references.sh SOURCE_DIR [FILE...]
 # With FILEs, only those are scanned (the test of the test uses this).
 set -eu
@@ -19,6 +20,9 @@ sections=$(sed -n 's/^#\{2,4\} §\([0-9][0-9.]*[0-9]\|[0-9]\) .*/\1/p' "$design"
 # The paper's equations: the rows "| eq. N |" and "| eqs. N–M |" of §4.2.
 equations=$(sed -n 's/^| eqs\{0,1\}\. \([0-9][0-9]*\)\(–\([0-9][0-9]*\)\)\{0,1\} |.*/\1 \3/p' "$design" |
   awk '{ last = ($2 == "") ? $1 : $2; for (n = $1; n <= last; n++) print n }')
+# The anchors a Markdown viewer gives its headings (lower case, punctuation
+# dropped, spaces as hyphens), for links such as docs/design.md#3-error-model.
+anchors=$(sed -n 's/^#\{1,6\} //p' "$design" | tr 'A-Z' 'a-z' | sed 's/[^[:alnum:] _-]//g; s/ /-/g')
 [ -n "$sections" ] || { echo "docs/design.md has no numbered heading"; exit 1; }
 [ -n "$equations" ] || { echo "docs/design.md lists no equation of the paper"; exit 1; }
 
@@ -31,7 +35,7 @@ if [ $# -eq 0 ]; then
          README.md CONTRIBUTING.md CHANGELOG.md CMakeLists.txt $(ls scripts/* 2>/dev/null)
 fi
 # Only the files that cite something at all are read line by line.
-set -- $(grep -l -i -e '§' -e '\beqs\{0,1\}\.' -e 'design notes' -e '\.\./shared' -e '/work/shared' "$@" 2>/dev/null || true)
+set -- $(grep -l -i -e '§' -e 'design\.md#' -e '\beqs\{0,1\}\.' -e 'design notes' -e '\.\./shared' -e '/work/shared' "$@" 2>/dev/null || true)
 
 for file in "$@"; do
   [ -f "$file" ] || continue
@@ -57,6 +61,13 @@ for file in "$@"; do
         echo "$file:$line: \"$ref\": no eq. $n in docs/design.md §4.2"
       fi
     done
+  done
+  # Links to a heading of docs/design.md.
+  grep -no 'design\.md#[^)> ]*' "$file" | while IFS=: read -r line ref; do
+    anchor=${ref#design.md#}
+    if ! printf '%s\n' "$anchors" | grep -qxF "$anchor"; then
+      echo "$file:$line: $ref is no heading of docs/design.md"
+    fi
   done
   # "design notes" without the file that holds them.
   grep -ni 'design notes' "$file" | grep -v 'docs/design\.md' | while IFS=: read -r line _; do
