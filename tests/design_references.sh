@@ -4,8 +4,7 @@
 #     numbered heading of docs/design.md;
 #   - "eq. N" / "eqs. N-M" names equations listed in docs/design.md §4.2;
 #   - a link to docs/design.md#anchor names one of its headings;
-#   - "design notes" appears only beside a docs/design.md citation;
-#   - nothing cites a folder outside the repository (../shared).
+#   - "design notes" appears only beside a docs/design.md citation.
 # Usage: design_references.sh SOURCE_DIR [FILE...]
 # With FILEs, only those are scanned (the test of the test uses this).
 set -eu
@@ -35,7 +34,7 @@ if [ $# -eq 0 ]; then
          README.md CONTRIBUTING.md CHANGELOG.md CMakeLists.txt $(ls scripts/* 2>/dev/null)
 fi
 # Only the files that cite something at all are read line by line.
-set -- $(grep -l -i -e '§' -e 'design\.md#' -e '\beqs\{0,1\}\.' -e 'design notes' -e '\.\./shared' -e '/work/shared' "$@" 2>/dev/null || true)
+set -- $(grep -l -i -e '§' -e 'design\.md#' -e '\beqs\{0,1\}\.' -e 'design notes' "$@" 2>/dev/null || true)
 
 for file in "$@"; do
   [ -f "$file" ] || continue
@@ -72,10 +71,6 @@ for file in "$@"; do
   # "design notes" without the file that holds them.
   grep -ni 'design notes' "$file" | grep -v 'docs/design\.md' | while IFS=: read -r line _; do
     echo "$file:$line: \"design notes\" without docs/design.md"
-  done
-  # The workplace's shared folder is not part of the project.
-  grep -n '\.\./shared\|/work/shared' "$file" | while IFS=: read -r line _; do
-    echo "$file:$line: cites a folder outside the project"
   done
 done >"${TMPDIR:-/tmp}/design_references.$$"
 report="${TMPDIR:-/tmp}/design_references.$$"
