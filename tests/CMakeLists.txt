@@ -10,10 +10,10 @@ add_test(NAME package.consumer_fetchcontent
                  ${CMAKE_CURRENT_BINARY_DIR}/consumer-fetchcontent)
 add_test(NAME package.deb_contents
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_contents.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deb)
-# The FetchContent build takes longest: it starts first, beside the others.
+# The consumer builds take longest: they start first, beside the others.
 set_tests_properties(package.consumer_installed package.consumer_fetchcontent package.deb_contents PROPERTIES
                      LABELS package TIMEOUT 1200)
-set_tests_properties(package.consumer_fetchcontent PROPERTIES COST 1000)
+set_tests_properties(package.consumer_installed package.consumer_fetchcontent PROPERTIES COST 1000)
 
 add_test(NAME tests.names_are_stable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stable_names.sh --build ${PROJECT_BINARY_DIR})
 # ... and the check itself fails on a parameter dump.
