@@ -69,3 +69,16 @@ add_test(NAME gate.catches_injected_compose_error
                  compose_double_path_everywhere compose_matches_oracle "analytic (+), .*rotation error" ${gate_run})
 set_tests_properties(gate.unchanged_passes gate.catches_injected_sign_error gate.catches_injected_compose_error
                      PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")
+
+# An output directory that cannot be created: exit 2, the path named.
+add_test(NAME gate.unwritable_out_exits_2
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unwritable_out_test.sh ${CMAKE_CURRENT_BINARY_DIR}/gate-unwritable
+                 ${gate_run})
+add_test(NAME cli.report_unwritable_out_exits_2
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unwritable_out_test.sh ${CMAKE_CURRENT_BINARY_DIR}/report-unwritable
+                 $<TARGET_FILE:ominus> report --samples 500)
+add_test(NAME cli.sweep_unwritable_out_exits_2
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unwritable_out_test.sh ${CMAKE_CURRENT_BINARY_DIR}/sweep-unwritable
+                 $<TARGET_FILE:ominus> sweep --impl analytic --approach input_lock --from 1e-2 --to 1e-3 --no-plots)
+set_tests_properties(gate.unwritable_out_exits_2 PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")
+set_tests_properties(cli.report_unwritable_out_exits_2 cli.sweep_unwritable_out_exits_2 PROPERTIES LABELS cli)

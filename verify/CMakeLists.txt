@@ -12,7 +12,7 @@ add_library(ominus_verify STATIC
   report/report.cpp report/report_format.cpp report/accuracy.cpp report/compose_accuracy.cpp report/errata.cpp report/summary.cpp
   report/speed_plot.cpp
   sweep/sweep.cpp sweep/approaches.cpp sweep/plot.cpp
-  io/csv.cpp io/csv_reader.cpp io/eval.cpp io/progress.cpp)
+  io/csv.cpp io/csv_reader.cpp io/eval.cpp io/progress.cpp io/output_file.cpp)
 add_library(ominus::verify ALIAS ominus_verify)
 set_target_properties(ominus_verify PROPERTIES EXPORT_NAME verify)
 target_include_directories(ominus_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)

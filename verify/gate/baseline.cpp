@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "io/csv.hpp"
+#include "io/output_file.hpp"
 #include "report/report_format.hpp"
 
 namespace ominus::verify {
@@ -98,7 +99,7 @@ AccuracyTable compose_accuracy_table(const ComposeAccuracyBySubject& measured) {
 
 void write_accuracy_csv(const std::filesystem::path& file, const AccuracyTable& table, std::size_t samples,
                         std::uint64_t seed) {
-  std::ofstream out(file);
+  OutputFile out(file);
   out << "# samples=" << samples << "\n# seed=" << seed << "\n"
       << "implementation,decade,cases,rotation_ulps,jacobian_block,non_finite,singular\n";
   for (const auto& [key, r] : table) {
@@ -108,6 +109,7 @@ void write_accuracy_csv(const std::filesystem::path& file, const AccuracyTable& 
     csv::append_number(line, r.jacobian_block);
     out << line << "," << r.non_finite << "," << r.singular << "\n";
   }
+  out.close();
 }
 
 AccuracyBaseline read_accuracy_csv(const std::filesystem::path& file) {
@@ -122,13 +124,14 @@ AccuracyBaseline read_accuracy_csv(const std::filesystem::path& file) {
 }
 
 void write_speed_csv(const std::filesystem::path& file, const SpeedBaseline& speed) {
-  std::ofstream out(file);
+  OutputFile out(file);
   out << "# cpu=" << speed.cpu << "\n# runs=" << speed.runs << "\nbenchmark,threads,time_ratio\n";
   for (const auto& [key, ratio] : speed.ratios) {
     std::string line = key.name + "," + std::to_string(key.threads) + ",";
     csv::append_number(line, ratio);
     out << line << "\n";
   }
+  out.close();
 }
 
 SpeedBaseline read_speed_csv(const std::filesystem::path& file) {
@@ -141,7 +144,7 @@ SpeedBaseline read_speed_csv(const std::filesystem::path& file) {
 }
 
 void write_instructions_csv(const std::filesystem::path& file, const InstructionCounts& counts) {
-  std::ofstream out(file);
+  OutputFile out(file);
   out << "# cpu=" << counts.cpu << "\n# tool=" << counts.tool << "\n# simd_level=" << counts.simd_level
       << "\nimplementation,operation,poses,instructions,instructions_per_pose\n";
   for (const auto& [key, count] : counts.counts) {
@@ -151,7 +154,7 @@ void write_instructions_csv(const std::filesystem::path& file, const Instruction
     csv::append_number(line, count.per_pose());
     out << line << "\n";
   }
-  if (!out) throw std::runtime_error("cannot write " + file.string());
+  out.close();
 }
 
 InstructionCounts read_instructions_csv(const std::filesystem::path& file) {
@@ -240,8 +243,7 @@ std::vector<Finding> compare_instructions(const InstructionCounts& baseline, con
 }
 
 void write_watch_csv(const std::filesystem::path& file, const WatchTable& table) {
-  std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file);
+  OutputFile out(file);
   out << "subject,check,passed,size\n";
   for (const auto& [key, record] : table) {
     if ((key.first + key.second).find_first_of(",\n") != std::string::npos)
@@ -250,7 +252,7 @@ void write_watch_csv(const std::filesystem::path& file, const WatchTable& table)
     csv::append_number(line, record.size);
     out << line << "\n";
   }
-  if (!out) throw std::runtime_error("cannot write " + file.string());
+  out.close();
 }
 
 WatchTable read_watch_csv(const std::filesystem::path& file) {

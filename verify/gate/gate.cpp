@@ -1,7 +1,6 @@
 #include "gate/gate.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <iostream>
 #include <sstream>
@@ -10,6 +9,7 @@
 #include "gate/bench_results.hpp"
 #include "gate/junit.hpp"
 #include "gate/replay.hpp"
+#include "io/output_file.hpp"
 #include "report/report_format.hpp"
 
 namespace ominus::verify {
@@ -165,6 +165,10 @@ int gate(const GateOptions& options) {
     }
     if (!options.baseline_runs.empty() && !(options.update_baseline && options.bench_json))
       throw std::invalid_argument("--baseline-runs goes with --update-baseline and --bench");
+    // Before minutes of checks: the directories the gate will write into.
+    create_output_directory(report_options.directory);
+    if (options.junit) create_output_directory(options.junit->parent_path());
+    if (options.update_baseline) create_output_directory(options.baseline);
   } catch (const std::exception& e) {
     std::cerr << "ominus gate: " << e.what() << "\n";
     return 2;
@@ -174,8 +178,7 @@ int gate(const GateOptions& options) {
   AccuracyTable accuracy = accuracy_table(run.accuracy_by_decade);
   accuracy.merge(compose_accuracy_table(run.compose_by_decade));
 
-  if (options.update_baseline) {
-    std::filesystem::create_directories(options.baseline);
+  if (options.update_baseline) try {
     write_accuracy_csv(options.baseline / "accuracy.csv", accuracy, report_options.accuracy_samples,
                        report_options.fixed_seed);
     if (options.bench_json) {
@@ -187,6 +190,9 @@ int gate(const GateOptions& options) {
     }
     if (options.instructions_csv) write_instructions_csv(options.baseline / "instructions.csv", instructions);
     std::cerr << "ominus gate: wrote the baseline in " << options.baseline.string() << "\n";
+  } catch (const OutputError& e) {
+    std::cerr << "ominus gate: " << e.what() << "\n";
+    return 2;
   }
 
   std::vector<Finding> findings = property_findings(run, options);
@@ -263,15 +269,16 @@ int gate(const GateOptions& options) {
     md << n << " measurement(s) have no baseline yet (new implementations, decades or benchmarks): "
        << "`ominus gate --update-baseline` records them.\n";
 
-  std::filesystem::create_directories(report_options.directory);
-  std::ofstream(report_options.directory / "gate.md") << md.str();
   std::ostringstream summary;
   summary << "**Regression gate: " << (pass ? "PASS" : "FAIL") << "** - " << regressions
           << " regression(s) against the baseline; details in [gate.md](gate.md).\n\n";
-  write_reports(run, report_options, {summary.str(), throughput});
-  if (options.junit && !write_junit(*options.junit, "ominus.gate",
-                                    junit_suites(run, options, accuracy, speed, instructions, findings))) {
-    std::cerr << "ominus gate: cannot write " << options.junit->string() << "\n";
+  try {
+    write_output_file(report_options.directory / "gate.md", md.str());
+    write_reports(run, report_options, {summary.str(), throughput});
+    if (options.junit)
+      write_junit(*options.junit, "ominus.gate", junit_suites(run, options, accuracy, speed, instructions, findings));
+  } catch (const OutputError& e) {
+    std::cerr << "ominus gate: " << e.what() << "\n";
     return 2;
   }
   std::cerr << "ominus gate: " << regressions << " regression(s); wrote gate.md; verdict "

@@ -49,7 +49,8 @@ std::vector<Finding> mutation_findings(const ReportRun& run);
 
 // Exit status: 0 when there is no regression and every check passes; 1 on a
 // regression or a failed check; 2 when the gate could not run (a bad or
-// missing baseline, an unknown implementation, a bad option).
+// missing baseline, an unknown implementation, a bad option) or could not
+// write one of its files (the message names it).
 int gate(const GateOptions& options);
 
 }  // namespace ominus::verify

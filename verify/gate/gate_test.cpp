@@ -10,6 +10,8 @@
 #include "gate/baseline.hpp"
 #include "gate/bench_results.hpp"
 #include "gate/gate.hpp"
+#include "gate/junit.hpp"
+#include "io/output_file.hpp"
 
 namespace ominus::verify {
 namespace {
@@ -239,6 +241,23 @@ TEST(PeerWatch, ChangesAreReportedBothWays) {
   const WatchTable read = read_watch_csv(file);
   EXPECT_TRUE(compare_watch(now, read).empty());
   EXPECT_EQ(read.size(), now.size());
+}
+
+// A file that cannot be written is an error that names it (a path under a
+// regular file fails for root too).
+TEST(OutputFile, AnUnwritablePathThrowsNamingIt) {
+  const auto dir = std::filesystem::temp_directory_path() / "ominus-output-file-test";
+  std::filesystem::create_directories(dir);
+  write_output_file(dir / "afile", "text");
+  const auto path = dir / "afile" / "sub" / "gate.md";
+  try {
+    write_output_file(path, "text");
+    FAIL() << "wrote under a regular file";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "afile" / "sub").string()), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(write_junit(path, "ominus.gate", {}), OutputError);
+  EXPECT_THROW(write_speed_csv(path, speed_baseline()), OutputError);
 }
 
 }  // namespace

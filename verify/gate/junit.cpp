@@ -1,7 +1,8 @@
 #include "gate/junit.hpp"
 
-#include <fstream>
 #include <sstream>
+
+#include "io/output_file.hpp"
 
 namespace ominus::verify {
 namespace {
@@ -63,11 +64,8 @@ std::string junit_xml(const std::string& name, const std::vector<JunitSuite>& su
   return xml.str();
 }
 
-bool write_junit(const std::filesystem::path& file, const std::string& name, const std::vector<JunitSuite>& suites) {
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file);
-  out << junit_xml(name, suites);
-  return static_cast<bool>(out);
+void write_junit(const std::filesystem::path& file, const std::string& name, const std::vector<JunitSuite>& suites) {
+  write_output_file(file, junit_xml(name, suites));
 }
 
 }  // namespace ominus::verify

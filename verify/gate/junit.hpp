@@ -26,9 +26,9 @@ struct JunitSuite {
   std::vector<JunitCase> cases;
 };
 
-// The document, with the characters XML forbids in text replaced; false when
-// the file cannot be written.
+// The document, with the characters XML forbids in text replaced.
 std::string junit_xml(const std::string& name, const std::vector<JunitSuite>& suites);
-bool write_junit(const std::filesystem::path& file, const std::string& name, const std::vector<JunitSuite>& suites);
+// Writes it through the checked writer: throws OutputError naming the file.
+void write_junit(const std::filesystem::path& file, const std::string& name, const std::vector<JunitSuite>& suites);
 
 }  // namespace ominus::verify

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <random>
@@ -19,6 +18,7 @@
 #include "mutation.hpp"
 #include "report/report_format.hpp"
 #include "report/speed_plot.hpp"
+#include "io/output_file.hpp"
 #include "report/summary.hpp"
 
 namespace ominus::verify {
@@ -353,22 +353,27 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
      << run.fresh_seed << "` repeats its checks; a failing property replays with the `RC_PARAMS` line it prints "
         "(README, \"Reproducing a failure\").\n";
 
-  std::filesystem::create_directories(options.directory);
-  std::ofstream(options.directory / "report.md") << md.str();
-  std::ofstream(options.directory / "errata.md") << errata_markdown(generic, options.fixed_seed, mutant_runs);
+  write_output_file(options.directory / "report.md", md.str());
+  write_output_file(options.directory / "errata.md", errata_markdown(generic, options.fixed_seed, mutant_runs));
   if (!run.mutation_sets.empty())
-    std::ofstream(options.directory / "mutation.md") << mutation_markdown(run.mutation_sets, options.fixed_seed);
-  std::ofstream(options.directory / "accuracy.md")
-      << accuracy_markdown(run.accuracy_by_decade, run.mixed, options.fixed_seed)
-      << compose_accuracy_markdown(run.compose_by_decade, run.compose_pairs, options.fixed_seed);
+    write_output_file(options.directory / "mutation.md", mutation_markdown(run.mutation_sets, options.fixed_seed));
+  write_output_file(options.directory / "accuracy.md",
+                    accuracy_markdown(run.accuracy_by_decade, run.mixed, options.fixed_seed) +
+                        compose_accuracy_markdown(run.compose_by_decade, run.compose_pairs, options.fixed_seed));
   std::cerr << "ominus: wrote report.md, errata.md, mutation.md, accuracy.md in " << options.directory.string()
             << "; checks " << (pass ? "PASS" : "FAIL") << "\n";
 }
 
 int report(const ReportOptions& options) {
-  const ReportRun run = run_checks(options);
-  write_reports(run, options);
-  return run.pass() ? 0 : 1;
+  try {
+    create_output_directory(options.directory);  // before minutes of checks
+    const ReportRun run = run_checks(options);
+    write_reports(run, options);
+    return run.pass() ? 0 : 1;
+  } catch (const OutputError& e) {
+    std::cerr << "ominus report: " << e.what() << "\n";
+    return 2;
+  }
 }
 
 }  // namespace ominus::verify

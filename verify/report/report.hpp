@@ -74,10 +74,12 @@ struct ReportExtras {
   std::map<BenchKey, double> throughput;    // median items/s of this job's benchmark run
 };
 
+// Throws OutputError (io/output_file.hpp) naming a file it cannot write.
 void write_reports(const ReportRun& run, const ReportOptions& options, const ReportExtras& extras = {});
 
 // run_checks + write_reports: 0 when every property holds on every
-// implementation and every listed mutant is rejected, 1 otherwise.
+// implementation and every listed mutant is rejected, 1 otherwise, 2 when a
+// report cannot be written (the message names the file).
 int report(const ReportOptions& options);
 
 }  // namespace ominus::verify

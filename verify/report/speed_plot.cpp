@@ -1,8 +1,9 @@
 #include "report/speed_plot.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
+
+#include "io/output_file.hpp"
 
 namespace ominus::verify {
 
@@ -27,7 +28,7 @@ PlotOutcome draw_speed_plot(const std::map<BenchKey, double>& throughput, const 
 
   const std::filesystem::path directory = png.has_parent_path() ? png.parent_path() : std::filesystem::path(".");
   const std::string data_name = png.stem().string() + ".dat";
-  std::ofstream(directory / data_name) << data.str();
+  write_output_file(directory / data_name, data.str());
   return draw_script(speed_plot_script(png, data_name), png, "gnuplot");
 }
 

@@ -6,8 +6,9 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
+
+#include "io/output_file.hpp"
 
 namespace ominus::verify {
 namespace {
@@ -133,11 +134,7 @@ PlotOutcome draw_script(const std::string& script_text, const std::filesystem::p
   if (program.empty()) return {false, "'" + gnuplot_program + "' not found (install gnuplot-nox for the plots)"};
   const std::filesystem::path directory = png.has_parent_path() ? png.parent_path() : std::filesystem::path(".");
   const std::string script_name = png.filename().string() + ".gp";
-  {
-    std::ofstream script(directory / script_name);
-    script << script_text;
-    if (!script) return {false, "cannot write " + (directory / script_name).string()};
-  }
+  write_output_file(directory / script_name, script_text);
   const std::filesystem::path log = std::filesystem::absolute(directory / (png.filename().string() + ".log"));
   const int status = run_in(directory, program, script_name, log);
   if (status != 0)

@@ -44,7 +44,9 @@ struct PlotOutcome {
   std::string message;  // why not, when not drawn
 };
 
-// Writes the script as PNG-name.gp next to `png` and runs `gnuplot_program` on it, in the PNG's directory.
+// Writes the script as PNG-name.gp next to `png` (through the checked
+// writer: OutputError when it cannot) and runs `gnuplot_program` on it, in
+// the PNG's directory.
 PlotOutcome draw(const Figure& figure, const std::filesystem::path& png, const std::string& gnuplot_program);
 
 // The same for a script of the caller's (any other kind of plot).

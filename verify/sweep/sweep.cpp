@@ -5,7 +5,6 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -20,6 +19,7 @@
 #include "ominus/implementation.hpp"
 #include "ominus/oracle_jet.hpp"
 #include "sweep/plot.hpp"
+#include "io/output_file.hpp"
 #include "io/progress.hpp"
 #include "report/report_format.hpp"
 
@@ -305,8 +305,8 @@ Results run(const Selection& s, const SweepOptions& options, std::ostream& error
   return r;
 }
 
-bool write_csv(const Selection& s, const Results& r, const std::filesystem::path& path) {
-  std::ofstream csv_file(path);
+void write_csv(const Selection& s, const Results& r, const std::filesystem::path& path) {
+  OutputFile csv_file(path);
   std::string line;
   for (const auto& [name, what] : sweep_columns()) line += (line.empty() ? "" : ",") + std::string(name);
   csv_file << line << '\n';
@@ -345,7 +345,7 @@ bool write_csv(const Selection& s, const Results& r, const std::filesystem::path
       csv_file << line << '\n';
     }
   }
-  return static_cast<bool>(csv_file);
+  csv_file.close();
 }
 
 // Exact zeros drawn at the bottom of the log axes.
@@ -353,8 +353,8 @@ constexpr double kErrorFloor = 1e-18, kUlpsFloor = 0.1;
 
 // The plots' data: one block per approach and implementation (gnuplot index approach * impls + impl), per grid
 // step the worst over the approach's directions.
-bool write_plot_data(const Selection& s, const Results& r, const std::filesystem::path& path) {
-  std::ofstream dat(path);
+void write_plot_data(const Selection& s, const Results& r, const std::filesystem::path& path) {
+  OutputFile dat(path);
   dat << "# Written by `ominus sweep` with sweep.csv. One block per approach and implementation (index = "
          "approach * "
       << s.impls.size()
@@ -403,7 +403,7 @@ bool write_plot_data(const Selection& s, const Results& r, const std::filesystem
       dat << "\n\n";
     }
   }
-  return static_cast<bool>(dat);
+  dat.close();
 }
 
 struct Plots {
@@ -613,29 +613,19 @@ int sweep(const SweepOptions& options, std::ostream& out, std::ostream& errors) 
   if (!selection) return 2;
   const Results results = run(*selection, options, errors);
 
-  std::error_code ignored;
-  std::filesystem::create_directories(options.directory, ignored);
-  const std::filesystem::path plot_data = options.directory / "sweep-plot.dat";
-  for (const auto& [written, path] :
-       {std::pair{write_csv(*selection, results, options.directory / "sweep.csv"), options.directory / "sweep.csv"},
-        std::pair{write_plot_data(*selection, results, plot_data), plot_data}}) {
-    if (!written) {
-      errors << "ominus sweep: cannot write " << path.string() << "\n";
-      return 1;
-    }
+  try {
+    const std::filesystem::path plot_data = options.directory / "sweep-plot.dat";
+    write_csv(*selection, results, options.directory / "sweep.csv");
+    write_plot_data(*selection, results, plot_data);
+    const Plots plots = options.plots ? draw_plots(*selection, results, options, plot_data) : Plots{};
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    write_output_file(options.directory / "sweep.md", summary_markdown(*selection, results, options, plots, seconds));
+    print_summary(*selection, results, options, plots, seconds, out);
+    return 0;
+  } catch (const OutputError& e) {
+    errors << "ominus sweep: " << e.what() << "\n";
+    return 2;
   }
-  const Plots plots = options.plots ? draw_plots(*selection, results, options, plot_data) : Plots{};
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-
-  const std::filesystem::path md_path = options.directory / "sweep.md";
-  std::ofstream md(md_path);
-  md << summary_markdown(*selection, results, options, plots, seconds);
-  if (!md) {
-    errors << "ominus sweep: cannot write " << md_path.string() << "\n";
-    return 1;
-  }
-  print_summary(*selection, results, options, plots, seconds, out);
-  return 0;
 }
 
 }  // namespace ominus::verify

@@ -44,8 +44,8 @@ const std::vector<std::pair<std::string_view, std::string_view>>& sweep_columns(
 
 // Runs the sweep; a summary on `out`, progress and errors on `errors`.
 // 0 on success (a plot skipped for want of gnuplot is not an error), 2 for a
-// bad option (unknown implementation or approach, empty grid), 1 when an
-// output file cannot be written.
+// bad option (unknown implementation or approach, empty grid) or an output
+// file that cannot be written (the message names it).
 int sweep(const SweepOptions& options, std::ostream& out, std::ostream& errors);
 
 }  // namespace ominus::verify
