@@ -9,7 +9,7 @@
 
 #include "gate/baseline.hpp"
 #include "gate/bench_results.hpp"
-#include "gate/gate.hpp"
+#include "gate/judge.hpp"
 #include "gate/junit.hpp"
 #include "io/output_file.hpp"
 

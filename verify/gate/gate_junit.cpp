@@ -1,0 +1,63 @@
+#include "gate/gate_junit.hpp"
+
+#include <string>
+
+namespace ominus::verify {
+namespace {
+
+// A check's verdict from the findings about its subject: failed on a regression.
+JunitCase check_case(const std::string& name, const std::string& subject, const Judgement& judgement) {
+  JunitCase c{name, {}};
+  for (const Finding& f : judgement.findings)
+    if (f.kind == Finding::Kind::regression && f.subject == subject) {
+      if (!c.failure) c.failure = JunitFailure{f.what, ""};
+      c.failure->details += f.what + "\n";
+    }
+  return c;
+}
+
+}  // namespace
+
+std::vector<JunitSuite> gate_junit_suites(const ReportRun& run, const AccuracyTable& accuracy,
+                                          const GateInputs& inputs, const GateOptions& options,
+                                          const Judgement& judgement) {
+  JunitSuite properties{"properties", {}}, mutants{"mutants", {}}, cells{"accuracy", {}}, benchmarks{"speed", {}};
+  for (const PropertyRun& r : run.property_runs)
+    for (const auto& [outcome, seed] : {std::pair{&r.fixed_seed, run.fixed_seed}, {&r.fresh_seed, run.fresh_seed}}) {
+      JunitCase c{std::string(r.property->name) + "__" + r.subject + " (seed " + std::to_string(seed) + ")", {}};
+      if (!outcome->passed)
+        c.failure = JunitFailure{std::string(r.property->claim) + ": fails after " +
+                                     std::to_string(outcome->successes) + " cases",
+                                 outcome->message + "\nReplay: " + replay_line(options, r, seed) + "\n"};
+      properties.cases.push_back(std::move(c));
+    }
+  for (const MutantRun& r : run.mutant_runs) {
+    JunitCase c{std::string(r.property->name) + " rejects " + r.mutant->name, {}};
+    if (r.outcome.passed) c.failure = JunitFailure{"a mutant the property must reject survived", r.outcome.message};
+    mutants.cases.push_back(std::move(c));
+  }
+  for (const auto& [key, record] : accuracy) {
+    const std::string subject = decade_name(key.first, key.second);
+    std::string name = subject;
+    std::erase(name, '\\');
+    cells.cases.push_back(check_case(name, subject, judgement));
+  }
+  for (const auto& [key, ratio] : inputs.speed) {
+    const std::string subject = key.name + ", " + std::to_string(key.threads) + " thread(s)";
+    benchmarks.cases.push_back(check_case(subject, subject, judgement));
+  }
+  JunitSuite counts{"instructions", {}};
+  for (const auto& [key, count] : inputs.instructions.counts) {
+    const std::string subject = instruction_subject(key.first, key.second);
+    counts.cases.push_back(check_case(subject, subject, judgement));
+  }
+  std::vector<JunitSuite> suites = {properties, mutants, cells};
+  if (!benchmarks.cases.empty()) suites.push_back(benchmarks);
+  if (!counts.cases.empty()) suites.push_back(counts);
+  JunitSuite mutation{"mutation", {}};
+  for (const MutationSetRun& set : run.mutation_sets) mutation.cases.push_back(check_case(set.name, set.name, judgement));
+  if (!mutation.cases.empty()) suites.push_back(mutation);  // the analytic mutation analysis ran
+  return suites;
+}
+
+}  // namespace ominus::verify
