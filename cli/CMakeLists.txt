@@ -82,3 +82,12 @@ add_test(NAME cli.sweep_unwritable_out_exits_2
                  $<TARGET_FILE:ominus> sweep --impl analytic --approach input_lock --from 1e-2 --to 1e-3 --no-plots)
 set_tests_properties(gate.unwritable_out_exits_2 PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")
 set_tests_properties(cli.report_unwritable_out_exits_2 cli.sweep_unwritable_out_exits_2 PROPERTIES LABELS cli)
+
+# A baseline recorded on another CPU and SIMD level: its speed and
+# instruction findings are listed as not judged, never as improvements, and
+# skipped in the JUnit XML.
+add_test(NAME gate.foreign_baseline_not_judged
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_foreign_baseline_test.sh $<TARGET_FILE:ominus>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd ${PROJECT_SOURCE_DIR}/reports/baseline/accuracy.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/gate-foreign-baseline)
+set_tests_properties(gate.foreign_baseline_not_judged PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")

@@ -9,7 +9,7 @@ find_package(rapidcheck REQUIRED)  # Debian: targets rapidcheck, rapidcheck_gtes
 add_library(ominus_verify STATIC
   checks/property_tests.cpp
   gate/gate.cpp gate/gate_inputs.cpp gate/judge.cpp gate/gate_markdown.cpp gate/gate_junit.cpp
-  gate/baseline.cpp gate/bench_results.cpp gate/junit.cpp gate/replay.cpp
+  gate/comparability.cpp gate/baseline.cpp gate/bench_results.cpp gate/junit.cpp gate/replay.cpp
   report/report.cpp report/report_format.cpp report/accuracy.cpp report/compose_accuracy.cpp report/errata.cpp report/summary.cpp
   report/speed_plot.cpp
   sweep/sweep.cpp sweep/approaches.cpp sweep/plot.cpp

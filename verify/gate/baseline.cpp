@@ -232,9 +232,10 @@ std::vector<Finding> compare_instructions(const InstructionCounts& baseline, con
     }
     const InstructionCount& was = it->second;
     if (was.poses != now.poses) {
-      findings.push_back({Finding::Kind::unbaselined, subject,
+      findings.push_back({Finding::Kind::not_judged, subject,
+                          "instructions per pose " + fixed(was.per_pose(), 1) + " -> " + fixed(now.per_pose(), 1),
                           "counted on " + std::to_string(now.poses) + " poses, the baseline on " +
-                              std::to_string(was.poses) + ": not compared"});
+                              std::to_string(was.poses) + ": a per-pose count depends on which poses"});
       continue;
     }
     judge_change(findings, subject, "instructions per pose", was.per_pose(), now.per_pose(), 1, 2, tolerance);

@@ -13,6 +13,7 @@
 #include "report/accuracy.hpp"
 #include "report/compose_accuracy.hpp"
 #include "gate/bench_results.hpp"
+#include "gate/finding.hpp"
 
 namespace ominus::verify {
 
@@ -69,13 +70,6 @@ InstructionCounts read_instructions_csv(const std::filesystem::path& file);
 // "instructions/analytic/inverse+J": the subject of a count in findings and JUnit.
 std::string instruction_subject(const std::string& implementation, const std::string& operation);
 
-// One line of the gate's verdict.
-struct Finding {
-  enum class Kind { regression, improvement, unbaselined } kind;
-  std::string subject;  // implementation and decade, or benchmark and threads
-  std::string what;     // the quantity and both values
-};
-
 // What the gate watches and reports as information, never as a failure: a
 // peer's verdict on each property and the size of its errors, so that an
 // upgrade of another library (a Debian update of tf2 or MRPT) shows up.
@@ -108,7 +102,8 @@ std::vector<Finding> compare_speed(const SpeedBaseline& baseline, const std::map
 
 // Instructions: a regression when a count per pose grew by more than
 // `tolerance` (0.02 = 2 %), an improvement when it fell by more; a count on
-// another number of poses than its baseline's is shown, not judged.
+// another number of poses than its baseline's is not judged (a per-pose
+// count depends on which poses).
 std::vector<Finding> compare_instructions(const InstructionCounts& baseline, const InstructionCounts& current,
                                           double tolerance);
 

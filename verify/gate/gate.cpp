@@ -55,8 +55,8 @@ int gate(const GateOptions& options) {
     std::cerr << "ominus gate: " << e.what() << "\n";
     return 2;
   }
-  std::cerr << "ominus gate: " << judgement.regressions() << " regression(s); "
-            << "wrote gate.md; verdict "
+  std::cerr << "ominus gate: " << judgement.regressions() << " regression(s), "
+            << judgement.count(Finding::Kind::not_judged) << " not judged; wrote gate.md; verdict "
             << (pass ? "PASS" : "FAIL") << "\n";
   return pass ? 0 : 1;
 }

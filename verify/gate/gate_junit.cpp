@@ -5,14 +5,22 @@
 namespace ominus::verify {
 namespace {
 
-// A check's verdict from the findings about its subject: failed on a regression.
-JunitCase check_case(const std::string& name, const std::string& subject, const Judgement& judgement) {
-  JunitCase c{name, {}};
-  for (const Finding& f : judgement.findings)
-    if (f.kind == Finding::Kind::regression && f.subject == subject) {
+// A check's verdict from the findings about its subject: failed on a
+// regression, skipped when it was not judged (a whole suite's reason, or the
+// finding's own).
+JunitCase check_case(const std::string& name, const std::string& subject, const Judgement& judgement,
+                     const std::string& suite_not_judged = {}) {
+  JunitCase c{name, {}, {}};
+  for (const Finding& f : judgement.findings) {
+    if (f.subject != subject) continue;
+    if (f.kind == Finding::Kind::regression) {
       if (!c.failure) c.failure = JunitFailure{f.what, ""};
       c.failure->details += f.what + "\n";
+    } else if (f.kind == Finding::Kind::not_judged && !c.skipped) {
+      c.skipped = f.why_not_judged;
     }
+  }
+  if (!c.failure && !c.skipped && !suite_not_judged.empty()) c.skipped = suite_not_judged;
   return c;
 }
 
@@ -24,7 +32,7 @@ std::vector<JunitSuite> gate_junit_suites(const ReportRun& run, const AccuracyTa
   JunitSuite properties{"properties", {}}, mutants{"mutants", {}}, cells{"accuracy", {}}, benchmarks{"speed", {}};
   for (const PropertyRun& r : run.property_runs)
     for (const auto& [outcome, seed] : {std::pair{&r.fixed_seed, run.fixed_seed}, {&r.fresh_seed, run.fresh_seed}}) {
-      JunitCase c{std::string(r.property->name) + "__" + r.subject + " (seed " + std::to_string(seed) + ")", {}};
+      JunitCase c{std::string(r.property->name) + "__" + r.subject + " (seed " + std::to_string(seed) + ")", {}, {}};
       if (!outcome->passed)
         c.failure = JunitFailure{std::string(r.property->claim) + ": fails after " +
                                      std::to_string(outcome->successes) + " cases",
@@ -32,7 +40,7 @@ std::vector<JunitSuite> gate_junit_suites(const ReportRun& run, const AccuracyTa
       properties.cases.push_back(std::move(c));
     }
   for (const MutantRun& r : run.mutant_runs) {
-    JunitCase c{std::string(r.property->name) + " rejects " + r.mutant->name, {}};
+    JunitCase c{std::string(r.property->name) + " rejects " + r.mutant->name, {}, {}};
     if (r.outcome.passed) c.failure = JunitFailure{"a mutant the property must reject survived", r.outcome.message};
     mutants.cases.push_back(std::move(c));
   }
@@ -44,12 +52,12 @@ std::vector<JunitSuite> gate_junit_suites(const ReportRun& run, const AccuracyTa
   }
   for (const auto& [key, ratio] : inputs.speed) {
     const std::string subject = key.name + ", " + std::to_string(key.threads) + " thread(s)";
-    benchmarks.cases.push_back(check_case(subject, subject, judgement));
+    benchmarks.cases.push_back(check_case(subject, subject, judgement, judgement.speed_not_judged));
   }
   JunitSuite counts{"instructions", {}};
   for (const auto& [key, count] : inputs.instructions.counts) {
     const std::string subject = instruction_subject(key.first, key.second);
-    counts.cases.push_back(check_case(subject, subject, judgement));
+    counts.cases.push_back(check_case(subject, subject, judgement, judgement.instructions_not_judged));
   }
   std::vector<JunitSuite> suites = {properties, mutants, cells};
   if (!benchmarks.cases.empty()) suites.push_back(benchmarks);

@@ -2,7 +2,7 @@
 // each property on each implementation with the fixed and the fresh seed,
 // each mutant a property must reject, each accuracy cell, each paired
 // benchmark, each instruction count, each mutation set.  The failures are the
-// gate's regressions.
+// gate's regressions; what it could not judge is skipped, with the reason.
 #pragma once
 
 #include <vector>

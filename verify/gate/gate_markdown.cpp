@@ -9,9 +9,11 @@ namespace {
 
 void table(std::ostringstream& md, const std::string& title, const Judgement& judgement, Finding::Kind kind) {
   if (judgement.count(kind) == 0) return;
-  md << "### " << title << "\n\n| where | what |\n|---|---|\n";
+  const bool not_judged = kind == Finding::Kind::not_judged;
+  md << "### " << title << "\n\n| where | what |" << (not_judged ? " why not judged |\n|---|---|---|\n" : "\n|---|---|\n");
   for (const Finding& f : judgement.findings)
-    if (f.kind == kind) md << "| " << f.subject << " | " << f.what << " |\n";
+    if (f.kind == kind)
+      md << "| " << f.subject << " | " << f.what << " |" << (not_judged ? " " + f.why_not_judged + " |" : "") << "\n";
   md << "\n";
 }
 
@@ -52,7 +54,7 @@ std::string gate_markdown(const ReportRun& run, const AccuracyTable& accuracy, c
        << (options.update_baseline
                ? ""
                : " (each ratio the highest of " + std::to_string(inputs.speed_baseline.runs) + " run(s))")
-       << (judgement.speed_not_judged.empty() ? "" : " (" + judgement.speed_not_judged + ": not judged here)")
+       << (judgement.speed_not_judged.empty() ? "" : "; **not judged here**: " + judgement.speed_not_judged)
        << ".\n";
   else
     md << "- Speed: not checked (no benchmark results given).\n";
@@ -64,12 +66,14 @@ std::string gate_markdown(const ReportRun& run, const AccuracyTable& accuracy, c
        << fixed(100 * options.instruction_tolerance, 1) << " % above "
        << (options.baseline / "instructions.csv").string()
        << (judgement.instructions_not_judged.empty() ? ""
-                                                     : " (" + judgement.instructions_not_judged + ": not judged here)")
+                                                     : "; **not judged here**: " + judgement.instructions_not_judged)
        << ".\n";
   for (const std::string& spec : options.inject) md << "- Injected on purpose: `" << spec << "`.\n";
   md << "\n";
   table(md, "Regressions", judgement, Finding::Kind::regression);
   table(md, "Improvements (update the baseline to keep them)", judgement, Finding::Kind::improvement);
+  table(md, "Not judged (shown only: neither a regression nor an improvement)", judgement,
+        Finding::Kind::not_judged);
   if (const int n = judgement.count(Finding::Kind::unbaselined); n > 0)
     md << n << " measurement(s) have no baseline yet (new implementations, decades or benchmarks): "
        << "`ominus gate --update-baseline` records them.\n";
@@ -77,10 +81,12 @@ std::string gate_markdown(const ReportRun& run, const AccuracyTable& accuracy, c
 }
 
 std::string gate_summary(const Judgement& judgement) {
-  const int regressions = judgement.regressions();
+  const int regressions = judgement.regressions(), not_judged = judgement.count(Finding::Kind::not_judged);
   std::ostringstream summary;
   summary << "**Regression gate: " << (regressions == 0 ? "PASS" : "FAIL") << "** - " << regressions
-          << " regression(s) against the baseline; details in [gate.md](gate.md).\n\n";
+          << " regression(s) against the baseline";
+  if (not_judged > 0) summary << ", " << not_judged << " finding(s) not judged on this machine";
+  summary << "; details in [gate.md](gate.md).\n\n";
   return summary.str();
 }
 

@@ -15,7 +15,7 @@ namespace ominus::verify {
 std::string gate_markdown(const ReportRun& run, const AccuracyTable& accuracy, const GateInputs& inputs,
                           const GateOptions& options, const Judgement& judgement);
 
-// report.md's verdict section: the gate's verdict.
+// report.md's verdict section: the gate's verdict and how many findings it could not judge.
 std::string gate_summary(const Judgement& judgement);
 
 }  // namespace ominus::verify

@@ -9,6 +9,9 @@
 
 #include "gate/baseline.hpp"
 #include "gate/bench_results.hpp"
+#include "gate/comparability.hpp"
+#include "gate/gate_junit.hpp"
+#include "gate/gate_markdown.hpp"
 #include "gate/judge.hpp"
 #include "gate/junit.hpp"
 #include "io/output_file.hpp"
@@ -140,7 +143,9 @@ TEST(SpeedGate, BaselineRoundTripsThroughCsv) {
 }
 
 InstructionCounts instruction_counts() {
-  return {"a CPU", "valgrind-3.19.0", "avx2",
+  return {"a CPU",
+          "valgrind-3.19.0",
+          "avx2",
           {{{"analytic", "inverse"}, {4096, 4096 * 1000.0}}, {{"analytic", "compose"}, {4096, 4096 * 1500.0}}}};
 }
 
@@ -164,7 +169,8 @@ TEST(InstructionGate, FewerAreAnImprovementNewAndOtherPoseCountsAreNotJudged) {
   const auto findings = compare_instructions(b, now, 0.02);
   ASSERT_EQ(findings.size(), 3u);
   EXPECT_EQ(regressions(findings), 0);
-  EXPECT_EQ(findings[0].kind, Finding::Kind::unbaselined);  // compose on 256 poses
+  EXPECT_EQ(findings[0].kind, Finding::Kind::not_judged);  // compose on 256 poses
+  EXPECT_NE(findings[0].why_not_judged.find("256 poses"), std::string::npos);
   EXPECT_EQ(findings[1].kind, Finding::Kind::improvement);
   EXPECT_EQ(findings[2].kind, Finding::Kind::unbaselined);  // simd: new
 }
@@ -241,6 +247,94 @@ TEST(PeerWatch, ChangesAreReportedBothWays) {
   const WatchTable read = read_watch_csv(file);
   EXPECT_TRUE(compare_watch(now, read).empty());
   EXPECT_EQ(read.size(), now.size());
+}
+
+// Which measurements of another machine the gate can judge: ratios only on
+// the CPU model that recorded them; counts on the same CPU model and SIMD level.
+TEST(Comparability, RatiosAndCountsNeedTheBaselinesCpu) {
+  const InstructionCounts b = instruction_counts();
+  InstructionCounts other_cpu = b;
+  other_cpu.cpu = "another CPU";
+  EXPECT_NE(why_instructions_not_judged(b, other_cpu).find("another CPU"), std::string::npos);
+  InstructionCounts other_level = b;
+  other_level.simd_level = "avx512";
+  EXPECT_NE(why_instructions_not_judged(b, other_level).find("SIMD level avx512"), std::string::npos);
+  EXPECT_EQ(why_instructions_not_judged(b, b), "");
+  EXPECT_EQ(why_speed_not_judged(speed_baseline(), "a CPU"), "");
+  EXPECT_NE(why_speed_not_judged(speed_baseline(), "another CPU").find("another CPU"), std::string::npos);
+}
+
+// A gate run whose speed and instruction baselines come from another machine.
+struct ForeignBaseline {
+  ReportRun run;
+  AccuracyTable accuracy;
+  GateInputs inputs;
+  GateOptions options;
+  ForeignBaseline(const std::string& cpu, const std::string& simd_level) {
+    inputs.cpu = "this CPU";
+    inputs.speed_baseline = speed_baseline();
+    inputs.speed_baseline.cpu = cpu;
+    inputs.speed_baseline.ratios[{"paired/kinematic/pose+J", 1}] = 1.3;  // unchanged
+    inputs.speed = inputs.speed_baseline.ratios;
+    inputs.speed[{"paired/analytic/pose+J", 1}] *= 1.5;    // slower
+    inputs.speed[{"paired/reference/pose+J", 1}] *= 0.5;   // faster
+    inputs.instruction_baseline = instruction_counts();
+    inputs.instruction_baseline.cpu = cpu;
+    inputs.instruction_baseline.simd_level = simd_level;
+    inputs.instructions = instruction_counts();
+    inputs.instructions.cpu = "this CPU";
+    inputs.instructions.counts[{"analytic", "inverse"}].instructions *= 1.5;
+    inputs.instructions.counts[{"analytic", "compose"}].instructions *= 0.5;
+    options.bench_json = "bench.json";
+    options.instructions_csv = "instructions.csv";
+  }
+};
+
+int count(const std::vector<Finding>& findings, Finding::Kind kind) {
+  return static_cast<int>(
+      std::count_if(findings.begin(), findings.end(), [&](const Finding& f) { return f.kind == kind; }));
+}
+
+TEST(GateJudge, ChangesMeasuredOnAnotherCpuAndLevelAreNotJudgedNeverImprovements) {
+  const ForeignBaseline g("another CPU", "sse2");
+  const Judgement j = judge(g.run, g.accuracy, g.inputs, g.options);
+  EXPECT_EQ(count(j.findings, Finding::Kind::regression), 0);
+  EXPECT_EQ(count(j.findings, Finding::Kind::improvement), 0);
+  EXPECT_EQ(count(j.findings, Finding::Kind::not_judged), 4);  // two ratios, two counts
+  for (const Finding& f : j.findings) EXPECT_FALSE(f.why_not_judged.empty()) << f.subject;
+  EXPECT_NE(j.speed_not_judged.find("another CPU"), std::string::npos);
+  EXPECT_NE(j.instructions_not_judged.find("sse2"), std::string::npos);
+
+  const std::string md = gate_markdown(g.run, g.accuracy, g.inputs, g.options, j);
+  EXPECT_EQ(md.find("Improvements"), std::string::npos) << md;
+  const auto not_judged = md.find("### Not judged");
+  ASSERT_NE(not_judged, std::string::npos) << md;
+  EXPECT_NE(md.find("| paired/analytic/pose+J, 1 thread(s) |", not_judged), std::string::npos) << md;
+  EXPECT_NE(md.find("| instructions/analytic/inverse+J |", not_judged), std::string::npos) << md;
+  EXPECT_NE(gate_summary(j).find("4 finding(s) not judged"), std::string::npos);
+}
+
+// JUnit: a check the gate did not judge is a skipped case with the reason,
+// never a pass or a failure.
+TEST(GateJunit, NotJudgedChecksAreSkippedWithTheReason) {
+  const ForeignBaseline g("another CPU", "sse2");
+  const Judgement j = judge(g.run, g.accuracy, g.inputs, g.options);
+  const std::vector<JunitSuite> suites = gate_junit_suites(g.run, g.accuracy, g.inputs, g.options, j);
+  int skipped = 0;
+  for (const JunitSuite& suite : suites)
+    for (const JunitCase& c : suite.cases) {
+      EXPECT_FALSE(c.failure) << c.name;
+      if (suite.name == "speed" || suite.name == "instructions") {
+        ASSERT_TRUE(c.skipped) << c.name;
+        EXPECT_FALSE(c.skipped->empty()) << c.name;
+        ++skipped;
+      }
+    }
+  EXPECT_EQ(skipped, 5);  // the unchanged ratio too: nothing on this CPU is judged
+  const std::string xml = junit_xml("ominus.gate", suites);
+  EXPECT_NE(xml.find("name=\"speed\" tests=\"3\" failures=\"0\" errors=\"0\" skipped=\"3\""), std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<skipped message=\"ratios measured on another CPU"), std::string::npos) << xml;
 }
 
 // A file that cannot be written is an error that names it (a path under a

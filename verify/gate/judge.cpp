@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "gate/comparability.hpp"
 #include "gate/replay.hpp"
 
 namespace ominus::verify {
@@ -24,11 +25,13 @@ std::vector<Finding> property_findings(const ReportRun& run, const GateOptions& 
   return findings;
 }
 
-// Regressions measured where the baseline was not: shown, not judged.
-void mark_not_judged(std::vector<Finding>& findings, const std::string& where, const std::string& what) {
-  if (where.empty()) return;
+// What moved on a machine where it cannot be judged: shown with the reason,
+// neither a regression nor an improvement.
+void mark_not_judged(std::vector<Finding>& findings, const std::string& why) {
+  if (why.empty()) return;
   for (Finding& f : findings)
-    if (f.kind == Finding::Kind::regression) f.kind = Finding::Kind::improvement, f.what += " (" + what + ": not judged)";
+    if (f.kind == Finding::Kind::regression || f.kind == Finding::Kind::improvement)
+      f.kind = Finding::Kind::not_judged, f.why_not_judged = why;
 }
 
 void append(std::vector<Finding>& to, const std::vector<Finding>& from) { to.insert(to.end(), from.begin(), from.end()); }
@@ -68,20 +71,16 @@ Judgement judge(const ReportRun& run, const AccuracyTable& accuracy, const GateI
   if (options.update_baseline) return j;  // this run is the baseline: nothing to compare with
   append(j.findings, compare_accuracy(inputs.accuracy_baseline, accuracy));
   if (options.bench_json) {
-    // Ratios between implementations depend on the CPU.
-    if (inputs.speed_baseline.cpu != inputs.cpu) j.speed_not_judged = "measured on " + inputs.speed_baseline.cpu;
+    j.speed_not_judged = why_speed_not_judged(inputs.speed_baseline, inputs.cpu);
     std::vector<Finding> speed = compare_speed(inputs.speed_baseline, inputs.speed, options.speed_tolerance);
-    mark_not_judged(speed, j.speed_not_judged, "other CPU");
+    mark_not_judged(speed, j.speed_not_judged);
     append(j.findings, speed);
   }
   if (options.instructions_csv) {
-    // Another CPU or SIMD level takes other code paths (glibc's, SLEEF's).
-    const InstructionCounts& b = inputs.instruction_baseline;
-    if (b.cpu != inputs.instructions.cpu || b.simd_level != inputs.instructions.simd_level)
-      j.instructions_not_judged = "counted on " + b.cpu + ", level " + b.simd_level;
+    j.instructions_not_judged = why_instructions_not_judged(inputs.instruction_baseline, inputs.instructions);
     std::vector<Finding> counts =
         compare_instructions(inputs.instruction_baseline, inputs.instructions, options.instruction_tolerance);
-    mark_not_judged(counts, j.instructions_not_judged, "other CPU or SIMD level");
+    mark_not_judged(counts, j.instructions_not_judged);
     append(j.findings, counts);
   }
   return j;

@@ -1,6 +1,6 @@
 // The gate's second step: a run of the checks and the loaded inputs turned
 // into findings -- regressions, improvements, measurements without a
-// baseline.
+// baseline, and what this run cannot judge, with the reason.
 #pragma once
 
 #include <string>
@@ -15,9 +15,8 @@ namespace ominus::verify {
 
 struct Judgement {
   std::vector<Finding> findings;
-  // Where this run's speed ratios / instruction counts were measured when
-  // that is not where the baseline's were; empty when it is, or when they
-  // were not measured.
+  // Why none of this run's speed ratios / instruction counts is judged
+  // (comparability.hpp); empty when they are, or were not measured.
   std::string speed_not_judged, instructions_not_judged;
 
   int count(Finding::Kind kind) const;

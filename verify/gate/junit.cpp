@@ -36,6 +36,12 @@ int failures(const JunitSuite& suite) {
   return n;
 }
 
+int skipped(const JunitSuite& suite) {
+  int n = 0;
+  for (const JunitCase& c : suite.cases) n += !c.failure && c.skipped;
+  return n;
+}
+
 }  // namespace
 
 std::string junit_xml(const std::string& name, const std::vector<JunitSuite>& suites) {
@@ -47,12 +53,16 @@ std::string junit_xml(const std::string& name, const std::vector<JunitSuite>& su
       << "\" errors=\"0\">\n";
   for (const JunitSuite& s : suites) {
     xml << "  <testsuite name=\"" << escaped(s.name) << "\" tests=\"" << s.cases.size() << "\" failures=\""
-        << failures(s) << "\" errors=\"0\" skipped=\"0\">\n";
+        << failures(s) << "\" errors=\"0\" skipped=\"" << skipped(s) << "\">\n";
     for (const JunitCase& c : s.cases) {
       xml << "    <testcase classname=\"" << escaped(name + "." + s.name) << "\" name=\"" << escaped(c.name)
           << "\" time=\"" << c.seconds << "\"";
-      if (!c.failure) {
+      if (!c.failure && !c.skipped) {
         xml << "/>\n";
+        continue;
+      }
+      if (!c.failure) {
+        xml << ">\n      <skipped message=\"" << escaped(*c.skipped) << "\"/>\n    </testcase>\n";
         continue;
       }
       xml << ">\n      <failure message=\"" << escaped(c.failure->message) << "\" type=\"regression\">"

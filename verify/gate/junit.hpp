@@ -1,6 +1,7 @@
 // JUnit XML, the report format CI systems read (GitLab, Jenkins, GitHub
 // actions' test reporters): one <testsuite> per kind of check, one <testcase>
-// per check, a <failure> with the message and details where it failed.
+// per check, a <failure> with the message and details where it failed, a
+// <skipped> with the reason where it was not judged.
 #pragma once
 
 #include <filesystem>
@@ -18,6 +19,7 @@ struct JunitFailure {
 struct JunitCase {
   std::string name;
   std::optional<JunitFailure> failure;
+  std::optional<std::string> skipped;  // why it was not judged
   double seconds = 0;
 };
 
