@@ -83,9 +83,9 @@ add_test(NAME cli.sweep_unwritable_out_exits_2
 set_tests_properties(gate.unwritable_out_exits_2 PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")
 set_tests_properties(cli.report_unwritable_out_exits_2 cli.sweep_unwritable_out_exits_2 PROPERTIES LABELS cli)
 
-# A baseline recorded on another CPU and SIMD level: its speed and
-# instruction findings are listed as not judged, never as improvements, and
-# skipped in the JUnit XML.
+# A baseline recorded on another CPU or SIMD level: its speed and instruction
+# findings are listed as not judged, never as improvements, and skipped in
+# the JUnit XML; counts are still judged where the SIMD level and libm match.
 add_test(NAME gate.foreign_baseline_not_judged
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_foreign_baseline_test.sh $<TARGET_FILE:ominus>
                  ${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd ${PROJECT_SOURCE_DIR}/reports/baseline/accuracy.csv

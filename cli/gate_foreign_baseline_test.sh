@@ -3,6 +3,8 @@
 # baseline recorded elsewhere.  This run is made twice as slow and twice as
 # long in instructions as its baseline; then
 #  - baseline from this CPU: both are regressions (exit 1) -- the control;
+#  - another CPU name, same SIMD level and libm: the count is still judged
+#    (a regression), the ratio is not judged;
 #  - another CPU and SIMD level: neither is judged (exit 0), both are listed
 #    under "Not judged" with the reason, never under improvements, and the
 #    JUnit XML (valid against cli/junit.xsd) has them as skipped.
@@ -12,6 +14,7 @@ ominus=$1 xsd=$2 accuracy=$3 work=$4
 rm -rf "$work" && mkdir -p "$work/baseline"
 cp "$accuracy" "$work/baseline/accuracy.csv"
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)
+libm=$(getconf GNU_LIBC_VERSION)
 cat >"$work/bench.json" <<EOF
 {"context": {}, "benchmarks": [
   {"name": "paired/analytic/pose+J/real_time/threads:1_median", "run_name": "paired/analytic/pose+J/real_time/threads:1",
@@ -28,8 +31,8 @@ speed='paired/analytic/pose+J, 1 thread(s)' count='instructions/analytic/inverse
 
 baseline() {  # CPU SIMD_LEVEL: half this run's ratio and count, recorded there
   printf '# cpu=%s\n# runs=1\nbenchmark,threads,time_ratio\npaired/analytic/pose+J,1,1.0\n' "$1" >"$work/baseline/speed.csv"
-  printf '# cpu=%s\n# tool=valgrind-3.19.0\n# simd_level=%s\n%s\nanalytic,inverse,256,256000,1000.000\n' \
-    "$1" "$2" implementation,operation,poses,instructions,instructions_per_pose >"$work/baseline/instructions.csv"
+  printf '# cpu=%s\n# tool=valgrind-3.19.0\n# simd_level=%s\n# libm=%s\n%s\nanalytic,inverse,256,256000,1000.000\n' \
+    "$1" "$2" "$libm" implementation,operation,poses,instructions,instructions_per_pose >"$work/baseline/instructions.csv"
 }
 gate() {  # NAME: runs the gate into $work/NAME, its exit status in $status
   status=0
@@ -47,6 +50,11 @@ for subject in "$speed" "$count"; do
   section "$work/same/gate.md" Regressions | grep -qF "| $subject |" || fail "$subject is not a regression on this CPU"
 done
 
+run=other_name baseline "Another CPU model" avx2 && gate other_name
+[ "$status" = 1 ] || fail "a count at the same SIMD level and libm is not judged (exit $status)"
+section "$work/other_name/gate.md" Regressions | grep -qF "| $count |" || fail "$count is not judged"
+section "$work/other_name/gate.md" "Not judged" | grep -qF "| $speed |" || fail "$speed is judged on another CPU"
+
 run=foreign baseline "Another CPU model" sse2 && gate foreign
 [ "$status" = 0 ] || fail "findings of another CPU and SIMD level fail the gate (exit $status)"
 for subject in "$speed" "$count"; do
@@ -57,4 +65,4 @@ for subject in "$speed" "$count"; do
     fail "the JUnit XML does not show $subject skipped with a reason"
 done
 xmllint --noout --schema "$xsd" "$work/foreign/gate.xml"
-echo "a baseline of another CPU and SIMD level: its ratios and counts are not judged, never improvements"
+echo "a baseline of another CPU: ratios not judged; counts judged where SIMD level and libm match, not judged elsewhere"

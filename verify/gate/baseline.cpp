@@ -145,8 +145,9 @@ SpeedBaseline read_speed_csv(const std::filesystem::path& file) {
 
 void write_instructions_csv(const std::filesystem::path& file, const InstructionCounts& counts) {
   OutputFile out(file);
-  out << "# cpu=" << counts.cpu << "\n# tool=" << counts.tool << "\n# simd_level=" << counts.simd_level
-      << "\nimplementation,operation,poses,instructions,instructions_per_pose\n";
+  out << "# cpu=" << counts.cpu << "\n# tool=" << counts.tool << "\n# simd_level=" << counts.simd_level;
+  if (!counts.libm.empty()) out << "\n# libm=" << counts.libm;
+  out << "\nimplementation,operation,poses,instructions,instructions_per_pose\n";
   for (const auto& [key, count] : counts.counts) {
     std::string line = key.first + "," + key.second + "," + std::to_string(count.poses) + ",";
     csv::append_number(line, count.instructions);
@@ -160,7 +161,7 @@ void write_instructions_csv(const std::filesystem::path& file, const Instruction
 InstructionCounts read_instructions_csv(const std::filesystem::path& file) {
   const CsvFile csv = read_csv(file, 5);
   const auto meta = [&](const std::string& key) { return csv.meta.count(key) ? csv.meta.at(key) : ""; };
-  InstructionCounts counts{meta("cpu"), meta("tool"), meta("simd_level"), {}};
+  InstructionCounts counts{meta("cpu"), meta("tool"), meta("simd_level"), meta("libm"), {}};
   for (const auto& f : csv.rows) {
     const double poses = number(f[2]);
     if (!(poses >= 1)) throw std::runtime_error(file.string() + ": " + f[0] + " " + f[1] + ": no poses");

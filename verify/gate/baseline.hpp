@@ -60,9 +60,13 @@ struct InstructionCount {
   double per_pose() const { return instructions / static_cast<double>(poses); }
 };
 struct InstructionCounts {
-  std::string cpu;   // the code paths taken (glibc's, the SIMD level) depend on it
+  std::string cpu;   // the CPU's model name, as recorded
   std::string tool;  // "valgrind-3.19.0"
+  // What decides the code paths counted (gate/comparability.hpp): the SIMD
+  // level the dispatch chose, and the libm ("glibc 2.36"; empty in a file
+  // that does not record it).
   std::string simd_level;
+  std::string libm;
   std::map<std::pair<std::string, std::string>, InstructionCount> counts;  // (implementation, operation)
 };
 void write_instructions_csv(const std::filesystem::path& file, const InstructionCounts& counts);

@@ -2,8 +2,9 @@
 // time ratio between two implementations depends on the CPU it was measured
 // on (its caches, its vector units, its clock behaviour), so ratios are
 // judged only on the CPU model that recorded them.  An instruction count
-// depends on the code paths executed (glibc's, SLEEF's, the SIMD level the
-// dispatch chose): judged on the same CPU model at the same SIMD level.
+// depends only on the code paths executed: the SIMD level the dispatch chose
+// and the libm whose functions run.  Counts are judged wherever both match,
+// whatever the CPU's model name.
 #pragma once
 
 #include <string>
@@ -12,12 +13,16 @@
 
 namespace ominus::verify {
 
+// The C library (and so the libm) this process runs with: "glibc 2.36".
+std::string running_libm();
+
 // Why this run's ratios, measured on `cpu`, cannot be judged against the
 // baseline's; empty when they can.
 std::string why_speed_not_judged(const SpeedBaseline& baseline, const std::string& cpu);
 
 // Why `current`'s counts cannot be judged against `baseline`'s; empty when
-// they can.
+// they can.  A baseline that does not record its libm is judged only on the
+// CPU model that counted it (where the libm was the same when it was made).
 std::string why_instructions_not_judged(const InstructionCounts& baseline, const InstructionCounts& current);
 
 }  // namespace ominus::verify

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "gate/comparability.hpp"
 #include "gate/replay.hpp"
 #include "io/output_file.hpp"
 #include "report/report_format.hpp"
@@ -38,6 +39,9 @@ GateInputs load_gate_inputs(const GateOptions& options) {
     in.instructions = read_instructions_csv(*options.instructions_csv);
     if (in.instructions.counts.empty())
       throw std::invalid_argument(options.instructions_csv->string() + ": no instruction counts");
+    // The counts are taken on the machine that runs the gate, just before
+    // it: the libm they ran with is this process's.
+    if (in.instructions.libm.empty()) in.instructions.libm = running_libm();
     if (!options.update_baseline) in.instruction_baseline = read_instructions_csv(options.baseline / "instructions.csv");
   }
   if (!options.baseline_runs.empty() && !(options.update_baseline && options.bench_json))

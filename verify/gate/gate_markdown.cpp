@@ -61,8 +61,8 @@ std::string gate_markdown(const ReportRun& run, const AccuracyTable& accuracy, c
   if (options.instructions_csv)
     md << "- Instructions: " << inputs.instructions.counts.size() << " counts per pose of "
        << options.instructions_csv->string() << " ((-)t with J, (+) with J1 and J2, per implementation; "
-       << inputs.instructions.tool << ", SIMD level " << inputs.instructions.simd_level
-       << "), deterministic; a regression is a count more than "
+       << inputs.instructions.tool << ", SIMD level " << inputs.instructions.simd_level << ", "
+       << inputs.instructions.libm << "), deterministic; a regression is a count more than "
        << fixed(100 * options.instruction_tolerance, 1) << " % above "
        << (options.baseline / "instructions.csv").string()
        << (judgement.instructions_not_judged.empty() ? ""

@@ -146,6 +146,7 @@ InstructionCounts instruction_counts() {
   return {"a CPU",
           "valgrind-3.19.0",
           "avx2",
+          "glibc 2.36",
           {{{"analytic", "inverse"}, {4096, 4096 * 1000.0}}, {{"analytic", "compose"}, {4096, 4096 * 1500.0}}}};
 }
 
@@ -182,6 +183,7 @@ TEST(InstructionGate, CountsRoundTripThroughCsv) {
   EXPECT_EQ(read.cpu, "a CPU");
   EXPECT_EQ(read.tool, "valgrind-3.19.0");
   EXPECT_EQ(read.simd_level, "avx2");
+  EXPECT_EQ(read.libm, "glibc 2.36");
   ASSERT_EQ(read.counts.size(), 2u);
   EXPECT_EQ(read.counts.at({"analytic", "compose"}).poses, 4096u);
   EXPECT_DOUBLE_EQ(read.counts.at({"analytic", "compose"}).per_pose(), 1500.0);
@@ -250,16 +252,24 @@ TEST(PeerWatch, ChangesAreReportedBothWays) {
 }
 
 // Which measurements of another machine the gate can judge: ratios only on
-// the CPU model that recorded them; counts on the same CPU model and SIMD level.
-TEST(Comparability, RatiosAndCountsNeedTheBaselinesCpu) {
+// the CPU model that recorded them; counts wherever the SIMD level and the
+// libm match, whatever the CPU's name.
+TEST(Comparability, CountsFollowTheCodePathsNotTheCpuName) {
   const InstructionCounts b = instruction_counts();
   InstructionCounts other_cpu = b;
   other_cpu.cpu = "another CPU";
-  EXPECT_NE(why_instructions_not_judged(b, other_cpu).find("another CPU"), std::string::npos);
+  EXPECT_EQ(why_instructions_not_judged(b, other_cpu), "");
   InstructionCounts other_level = b;
   other_level.simd_level = "avx512";
   EXPECT_NE(why_instructions_not_judged(b, other_level).find("SIMD level avx512"), std::string::npos);
-  EXPECT_EQ(why_instructions_not_judged(b, b), "");
+  InstructionCounts other_libm = b;
+  other_libm.libm = "glibc 2.41";
+  EXPECT_NE(why_instructions_not_judged(b, other_libm).find("glibc 2.41"), std::string::npos);
+  // A baseline from before the libm was recorded: judged on its own CPU only.
+  InstructionCounts old = b;
+  old.libm.clear();
+  EXPECT_EQ(why_instructions_not_judged(old, b), "");
+  EXPECT_NE(why_instructions_not_judged(old, other_cpu), "");
   EXPECT_EQ(why_speed_not_judged(speed_baseline(), "a CPU"), "");
   EXPECT_NE(why_speed_not_judged(speed_baseline(), "another CPU").find("another CPU"), std::string::npos);
 }
@@ -312,6 +322,23 @@ TEST(GateJudge, ChangesMeasuredOnAnotherCpuAndLevelAreNotJudgedNeverImprovements
   EXPECT_NE(md.find("| paired/analytic/pose+J, 1 thread(s) |", not_judged), std::string::npos) << md;
   EXPECT_NE(md.find("| instructions/analytic/inverse+J |", not_judged), std::string::npos) << md;
   EXPECT_NE(gate_summary(j).find("4 finding(s) not judged"), std::string::npos);
+}
+
+TEST(GateJudge, CountsFromAnotherCpuAtTheSameLevelAndLibmAreJudged) {
+  const ForeignBaseline g("another CPU", "avx2");
+  const Judgement j = judge(g.run, g.accuracy, g.inputs, g.options);
+  EXPECT_EQ(j.instructions_not_judged, "");
+  int count_regressions = 0, count_improvements = 0;
+  for (const Finding& f : j.findings) {
+    if (f.subject.starts_with("instructions/")) {
+      count_regressions += f.kind == Finding::Kind::regression;
+      count_improvements += f.kind == Finding::Kind::improvement;
+    } else {
+      EXPECT_EQ(f.kind, Finding::Kind::not_judged) << f.subject;  // the ratios still need the same CPU
+    }
+  }
+  EXPECT_EQ(count_regressions, 1);
+  EXPECT_EQ(count_improvements, 1);
 }
 
 // JUnit: a check the gate did not judge is a skipped case with the reason,
