@@ -91,3 +91,8 @@ add_test(NAME gate.foreign_baseline_not_judged
                  ${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd ${PROJECT_SOURCE_DIR}/reports/baseline/accuracy.csv
                  ${CMAKE_CURRENT_BINARY_DIR}/gate-foreign-baseline)
 set_tests_properties(gate.foreign_baseline_not_judged PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")
+# The JUnit test names of two runs (two fresh seeds) are the same.
+add_test(NAME gate.junit_names_stable
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_junit_names_test.sh ${CMAKE_CURRENT_BINARY_DIR}/gate-junit-names
+                 ${gate_run})
+set_tests_properties(gate.junit_names_stable PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")

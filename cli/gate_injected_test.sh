@@ -15,7 +15,7 @@ if "$@" --out "$out" --inject "analytic=$mutant" --junit "$out/gate.xml"; then
 fi
 grep -q "$cell" "$out/gate.md" || { echo "FAIL: gate.md names no regression matching '$cell'"; exit 1; }
 xmllint --noout --schema "$xsd" "$out/gate.xml"
-grep -A1 "name=\"${property}__analytic (seed 1)\"" "$out/gate.xml" | grep -q '<failure' ||
+grep -A1 "name=\"${property}__analytic (fixed seed)\"" "$out/gate.xml" | grep -q '<failure' ||
   { echo "FAIL: gate.xml does not show ${property}__analytic failing"; exit 1; }
 replay=$(grep -o 'replay: `[^`]*`' "$out/gate.md" | head -n 1 | sed 's/^replay: `//; s/`$//')
 echo "replaying: $replay"

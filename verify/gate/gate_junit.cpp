@@ -1,6 +1,7 @@
 #include "gate/gate_junit.hpp"
 
 #include <string>
+#include <tuple>
 
 namespace ominus::verify {
 namespace {
@@ -30,13 +31,17 @@ std::vector<JunitSuite> gate_junit_suites(const ReportRun& run, const AccuracyTa
                                           const GateInputs& inputs, const GateOptions& options,
                                           const Judgement& judgement) {
   JunitSuite properties{"properties", {}}, mutants{"mutants", {}}, cells{"accuracy", {}}, benchmarks{"speed", {}};
+  properties.properties = {{"fixed_seed", std::to_string(run.fixed_seed)},
+                           {"fresh_seed", std::to_string(run.fresh_seed)}};
   for (const PropertyRun& r : run.property_runs)
-    for (const auto& [outcome, seed] : {std::pair{&r.fixed_seed, run.fixed_seed}, {&r.fresh_seed, run.fresh_seed}}) {
-      JunitCase c{std::string(r.property->name) + "__" + r.subject + " (seed " + std::to_string(seed) + ")", {}, {}};
+    for (const auto& [outcome, seed, which] : {std::tuple{&r.fixed_seed, run.fixed_seed, "fixed seed"},
+                                               std::tuple{&r.fresh_seed, run.fresh_seed, "fresh seed"}}) {
+      JunitCase c{std::string(r.property->name) + "__" + r.subject + " (" + which + ")", {}, {}};
       if (!outcome->passed)
-        c.failure = JunitFailure{std::string(r.property->claim) + ": fails after " +
-                                     std::to_string(outcome->successes) + " cases",
-                                 outcome->message + "\nReplay: " + replay_line(options, r, seed) + "\n"};
+        c.failure = JunitFailure{std::string(r.property->claim) + ": fails with seed " + std::to_string(seed) +
+                                     " after " + std::to_string(outcome->successes) + " cases",
+                                 outcome->message + "\nSeed: " + std::to_string(seed) +
+                                     "\nReplay: " + replay_line(options, r, seed) + "\n"};
       properties.cases.push_back(std::move(c));
     }
   for (const MutantRun& r : run.mutant_runs) {

@@ -3,6 +3,8 @@
 // each mutant a property must reject, each accuracy cell, each paired
 // benchmark, each instruction count, each mutation set.  The failures are the
 // gate's regressions; what it could not judge is skipped, with the reason.
+// Names do not change from run to run: the seeds are the properties suite's
+// <property> entries and are in each failure's text.
 #pragma once
 
 #include <vector>

@@ -364,6 +364,29 @@ TEST(GateJunit, NotJudgedChecksAreSkippedWithTheReason) {
   EXPECT_NE(xml.find("<skipped message=\"ratios measured on another CPU"), std::string::npos) << xml;
 }
 
+// A CI system tracks a test by its name: the fresh seed is in the suite's
+// properties and in the failure, never in a name.
+TEST(GateJunit, PropertyNamesCarryNoSeed) {
+  ReportRun run;
+  run.fixed_seed = 1;
+  run.fresh_seed = 2220218477066386014u;
+  props::CheckOutcome passed{true, 30, "p/analytic", "OK", ""}, failed{false, 3, "p/analytic", "Falsifiable", "x"};
+  run.property_runs.push_back({&props::properties()[0], "analytic", passed, failed});
+  const GateInputs inputs;
+  const GateOptions options;
+  const std::vector<JunitSuite> suites = gate_junit_suites(run, {}, inputs, options, judge(run, {}, inputs, options));
+  ASSERT_EQ(suites[0].name, "properties");
+  ASSERT_EQ(suites[0].cases.size(), 2u);
+  const std::string name(props::properties()[0].name);
+  EXPECT_EQ(suites[0].cases[0].name, name + "__analytic (fixed seed)");
+  EXPECT_EQ(suites[0].cases[1].name, name + "__analytic (fresh seed)");
+  ASSERT_TRUE(suites[0].cases[1].failure);
+  EXPECT_NE(suites[0].cases[1].failure->message.find("seed 2220218477066386014"), std::string::npos);
+  const auto& p = suites[0].properties;
+  EXPECT_NE(std::find(p.begin(), p.end(), std::pair<std::string, std::string>{"fresh_seed", "2220218477066386014"}),
+            p.end());
+}
+
 // A file that cannot be written is an error that names it (a path under a
 // regular file fails for root too).
 TEST(OutputFile, AnUnwritablePathThrowsNamingIt) {

@@ -54,6 +54,12 @@ std::string junit_xml(const std::string& name, const std::vector<JunitSuite>& su
   for (const JunitSuite& s : suites) {
     xml << "  <testsuite name=\"" << escaped(s.name) << "\" tests=\"" << s.cases.size() << "\" failures=\""
         << failures(s) << "\" errors=\"0\" skipped=\"" << skipped(s) << "\">\n";
+    if (!s.properties.empty()) {
+      xml << "    <properties>\n";
+      for (const auto& [key, value] : s.properties)
+        xml << "      <property name=\"" << escaped(key) << "\" value=\"" << escaped(value) << "\"/>\n";
+      xml << "    </properties>\n";
+    }
     for (const JunitCase& c : s.cases) {
       xml << "    <testcase classname=\"" << escaped(name + "." + s.name) << "\" name=\"" << escaped(c.name)
           << "\" time=\"" << c.seconds << "\"";

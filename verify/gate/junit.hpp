@@ -1,12 +1,15 @@
 // JUnit XML, the report format CI systems read (GitLab, Jenkins, GitHub
 // actions' test reporters): one <testsuite> per kind of check, one <testcase>
 // per check, a <failure> with the message and details where it failed, a
-// <skipped> with the reason where it was not judged.
+// <skipped> with the reason where it was not judged.  A CI system tracks a
+// test by its name, so names stay the same from run to run; what changes
+// (a fresh seed) goes in the suite's <properties> and the failure text.
 #pragma once
 
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ominus::verify {
@@ -26,6 +29,7 @@ struct JunitCase {
 struct JunitSuite {
   std::string name;
   std::vector<JunitCase> cases;
+  std::vector<std::pair<std::string, std::string>> properties = {};  // (name, value), e.g. the seeds
 };
 
 // The document, with the characters XML forbids in text replaced.
