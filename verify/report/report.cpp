@@ -175,6 +175,7 @@ std::string speed_markdown(const ReportRun& run, const std::filesystem::path& di
        << ns(throughput, "compose_latency/" + s.name + "/pose+J", 1) << " |\n";
   }
   const PlotOutcome plot = draw_speed_plot(throughput, directory / "speed.png");
+  if (!plot.warnings.empty()) std::cerr << "ominus: gnuplot on speed.png:\n" << plot.warnings;
   if (plot.drawn)
     md << "\n![ns per pose with J, 1 and 2 threads](speed.png)\n";
   else

@@ -1,9 +1,9 @@
 #include "sweep/plot.hpp"
 
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -48,27 +48,45 @@ std::string find_program(const std::string& program) {
   return {};
 }
 
-// Runs `program script` in `directory`, its output to `log`; the exit status, or -1 if it could not start.
-int run_in(const std::filesystem::path& directory, const std::string& program, const std::string& script,
-           const std::filesystem::path& log) {
+// Runs `program script` in `directory`; the exit status (-1 if it could not
+// start) and what it printed, captured in an unlinked temporary file so
+// that nothing is left beside the plots.
+struct Ran {
+  int status = -1;
+  std::string output;
+};
+Ran run_in(const std::filesystem::path& directory, const std::string& program, const std::string& script) {
+  std::string name = (std::filesystem::temp_directory_path() / "ominus-gnuplot-XXXXXX").string();
+  const int log = mkstemp(name.data());
+  if (log >= 0) unlink(name.c_str());
+  Ran ran;
   const pid_t pid = fork();
-  if (pid < 0) return -1;
+  if (pid < 0) {
+    if (log >= 0) close(log);
+    return ran;
+  }
   if (pid == 0) {
     // Only async-signal-safe calls between fork and exec.
     if (chdir(directory.c_str()) != 0) _exit(126);
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, STDOUT_FILENO);
-      dup2(fd, STDERR_FILENO);
-      close(fd);
+    if (log >= 0) {
+      dup2(log, STDOUT_FILENO);
+      dup2(log, STDERR_FILENO);
+      close(log);
     }
     char* const argv[] = {const_cast<char*>(program.c_str()), const_cast<char*>(script.c_str()), nullptr};
     execv(program.c_str(), argv);
     _exit(127);
   }
   int status = 0;
-  if (waitpid(pid, &status, 0) != pid) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (waitpid(pid, &status, 0) == pid && WIFEXITED(status)) ran.status = WEXITSTATUS(status);
+  if (log >= 0) {
+    lseek(log, 0, SEEK_SET);
+    std::array<char, 4096> buffer{};
+    for (ssize_t n; (n = read(log, buffer.data(), buffer.size())) > 0;)
+      ran.output.append(buffer.data(), static_cast<std::size_t>(n));
+    close(log);
+  }
+  return ran;
 }
 
 }  // namespace
@@ -135,13 +153,10 @@ PlotOutcome draw_script(const std::string& script_text, const std::filesystem::p
   const std::filesystem::path directory = png.has_parent_path() ? png.parent_path() : std::filesystem::path(".");
   const std::string script_name = png.filename().string() + ".gp";
   write_output_file(directory / script_name, script_text);
-  const std::filesystem::path log = std::filesystem::absolute(directory / (png.filename().string() + ".log"));
-  const int status = run_in(directory, program, script_name, log);
-  if (status != 0)
-    return {false, program + " " + script_name + " failed (exit " + std::to_string(status) + "), see " + log.string()};
-  std::error_code ignored;
-  if (std::filesystem::file_size(log, ignored) == 0) std::filesystem::remove(log, ignored);
-  return {true, {}};
+  const Ran ran = run_in(directory, program, script_name);
+  if (ran.status != 0)
+    return {false, program + " " + script_name + " failed (exit " + std::to_string(ran.status) + ")", ran.output};
+  return {true, {}, ran.output};
 }
 
 }  // namespace ominus::verify

@@ -1,8 +1,9 @@
 // Log-log line plots as PNG, drawn by gnuplot: a figure of one or more panels,
 // each a set of curves read from a data file.  The gnuplot script is written
 // next to the PNG (so a plot can be redrawn or restyled by hand), then gnuplot
-// runs on it.  gnuplot is optional: without it the caller keeps its data and
-// says the plots were skipped.
+// runs on it; what gnuplot prints is handed back to the caller, never left
+// beside the results.  gnuplot is optional: without it the caller keeps its
+// data and says the plots were skipped.
 #pragma once
 
 #include <filesystem>
@@ -41,7 +42,8 @@ std::string gnuplot_script(const Figure& figure, const std::filesystem::path& pn
 
 struct PlotOutcome {
   bool drawn = false;
-  std::string message;  // why not, when not drawn
+  std::string message;   // why not, when not drawn
+  std::string warnings = {};  // what gnuplot printed (its warnings), for the caller's stderr; empty when it said nothing
 };
 
 // Writes the script as PNG-name.gp next to `png` (through the checked

@@ -11,6 +11,7 @@
 #include <ostream>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "sweep/approaches.hpp"
 #include "io/csv.hpp"
@@ -410,8 +411,11 @@ struct Plots {
   std::vector<std::string> files, skipped;  // the PNGs drawn; why others were not
 };
 
+// gnuplot's warnings go to the job's stderr: with the curves that cannot
+// have points (J of an implementation that gives none) left out, what it
+// still says is worth reading.
 Plots draw_plots(const Selection& s, const Results& r, const SweepOptions& options,
-                 const std::filesystem::path& plot_data) {
+                 const std::filesystem::path& plot_data, std::ostream& errors) {
   const double x_left = std::min(1.0, s.targets.front() * 3), x_right = s.targets.back() / 30;
   auto figure = [&](const std::string& title, const std::string& y_label, double y_min, auto curves_of) {
     Figure f;
@@ -441,6 +445,7 @@ Plots draw_plots(const Selection& s, const Results& r, const SweepOptions& optio
            std::to_string(4 + 2 * static_cast<int>(j % 6)) + " ps 0.6 lc rgb '" + kPalette[j % std::size(kPalette)] +
            "'";
   };
+  auto gives_j = [&](std::size_t a, std::size_t j) { return applies(s, a, j) && s.impls[j]->has_jacobian; };
   auto impl_title = [&](std::size_t a, std::size_t j, bool pose_only = false) {
     const int non_finite = pose_only ? r.tallies[a][j].non_finite_pose : r.tallies[a][j].non_finite;
     std::string title(s.impls[j]->name);
@@ -453,7 +458,7 @@ Plots draw_plots(const Selection& s, const Results& r, const SweepOptions& optio
       "relative error of J, worst output block  (0 drawn at 10^{-18})", kErrorFloor,
       [&](std::size_t a, std::vector<Curve>& curves) {
         for (std::size_t j = 0; j < s.impls.size(); ++j)
-          if (applies(s, a, j)) curves.push_back({impl_title(a, j), index(a, j), 2, 3, style(j)});
+          if (gives_j(a, j)) curves.push_back({impl_title(a, j), index(a, j), 2, 3, style(j)});
         if (!s.approaches[a]->compose)  // (+) has no condition number derived
           curves.push_back({"{/Symbol k} u (first direction)", index(a, 0), 6, 9, "lines dt 2 lw 1.5 lc rgb '#444444'"});
       });
@@ -470,12 +475,21 @@ Plots draw_plots(const Selection& s, const Results& r, const SweepOptions& optio
              "Frobenius norm of the Jacobian (no units)", 0, [&](std::size_t a, std::vector<Curve>& curves) {
                curves.push_back({"oracle", index(a, 0), 6, 8, "lines lw 5 lc rgb '#bbbbbb'"});
                for (std::size_t j = 0; j < s.impls.size(); ++j)
-                 if (applies(s, a, j)) curves.push_back({impl_title(a, j), index(a, j), 6, 7, style(j)});
+                 if (gives_j(a, j)) curves.push_back({impl_title(a, j), index(a, j), 6, 7, style(j)});
              });
+  bool any_j = false;
+  for (std::size_t a = 0; a < s.approaches.size(); ++a)
+    for (std::size_t j = 0; j < s.impls.size(); ++j) any_j = any_j || gives_j(a, j);
   Plots plots;
-  for (const auto& [f, name] : {std::pair{&jacobian, "sweep-jacobian.png"}, std::pair{&norm, "sweep-norm.png"},
-                                std::pair{&rotation, "sweep-rotation.png"}}) {
+  for (const auto& [f, name, needs_j] :
+       {std::tuple{&jacobian, "sweep-jacobian.png", true}, std::tuple{&norm, "sweep-norm.png", true},
+        std::tuple{&rotation, "sweep-rotation.png", false}}) {
+    if (needs_j && !any_j) {
+      plots.skipped.push_back(std::string(name) + ": no implementation here gives J");
+      continue;
+    }
     const PlotOutcome outcome = draw(*f, options.directory / name, options.gnuplot);
+    if (!outcome.warnings.empty()) errors << "ominus sweep: gnuplot on " << name << ":\n" << outcome.warnings;
     if (outcome.drawn)
       plots.files.emplace_back(name);
     else
@@ -617,7 +631,7 @@ int sweep(const SweepOptions& options, std::ostream& out, std::ostream& errors) 
     const std::filesystem::path plot_data = options.directory / "sweep-plot.dat";
     write_csv(*selection, results, options.directory / "sweep.csv");
     write_plot_data(*selection, results, plot_data);
-    const Plots plots = options.plots ? draw_plots(*selection, results, options, plot_data) : Plots{};
+    const Plots plots = options.plots ? draw_plots(*selection, results, options, plot_data, errors) : Plots{};
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     write_output_file(options.directory / "sweep.md", summary_markdown(*selection, results, options, plots, seconds));
     print_summary(*selection, results, options, plots, seconds, out);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -247,10 +248,36 @@ TEST_F(Sweep, WithoutGnuplotWritesTheCsvAndSaysThePlotsWereSkipped) {
 
 bool gnuplot_on_path() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
 
+// A registered implementation's value without its J, as a peer without J(-)
+// gives it: J filled with NaN, no (+).
+PoseResult inverse_value_only(const Pose& t, Jacobian* J) {
+  const PoseResult r = registry().front()->inverse(t, J);
+  if (J != nullptr) J->setConstant(std::numeric_limits<double>::quiet_NaN());
+  return r;
+}
+const Implementation* value_only() {
+  static const Implementation implementation = [] {
+    Implementation i = *registry().front();
+    i.name = "valueonly";
+    i.inverse = inverse_value_only;
+    i.inverse_batch = nullptr;
+    i.has_jacobian = false;
+    i.compose = nullptr;
+    i.compose_batch = nullptr;
+    return i;
+  }();
+  return &implementation;
+}
+
+// Three PNGs; gnuplot has nothing to complain about (it would, of curves
+// with no valid point: J of an implementation that gives none), and nothing
+// but the plots and their scripts is left beside the results.
 TEST_F(Sweep, DrawsThreePngPlotsWithGnuplot) {
   if (!gnuplot_on_path()) GTEST_SKIP() << "gnuplot is not installed (scripts/setup main installs gnuplot-nox)";
   SweepOptions o = small("plots");
   o.approaches = {"output_lock", "input_lock"};
+  o.implementations.emplace_back("valueonly");  // no J: its curves of J would have no point
+  o.also_known = {value_only()};
   o.plots = true;
   const SweepRun r = run(o);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -263,9 +290,60 @@ TEST_F(Sweep, DrawsThreePngPlotsWithGnuplot) {
     EXPECT_EQ(std::string(magic + 1, 3), "PNG") << name;
     EXPECT_GT(fs::file_size(png), 10000u) << name;  // drawn, not an empty canvas
     EXPECT_TRUE(fs::exists(o.directory / (std::string(name) + ".gp"))) << name;
-    EXPECT_FALSE(fs::exists(o.directory / (std::string(name) + ".log"))) << "gnuplot complained";
   }
+  EXPECT_EQ(r.err.find("gnuplot on"), std::string::npos) << "gnuplot complained: " << r.err;
+  for (const fs::directory_entry& e : fs::directory_iterator(o.directory))
+    EXPECT_NE(e.path().extension(), ".log") << "a log beside the results: " << e.path();
   EXPECT_NE(r.out.find("plot: "), std::string::npos);
+}
+
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A sweep of every registered implementation and one that gives no J,
+// plotted by a stand-in for gnuplot that draws nothing: the scripts are
+// what is checked.
+SweepOptions every_implementation_in(const fs::path& directory) {
+  SweepOptions o = small_in(directory);
+  o.implementations.clear();
+  for (const Implementation* i : registry()) o.implementations.emplace_back(i->name);
+  o.implementations.emplace_back("valueonly");
+  o.also_known = {value_only()};
+  o.approaches = {"output_lock", "input_lock"};
+  o.to = 1e-4;
+  o.plots = true;
+  o.gnuplot = "/bin/true";
+  return o;
+}
+
+// The plots of J (its error, its norm) leave out an implementation that
+// gives none, which the rotation plot draws; with no J at all they are not
+// drawn, and the summary says why.
+TEST_F(Sweep, PlotsOfJLeaveOutImplementationsWithoutJ) {
+  const SweepOptions o = every_implementation_in(small("no-j-curves").directory);
+  const SweepRun r = run(o);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"sweep-jacobian.png.gp", "sweep-norm.png.gp", "sweep-rotation.png.gp"}) {
+    const std::string script = file_text(o.directory / name);
+    ASSERT_FALSE(script.empty()) << name;
+    EXPECT_EQ(script.find("'valueonly'") != std::string::npos, std::string(name) == "sweep-rotation.png.gp") << name;
+  }
+
+  SweepOptions only = small("no-j-at-all");
+  only.implementations = {"valueonly"};
+  only.also_known = {value_only()};
+  only.plots = true;
+  only.gnuplot = "/bin/true";
+  const SweepRun no_j = run(only);
+  ASSERT_EQ(no_j.status, 0) << no_j.err;
+  EXPECT_FALSE(fs::exists(only.directory / "sweep-jacobian.png.gp"));
+  EXPECT_FALSE(fs::exists(only.directory / "sweep-norm.png.gp"));
+  EXPECT_TRUE(fs::exists(only.directory / "sweep-rotation.png.gp"));
+  EXPECT_NE(no_j.out.find("sweep-jacobian.png: no implementation here gives J"), std::string::npos) << no_j.out;
 }
 
 // Names in plots appear as written: the speed plot's tick labels are
