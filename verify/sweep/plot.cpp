@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <numeric>
+#include <iterator>
 #include <sstream>
 
 #include "io/output_file.hpp"
@@ -89,7 +91,21 @@ Ran run_in(const std::filesystem::path& directory, const std::string& program, c
   return ran;
 }
 
+// Colours apart for the colour-blind (ColorBrewer's Dark2 and a few more).
+constexpr const char* kSeriesColours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d"};
+// Open and filled squares, circles, triangles... (gnuplot's pngcairo numbering): one fewer than the colours.
+constexpr int kSeriesPoints[] = {4, 6, 8, 10, 12, 14};
+
 }  // namespace
+
+std::string series_style(std::size_t i, double line_width) {
+  constexpr std::size_t colours = std::size(kSeriesColours), points = std::size(kSeriesPoints);
+  static_assert(std::gcd(colours, points) == 1, "colour and point type repeat together only after their product");
+  std::ostringstream style;
+  style << "linespoints lw " << line_width << " pt " << kSeriesPoints[i % points] << " ps 0.6 lc rgb '"
+        << kSeriesColours[i % colours] << "' dt " << 1 + i / (colours * points);
+  return style.str();
+}
 
 std::string gnuplot_script(const Figure& figure, const std::filesystem::path& png) {
   const int columns = std::max(1, figure.columns);

@@ -6,6 +6,7 @@
 // data and says the plots were skipped.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -17,8 +18,15 @@ struct Curve {
   int data_index = 0;  // gnuplot `index` in the figure's data file (blocks separated by two blank lines)
   int x_column = 1;    // 1-based columns of that block
   int y_column = 2;
-  std::string style;  // gnuplot style, e.g. "lines lw 2 lc rgb '#1b9e77'"
+  std::string style;  // gnuplot style, e.g. "lines lw 2 lc rgb '#1b9e77'" or series_style(i, 1.5)
 };
+
+// The style of the i-th series of a plot, drawn with lines and points: a
+// colour and a point type that no other index of the same plot shares (the
+// colour cycles through a palette, the point type through as many shapes,
+// coprime, so that the pair repeats only after their product; the dash type
+// steps on after that).
+std::string series_style(std::size_t i, double line_width);
 
 struct Panel {
   std::string title;

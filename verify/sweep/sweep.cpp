@@ -185,8 +185,6 @@ std::string join(const std::vector<std::string>& names, const char* separator) {
   return s;
 }
 
-const char* const kPalette[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d"};
-
 // The value a log axis can show: exact zeros at the floor (the bottom of the axis).
 double at_least(double v, double floor) { return std::isnan(v) || v >= floor ? v : floor; }
 
@@ -440,11 +438,7 @@ Plots draw_plots(const Selection& s, const Results& r, const SweepOptions& optio
   };
   // Implementations that share a value function give identical curves: the earlier ones are drawn wider,
   // so that each stays visible under the next.
-  auto style = [&](std::size_t j) {
-    return "linespoints lw " + fixed(1 + 0.35 * static_cast<double>(s.impls.size() - 1 - j), 1) + " pt " +
-           std::to_string(4 + 2 * static_cast<int>(j % 6)) + " ps 0.6 lc rgb '" + kPalette[j % std::size(kPalette)] +
-           "'";
-  };
+  auto style = [&](std::size_t j) { return series_style(j, 1 + 0.35 * static_cast<double>(s.impls.size() - 1 - j)); };
   auto gives_j = [&](std::size_t a, std::size_t j) { return applies(s, a, j) && s.impls[j]->has_jacobian; };
   auto impl_title = [&](std::size_t a, std::size_t j, bool pose_only = false) {
     const int non_finite = pose_only ? r.tallies[a][j].non_finite_pose : r.tallies[a][j].non_finite;

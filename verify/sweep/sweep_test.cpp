@@ -8,10 +8,12 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "io/csv.hpp"
 #include "ominus/implementation.hpp"
 #include "report/speed_plot.hpp"
+#include "sweep/plot.hpp"
 #include "sweep/sweep.hpp"
 
 namespace ominus::verify {
@@ -297,11 +299,60 @@ TEST_F(Sweep, DrawsThreePngPlotsWithGnuplot) {
   EXPECT_NE(r.out.find("plot: "), std::string::npos);
 }
 
+// How a series of a gnuplot script is drawn, as far as a reader tells series
+// apart: colour, point type (none for lines) and dash type.
+using SeriesLook = std::tuple<std::string, std::string, std::string>;
+
+std::string word_after(const std::string& line, const std::string& key, const std::string& otherwise) {
+  const auto at = line.find(key);
+  if (at == std::string::npos) return otherwise;
+  const auto start = at + key.size();
+  return line.substr(start, line.find_first_of(" ,\\", start) - start);
+}
+
+// Each `plot` command's series (one a line: `... using X:Y with STYLE title ...`).
+std::vector<std::vector<std::pair<std::string, SeriesLook>>> plot_series(const std::string& script) {
+  std::vector<std::vector<std::pair<std::string, SeriesLook>>> plots;
+  std::istringstream lines(script);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.starts_with("plot ")) plots.emplace_back();
+    if (plots.empty() || line.find(" using ") == std::string::npos) continue;
+    const std::string style = line.substr(line.find(" with "));
+    plots.back().push_back({word_after(line, " title ", "?"),
+                            {word_after(style, " lc rgb ", "default"), word_after(style, " pt ", "none"),
+                             word_after(style, " dt ", "1")}});
+  }
+  return plots;
+}
+
+// The two series of one plot, if any, that look alike.
+std::string twins(const std::string& script) {
+  for (const auto& plot : plot_series(script)) {
+    std::map<SeriesLook, std::string> seen;
+    for (const auto& [title, look] : plot) {
+      const auto [it, fresh] = seen.emplace(look, title);
+      if (!fresh) return it->second + " and " + title;
+    }
+  }
+  return {};
+}
+
 std::string file_text(const fs::path& path) {
   std::ifstream in(path);
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+TEST(Plots, NoTwoSeriesOfAPlotShareColourPointTypeAndDash) {
+  Figure f;
+  f.data_file = "data.dat";
+  f.panels.resize(2);
+  for (std::size_t i = 0; i < 150; ++i) f.panels[i % 2].curves.push_back({std::to_string(i), 0, 1, 2, series_style(i, 1.5)});
+  const std::string script = gnuplot_script(f, "plot.png");
+  ASSERT_EQ(plot_series(script).size(), 2u);
+  EXPECT_EQ(plot_series(script)[0].size(), 75u);
+  EXPECT_EQ(twins(script), "");
 }
 
 // A sweep of every registered implementation and one that gives no J,
@@ -344,6 +395,18 @@ TEST_F(Sweep, PlotsOfJLeaveOutImplementationsWithoutJ) {
   EXPECT_FALSE(fs::exists(only.directory / "sweep-norm.png.gp"));
   EXPECT_TRUE(fs::exists(only.directory / "sweep-rotation.png.gp"));
   EXPECT_NE(no_j.out.find("sweep-jacobian.png: no implementation here gives J"), std::string::npos) << no_j.out;
+}
+
+// ... and in each of the sweep's own plots, no two series look alike.
+TEST_F(Sweep, NoTwoSeriesOfItsPlotsLookAlike) {
+  const SweepOptions o = every_implementation_in(small("styles").directory);
+  const SweepRun r = run(o);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"sweep-jacobian.png.gp", "sweep-norm.png.gp", "sweep-rotation.png.gp"}) {
+    const std::string script = file_text(o.directory / name);
+    ASSERT_FALSE(plot_series(script).empty()) << name;
+    EXPECT_EQ(twins(script), "") << name;
+  }
 }
 
 // Names in plots appear as written: the speed plot's tick labels are
