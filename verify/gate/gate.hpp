@@ -7,7 +7,7 @@
 // instructions per pose counted under valgrind (deterministic: what wall
 // clock on a shared machine cannot give), and writes gate.md beside the other
 // reports.  Its steps, one file each: loading (gate_inputs), judging (judge),
-// rendering (gate_markdown, gate_junit).
+// rendering (gate_markdown, gate_junit).  docs/gate.md is the user's account.
 #pragma once
 
 #include "gate/gate_options.hpp"
