@@ -69,3 +69,30 @@ add_test(NAME gate.catches_injected_compose_error
                  compose_double_path_everywhere compose_matches_oracle "analytic (+), .*rotation error" ${gate_run})
 set_tests_properties(gate.unchanged_passes gate.catches_injected_sign_error gate.catches_injected_compose_error
                      PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")
+
+# An output directory that cannot be created: exit 2, the path named.
+add_test(NAME gate.unwritable_out_exits_2
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unwritable_out_test.sh ${CMAKE_CURRENT_BINARY_DIR}/gate-unwritable
+                 ${gate_run})
+add_test(NAME cli.report_unwritable_out_exits_2
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unwritable_out_test.sh ${CMAKE_CURRENT_BINARY_DIR}/report-unwritable
+                 $<TARGET_FILE:ominus> report --samples 500)
+add_test(NAME cli.sweep_unwritable_out_exits_2
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unwritable_out_test.sh ${CMAKE_CURRENT_BINARY_DIR}/sweep-unwritable
+                 $<TARGET_FILE:ominus> sweep --impl analytic --approach input_lock --from 1e-2 --to 1e-3 --no-plots)
+set_tests_properties(gate.unwritable_out_exits_2 PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")
+set_tests_properties(cli.report_unwritable_out_exits_2 cli.sweep_unwritable_out_exits_2 PROPERTIES LABELS cli)
+
+# A baseline recorded on another CPU or SIMD level: its speed and instruction
+# findings are listed as not judged, never as improvements, and skipped in
+# the JUnit XML; counts are still judged where the SIMD level and libm match.
+add_test(NAME gate.foreign_baseline_not_judged
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_foreign_baseline_test.sh $<TARGET_FILE:ominus>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd ${PROJECT_SOURCE_DIR}/reports/baseline/accuracy.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/gate-foreign-baseline)
+set_tests_properties(gate.foreign_baseline_not_judged PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")
+# The JUnit test names of two runs (two fresh seeds) are the same.
+add_test(NAME gate.junit_names_stable
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_junit_names_test.sh ${CMAKE_CURRENT_BINARY_DIR}/gate-junit-names
+                 ${gate_run})
+set_tests_properties(gate.junit_names_stable PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")

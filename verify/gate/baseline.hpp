@@ -13,6 +13,7 @@
 #include "report/accuracy.hpp"
 #include "report/compose_accuracy.hpp"
 #include "gate/bench_results.hpp"
+#include "gate/finding.hpp"
 
 namespace ominus::verify {
 
@@ -59,22 +60,19 @@ struct InstructionCount {
   double per_pose() const { return instructions / static_cast<double>(poses); }
 };
 struct InstructionCounts {
-  std::string cpu;   // the code paths taken (glibc's, the SIMD level) depend on it
+  std::string cpu;   // the CPU's model name, as recorded
   std::string tool;  // "valgrind-3.19.0"
+  // What decides the code paths counted (gate/comparability.hpp): the SIMD
+  // level the dispatch chose, and the libm ("glibc 2.36"; empty in a file
+  // that does not record it).
   std::string simd_level;
+  std::string libm;
   std::map<std::pair<std::string, std::string>, InstructionCount> counts;  // (implementation, operation)
 };
 void write_instructions_csv(const std::filesystem::path& file, const InstructionCounts& counts);
 InstructionCounts read_instructions_csv(const std::filesystem::path& file);
 // "instructions/analytic/inverse+J": the subject of a count in findings and JUnit.
 std::string instruction_subject(const std::string& implementation, const std::string& operation);
-
-// One line of the gate's verdict.
-struct Finding {
-  enum class Kind { regression, improvement, unbaselined } kind;
-  std::string subject;  // implementation and decade, or benchmark and threads
-  std::string what;     // the quantity and both values
-};
 
 // What the gate watches and reports as information, never as a failure: a
 // peer's verdict on each property and the size of its errors, so that an
@@ -108,7 +106,8 @@ std::vector<Finding> compare_speed(const SpeedBaseline& baseline, const std::map
 
 // Instructions: a regression when a count per pose grew by more than
 // `tolerance` (0.02 = 2 %), an improvement when it fell by more; a count on
-// another number of poses than its baseline's is shown, not judged.
+// another number of poses than its baseline's is not judged (a per-pose
+// count depends on which poses).
 std::vector<Finding> compare_instructions(const InstructionCounts& baseline, const InstructionCounts& current,
                                           double tolerance);
 

@@ -9,7 +9,12 @@
 
 #include "gate/baseline.hpp"
 #include "gate/bench_results.hpp"
-#include "gate/gate.hpp"
+#include "gate/comparability.hpp"
+#include "gate/gate_junit.hpp"
+#include "gate/gate_markdown.hpp"
+#include "gate/judge.hpp"
+#include "gate/junit.hpp"
+#include "io/output_file.hpp"
 
 namespace ominus::verify {
 namespace {
@@ -138,7 +143,10 @@ TEST(SpeedGate, BaselineRoundTripsThroughCsv) {
 }
 
 InstructionCounts instruction_counts() {
-  return {"a CPU", "valgrind-3.19.0", "avx2",
+  return {"a CPU",
+          "valgrind-3.19.0",
+          "avx2",
+          "glibc 2.36",
           {{{"analytic", "inverse"}, {4096, 4096 * 1000.0}}, {{"analytic", "compose"}, {4096, 4096 * 1500.0}}}};
 }
 
@@ -162,7 +170,8 @@ TEST(InstructionGate, FewerAreAnImprovementNewAndOtherPoseCountsAreNotJudged) {
   const auto findings = compare_instructions(b, now, 0.02);
   ASSERT_EQ(findings.size(), 3u);
   EXPECT_EQ(regressions(findings), 0);
-  EXPECT_EQ(findings[0].kind, Finding::Kind::unbaselined);  // compose on 256 poses
+  EXPECT_EQ(findings[0].kind, Finding::Kind::not_judged);  // compose on 256 poses
+  EXPECT_NE(findings[0].why_not_judged.find("256 poses"), std::string::npos);
   EXPECT_EQ(findings[1].kind, Finding::Kind::improvement);
   EXPECT_EQ(findings[2].kind, Finding::Kind::unbaselined);  // simd: new
 }
@@ -174,6 +183,7 @@ TEST(InstructionGate, CountsRoundTripThroughCsv) {
   EXPECT_EQ(read.cpu, "a CPU");
   EXPECT_EQ(read.tool, "valgrind-3.19.0");
   EXPECT_EQ(read.simd_level, "avx2");
+  EXPECT_EQ(read.libm, "glibc 2.36");
   ASSERT_EQ(read.counts.size(), 2u);
   EXPECT_EQ(read.counts.at({"analytic", "compose"}).poses, 4096u);
   EXPECT_DOUBLE_EQ(read.counts.at({"analytic", "compose"}).per_pose(), 1500.0);
@@ -239,6 +249,159 @@ TEST(PeerWatch, ChangesAreReportedBothWays) {
   const WatchTable read = read_watch_csv(file);
   EXPECT_TRUE(compare_watch(now, read).empty());
   EXPECT_EQ(read.size(), now.size());
+}
+
+// Which measurements of another machine the gate can judge: ratios only on
+// the CPU model that recorded them; counts wherever the SIMD level and the
+// libm match, whatever the CPU's name.
+TEST(Comparability, CountsFollowTheCodePathsNotTheCpuName) {
+  const InstructionCounts b = instruction_counts();
+  InstructionCounts other_cpu = b;
+  other_cpu.cpu = "another CPU";
+  EXPECT_EQ(why_instructions_not_judged(b, other_cpu), "");
+  InstructionCounts other_level = b;
+  other_level.simd_level = "avx512";
+  EXPECT_NE(why_instructions_not_judged(b, other_level).find("SIMD level avx512"), std::string::npos);
+  InstructionCounts other_libm = b;
+  other_libm.libm = "glibc 2.41";
+  EXPECT_NE(why_instructions_not_judged(b, other_libm).find("glibc 2.41"), std::string::npos);
+  // A baseline from before the libm was recorded: judged on its own CPU only.
+  InstructionCounts old = b;
+  old.libm.clear();
+  EXPECT_EQ(why_instructions_not_judged(old, b), "");
+  EXPECT_NE(why_instructions_not_judged(old, other_cpu), "");
+  EXPECT_EQ(why_speed_not_judged(speed_baseline(), "a CPU"), "");
+  EXPECT_NE(why_speed_not_judged(speed_baseline(), "another CPU").find("another CPU"), std::string::npos);
+}
+
+// A gate run whose speed and instruction baselines come from another machine.
+struct ForeignBaseline {
+  ReportRun run;
+  AccuracyTable accuracy;
+  GateInputs inputs;
+  GateOptions options;
+  ForeignBaseline(const std::string& cpu, const std::string& simd_level) {
+    inputs.cpu = "this CPU";
+    inputs.speed_baseline = speed_baseline();
+    inputs.speed_baseline.cpu = cpu;
+    inputs.speed_baseline.ratios[{"paired/kinematic/pose+J", 1}] = 1.3;  // unchanged
+    inputs.speed = inputs.speed_baseline.ratios;
+    inputs.speed[{"paired/analytic/pose+J", 1}] *= 1.5;    // slower
+    inputs.speed[{"paired/reference/pose+J", 1}] *= 0.5;   // faster
+    inputs.instruction_baseline = instruction_counts();
+    inputs.instruction_baseline.cpu = cpu;
+    inputs.instruction_baseline.simd_level = simd_level;
+    inputs.instructions = instruction_counts();
+    inputs.instructions.cpu = "this CPU";
+    inputs.instructions.counts[{"analytic", "inverse"}].instructions *= 1.5;
+    inputs.instructions.counts[{"analytic", "compose"}].instructions *= 0.5;
+    options.bench_json = "bench.json";
+    options.instructions_csv = "instructions.csv";
+  }
+};
+
+int count(const std::vector<Finding>& findings, Finding::Kind kind) {
+  return static_cast<int>(
+      std::count_if(findings.begin(), findings.end(), [&](const Finding& f) { return f.kind == kind; }));
+}
+
+TEST(GateJudge, ChangesMeasuredOnAnotherCpuAndLevelAreNotJudgedNeverImprovements) {
+  const ForeignBaseline g("another CPU", "sse2");
+  const Judgement j = judge(g.run, g.accuracy, g.inputs, g.options);
+  EXPECT_EQ(count(j.findings, Finding::Kind::regression), 0);
+  EXPECT_EQ(count(j.findings, Finding::Kind::improvement), 0);
+  EXPECT_EQ(count(j.findings, Finding::Kind::not_judged), 4);  // two ratios, two counts
+  for (const Finding& f : j.findings) EXPECT_FALSE(f.why_not_judged.empty()) << f.subject;
+  EXPECT_NE(j.speed_not_judged.find("another CPU"), std::string::npos);
+  EXPECT_NE(j.instructions_not_judged.find("sse2"), std::string::npos);
+
+  const std::string md = gate_markdown(g.run, g.accuracy, g.inputs, g.options, j);
+  EXPECT_EQ(md.find("Improvements"), std::string::npos) << md;
+  const auto not_judged = md.find("### Not judged");
+  ASSERT_NE(not_judged, std::string::npos) << md;
+  EXPECT_NE(md.find("| paired/analytic/pose+J, 1 thread(s) |", not_judged), std::string::npos) << md;
+  EXPECT_NE(md.find("| instructions/analytic/inverse+J |", not_judged), std::string::npos) << md;
+  EXPECT_NE(gate_summary(j).find("4 finding(s) not judged"), std::string::npos);
+}
+
+TEST(GateJudge, CountsFromAnotherCpuAtTheSameLevelAndLibmAreJudged) {
+  const ForeignBaseline g("another CPU", "avx2");
+  const Judgement j = judge(g.run, g.accuracy, g.inputs, g.options);
+  EXPECT_EQ(j.instructions_not_judged, "");
+  int count_regressions = 0, count_improvements = 0;
+  for (const Finding& f : j.findings) {
+    if (f.subject.starts_with("instructions/")) {
+      count_regressions += f.kind == Finding::Kind::regression;
+      count_improvements += f.kind == Finding::Kind::improvement;
+    } else {
+      EXPECT_EQ(f.kind, Finding::Kind::not_judged) << f.subject;  // the ratios still need the same CPU
+    }
+  }
+  EXPECT_EQ(count_regressions, 1);
+  EXPECT_EQ(count_improvements, 1);
+}
+
+// JUnit: a check the gate did not judge is a skipped case with the reason,
+// never a pass or a failure.
+TEST(GateJunit, NotJudgedChecksAreSkippedWithTheReason) {
+  const ForeignBaseline g("another CPU", "sse2");
+  const Judgement j = judge(g.run, g.accuracy, g.inputs, g.options);
+  const std::vector<JunitSuite> suites = gate_junit_suites(g.run, g.accuracy, g.inputs, g.options, j);
+  int skipped = 0;
+  for (const JunitSuite& suite : suites)
+    for (const JunitCase& c : suite.cases) {
+      EXPECT_FALSE(c.failure) << c.name;
+      if (suite.name == "speed" || suite.name == "instructions") {
+        ASSERT_TRUE(c.skipped) << c.name;
+        EXPECT_FALSE(c.skipped->empty()) << c.name;
+        ++skipped;
+      }
+    }
+  EXPECT_EQ(skipped, 5);  // the unchanged ratio too: nothing on this CPU is judged
+  const std::string xml = junit_xml("ominus.gate", suites);
+  EXPECT_NE(xml.find("name=\"speed\" tests=\"3\" failures=\"0\" errors=\"0\" skipped=\"3\""), std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<skipped message=\"ratios measured on another CPU"), std::string::npos) << xml;
+}
+
+// A CI system tracks a test by its name: the fresh seed is in the suite's
+// properties and in the failure, never in a name.
+TEST(GateJunit, PropertyNamesCarryNoSeed) {
+  ReportRun run;
+  run.fixed_seed = 1;
+  run.fresh_seed = 2220218477066386014u;
+  props::CheckOutcome passed{true, 30, "p/analytic", "OK", ""}, failed{false, 3, "p/analytic", "Falsifiable", "x"};
+  run.property_runs.push_back({&props::properties()[0], "analytic", passed, failed});
+  const GateInputs inputs;
+  const GateOptions options;
+  const std::vector<JunitSuite> suites = gate_junit_suites(run, {}, inputs, options, judge(run, {}, inputs, options));
+  ASSERT_EQ(suites[0].name, "properties");
+  ASSERT_EQ(suites[0].cases.size(), 2u);
+  const std::string name(props::properties()[0].name);
+  EXPECT_EQ(suites[0].cases[0].name, name + "__analytic (fixed seed)");
+  EXPECT_EQ(suites[0].cases[1].name, name + "__analytic (fresh seed)");
+  ASSERT_TRUE(suites[0].cases[1].failure);
+  EXPECT_NE(suites[0].cases[1].failure->message.find("seed 2220218477066386014"), std::string::npos);
+  const auto& p = suites[0].properties;
+  EXPECT_NE(std::find(p.begin(), p.end(), std::pair<std::string, std::string>{"fresh_seed", "2220218477066386014"}),
+            p.end());
+}
+
+// A file that cannot be written is an error that names it (a path under a
+// regular file fails for root too).
+TEST(OutputFile, AnUnwritablePathThrowsNamingIt) {
+  const auto dir = std::filesystem::temp_directory_path() / "ominus-output-file-test";
+  std::filesystem::create_directories(dir);
+  write_output_file(dir / "afile", "text");
+  const auto path = dir / "afile" / "sub" / "gate.md";
+  try {
+    write_output_file(path, "text");
+    FAIL() << "wrote under a regular file";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "afile" / "sub").string()), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(write_junit(path, "ominus.gate", {}), OutputError);
+  EXPECT_THROW(write_speed_csv(path, speed_baseline()), OutputError);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #include "gate/junit.hpp"
 
-#include <fstream>
 #include <sstream>
+
+#include "io/output_file.hpp"
 
 namespace ominus::verify {
 namespace {
@@ -35,6 +36,12 @@ int failures(const JunitSuite& suite) {
   return n;
 }
 
+int skipped(const JunitSuite& suite) {
+  int n = 0;
+  for (const JunitCase& c : suite.cases) n += !c.failure && c.skipped;
+  return n;
+}
+
 }  // namespace
 
 std::string junit_xml(const std::string& name, const std::vector<JunitSuite>& suites) {
@@ -46,12 +53,22 @@ std::string junit_xml(const std::string& name, const std::vector<JunitSuite>& su
       << "\" errors=\"0\">\n";
   for (const JunitSuite& s : suites) {
     xml << "  <testsuite name=\"" << escaped(s.name) << "\" tests=\"" << s.cases.size() << "\" failures=\""
-        << failures(s) << "\" errors=\"0\" skipped=\"0\">\n";
+        << failures(s) << "\" errors=\"0\" skipped=\"" << skipped(s) << "\">\n";
+    if (!s.properties.empty()) {
+      xml << "    <properties>\n";
+      for (const auto& [key, value] : s.properties)
+        xml << "      <property name=\"" << escaped(key) << "\" value=\"" << escaped(value) << "\"/>\n";
+      xml << "    </properties>\n";
+    }
     for (const JunitCase& c : s.cases) {
       xml << "    <testcase classname=\"" << escaped(name + "." + s.name) << "\" name=\"" << escaped(c.name)
           << "\" time=\"" << c.seconds << "\"";
-      if (!c.failure) {
+      if (!c.failure && !c.skipped) {
         xml << "/>\n";
+        continue;
+      }
+      if (!c.failure) {
+        xml << ">\n      <skipped message=\"" << escaped(*c.skipped) << "\"/>\n    </testcase>\n";
         continue;
       }
       xml << ">\n      <failure message=\"" << escaped(c.failure->message) << "\" type=\"regression\">"
@@ -63,11 +80,8 @@ std::string junit_xml(const std::string& name, const std::vector<JunitSuite>& su
   return xml.str();
 }
 
-bool write_junit(const std::filesystem::path& file, const std::string& name, const std::vector<JunitSuite>& suites) {
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file);
-  out << junit_xml(name, suites);
-  return static_cast<bool>(out);
+void write_junit(const std::filesystem::path& file, const std::string& name, const std::vector<JunitSuite>& suites) {
+  write_output_file(file, junit_xml(name, suites));
 }
 
 }  // namespace ominus::verify

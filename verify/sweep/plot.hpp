@@ -1,10 +1,12 @@
 // Log-log line plots as PNG, drawn by gnuplot: a figure of one or more panels,
 // each a set of curves read from a data file.  The gnuplot script is written
 // next to the PNG (so a plot can be redrawn or restyled by hand), then gnuplot
-// runs on it.  gnuplot is optional: without it the caller keeps its data and
-// says the plots were skipped.
+// runs on it; what gnuplot prints is handed back to the caller, never left
+// beside the results.  gnuplot is optional: without it the caller keeps its
+// data and says the plots were skipped.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,8 +18,15 @@ struct Curve {
   int data_index = 0;  // gnuplot `index` in the figure's data file (blocks separated by two blank lines)
   int x_column = 1;    // 1-based columns of that block
   int y_column = 2;
-  std::string style;  // gnuplot style, e.g. "lines lw 2 lc rgb '#1b9e77'"
+  std::string style;  // gnuplot style, e.g. "lines lw 2 lc rgb '#1b9e77'" or series_style(i, 1.5)
 };
+
+// The style of the i-th series of a plot, drawn with lines and points: a
+// colour and a point type that no other index of the same plot shares (the
+// colour cycles through a palette, the point type through as many shapes,
+// coprime, so that the pair repeats only after their product; the dash type
+// steps on after that).
+std::string series_style(std::size_t i, double line_width);
 
 struct Panel {
   std::string title;
@@ -41,10 +50,13 @@ std::string gnuplot_script(const Figure& figure, const std::filesystem::path& pn
 
 struct PlotOutcome {
   bool drawn = false;
-  std::string message;  // why not, when not drawn
+  std::string message;   // why not, when not drawn
+  std::string warnings = {};  // what gnuplot printed (its warnings), for the caller's stderr; empty when it said nothing
 };
 
-// Writes the script as PNG-name.gp next to `png` and runs `gnuplot_program` on it, in the PNG's directory.
+// Writes the script as PNG-name.gp next to `png` (through the checked
+// writer: OutputError when it cannot) and runs `gnuplot_program` on it, in
+// the PNG's directory.
 PlotOutcome draw(const Figure& figure, const std::filesystem::path& png, const std::string& gnuplot_program);
 
 // The same for a script of the caller's (any other kind of plot).

@@ -5,13 +5,13 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <optional>
 #include <ostream>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "sweep/approaches.hpp"
 #include "io/csv.hpp"
@@ -20,6 +20,7 @@
 #include "ominus/implementation.hpp"
 #include "ominus/oracle_jet.hpp"
 #include "sweep/plot.hpp"
+#include "io/output_file.hpp"
 #include "io/progress.hpp"
 #include "report/report_format.hpp"
 
@@ -184,8 +185,6 @@ std::string join(const std::vector<std::string>& names, const char* separator) {
   return s;
 }
 
-const char* const kPalette[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d"};
-
 // The value a log axis can show: exact zeros at the floor (the bottom of the axis).
 double at_least(double v, double floor) { return std::isnan(v) || v >= floor ? v : floor; }
 
@@ -305,8 +304,8 @@ Results run(const Selection& s, const SweepOptions& options, std::ostream& error
   return r;
 }
 
-bool write_csv(const Selection& s, const Results& r, const std::filesystem::path& path) {
-  std::ofstream csv_file(path);
+void write_csv(const Selection& s, const Results& r, const std::filesystem::path& path) {
+  OutputFile csv_file(path);
   std::string line;
   for (const auto& [name, what] : sweep_columns()) line += (line.empty() ? "" : ",") + std::string(name);
   csv_file << line << '\n';
@@ -345,7 +344,7 @@ bool write_csv(const Selection& s, const Results& r, const std::filesystem::path
       csv_file << line << '\n';
     }
   }
-  return static_cast<bool>(csv_file);
+  csv_file.close();
 }
 
 // Exact zeros drawn at the bottom of the log axes.
@@ -353,8 +352,8 @@ constexpr double kErrorFloor = 1e-18, kUlpsFloor = 0.1;
 
 // The plots' data: one block per approach and implementation (gnuplot index approach * impls + impl), per grid
 // step the worst over the approach's directions.
-bool write_plot_data(const Selection& s, const Results& r, const std::filesystem::path& path) {
-  std::ofstream dat(path);
+void write_plot_data(const Selection& s, const Results& r, const std::filesystem::path& path) {
+  OutputFile dat(path);
   dat << "# Written by `ominus sweep` with sweep.csv. One block per approach and implementation (index = "
          "approach * "
       << s.impls.size()
@@ -403,15 +402,18 @@ bool write_plot_data(const Selection& s, const Results& r, const std::filesystem
       dat << "\n\n";
     }
   }
-  return static_cast<bool>(dat);
+  dat.close();
 }
 
 struct Plots {
   std::vector<std::string> files, skipped;  // the PNGs drawn; why others were not
 };
 
+// gnuplot's warnings go to the job's stderr: with the curves that cannot
+// have points (J of an implementation that gives none) left out, what it
+// still says is worth reading.
 Plots draw_plots(const Selection& s, const Results& r, const SweepOptions& options,
-                 const std::filesystem::path& plot_data) {
+                 const std::filesystem::path& plot_data, std::ostream& errors) {
   const double x_left = std::min(1.0, s.targets.front() * 3), x_right = s.targets.back() / 30;
   auto figure = [&](const std::string& title, const std::string& y_label, double y_min, auto curves_of) {
     Figure f;
@@ -436,11 +438,8 @@ Plots draw_plots(const Selection& s, const Results& r, const SweepOptions& optio
   };
   // Implementations that share a value function give identical curves: the earlier ones are drawn wider,
   // so that each stays visible under the next.
-  auto style = [&](std::size_t j) {
-    return "linespoints lw " + fixed(1 + 0.35 * static_cast<double>(s.impls.size() - 1 - j), 1) + " pt " +
-           std::to_string(4 + 2 * static_cast<int>(j % 6)) + " ps 0.6 lc rgb '" + kPalette[j % std::size(kPalette)] +
-           "'";
-  };
+  auto style = [&](std::size_t j) { return series_style(j, 1 + 0.35 * static_cast<double>(s.impls.size() - 1 - j)); };
+  auto gives_j = [&](std::size_t a, std::size_t j) { return applies(s, a, j) && s.impls[j]->has_jacobian; };
   auto impl_title = [&](std::size_t a, std::size_t j, bool pose_only = false) {
     const int non_finite = pose_only ? r.tallies[a][j].non_finite_pose : r.tallies[a][j].non_finite;
     std::string title(s.impls[j]->name);
@@ -453,7 +452,7 @@ Plots draw_plots(const Selection& s, const Results& r, const SweepOptions& optio
       "relative error of J, worst output block  (0 drawn at 10^{-18})", kErrorFloor,
       [&](std::size_t a, std::vector<Curve>& curves) {
         for (std::size_t j = 0; j < s.impls.size(); ++j)
-          if (applies(s, a, j)) curves.push_back({impl_title(a, j), index(a, j), 2, 3, style(j)});
+          if (gives_j(a, j)) curves.push_back({impl_title(a, j), index(a, j), 2, 3, style(j)});
         if (!s.approaches[a]->compose)  // (+) has no condition number derived
           curves.push_back({"{/Symbol k} u (first direction)", index(a, 0), 6, 9, "lines dt 2 lw 1.5 lc rgb '#444444'"});
       });
@@ -470,12 +469,21 @@ Plots draw_plots(const Selection& s, const Results& r, const SweepOptions& optio
              "Frobenius norm of the Jacobian (no units)", 0, [&](std::size_t a, std::vector<Curve>& curves) {
                curves.push_back({"oracle", index(a, 0), 6, 8, "lines lw 5 lc rgb '#bbbbbb'"});
                for (std::size_t j = 0; j < s.impls.size(); ++j)
-                 if (applies(s, a, j)) curves.push_back({impl_title(a, j), index(a, j), 6, 7, style(j)});
+                 if (gives_j(a, j)) curves.push_back({impl_title(a, j), index(a, j), 6, 7, style(j)});
              });
+  bool any_j = false;
+  for (std::size_t a = 0; a < s.approaches.size(); ++a)
+    for (std::size_t j = 0; j < s.impls.size(); ++j) any_j = any_j || gives_j(a, j);
   Plots plots;
-  for (const auto& [f, name] : {std::pair{&jacobian, "sweep-jacobian.png"}, std::pair{&norm, "sweep-norm.png"},
-                                std::pair{&rotation, "sweep-rotation.png"}}) {
+  for (const auto& [f, name, needs_j] :
+       {std::tuple{&jacobian, "sweep-jacobian.png", true}, std::tuple{&norm, "sweep-norm.png", true},
+        std::tuple{&rotation, "sweep-rotation.png", false}}) {
+    if (needs_j && !any_j) {
+      plots.skipped.push_back(std::string(name) + ": no implementation here gives J");
+      continue;
+    }
     const PlotOutcome outcome = draw(*f, options.directory / name, options.gnuplot);
+    if (!outcome.warnings.empty()) errors << "ominus sweep: gnuplot on " << name << ":\n" << outcome.warnings;
     if (outcome.drawn)
       plots.files.emplace_back(name);
     else
@@ -613,29 +621,19 @@ int sweep(const SweepOptions& options, std::ostream& out, std::ostream& errors) 
   if (!selection) return 2;
   const Results results = run(*selection, options, errors);
 
-  std::error_code ignored;
-  std::filesystem::create_directories(options.directory, ignored);
-  const std::filesystem::path plot_data = options.directory / "sweep-plot.dat";
-  for (const auto& [written, path] :
-       {std::pair{write_csv(*selection, results, options.directory / "sweep.csv"), options.directory / "sweep.csv"},
-        std::pair{write_plot_data(*selection, results, plot_data), plot_data}}) {
-    if (!written) {
-      errors << "ominus sweep: cannot write " << path.string() << "\n";
-      return 1;
-    }
+  try {
+    const std::filesystem::path plot_data = options.directory / "sweep-plot.dat";
+    write_csv(*selection, results, options.directory / "sweep.csv");
+    write_plot_data(*selection, results, plot_data);
+    const Plots plots = options.plots ? draw_plots(*selection, results, options, plot_data, errors) : Plots{};
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    write_output_file(options.directory / "sweep.md", summary_markdown(*selection, results, options, plots, seconds));
+    print_summary(*selection, results, options, plots, seconds, out);
+    return 0;
+  } catch (const OutputError& e) {
+    errors << "ominus sweep: " << e.what() << "\n";
+    return 2;
   }
-  const Plots plots = options.plots ? draw_plots(*selection, results, options, plot_data) : Plots{};
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-
-  const std::filesystem::path md_path = options.directory / "sweep.md";
-  std::ofstream md(md_path);
-  md << summary_markdown(*selection, results, options, plots, seconds);
-  if (!md) {
-    errors << "ominus sweep: cannot write " << md_path.string() << "\n";
-    return 1;
-  }
-  print_summary(*selection, results, options, plots, seconds, out);
-  return 0;
 }
 
 }  // namespace ominus::verify
