@@ -165,7 +165,7 @@ void per_peer_verdicts(std::ostringstream& md, const std::vector<const Subject*>
   for (const oracle::Inverse& e : generic.truth) generic_truth.push_back(e.pose);
   for (const oracle::Inverse& e : sample.truth) sample_truth.push_back(e.pose);
   md << "\n## Verdicts per peer\n\n"
-     << "**Safe down to**: a sweep over the output's distance to lock 1 - |a_x| (peers/lock_sweep.cpp): one input "
+     << "**Safe down to**: a sweep over the output's distance to lock 1 - |a_x| (peers/judging/lock_sweep.cpp): one input "
      << "per decade from 1e-1 to 1e-32, "
      << "4 directions of approach (output roll and yaw), both poles, the rotation "
      << "against the oracle; the smallest distance down to which every point from 1e-1 on is within "
@@ -214,7 +214,7 @@ void per_peer_verdicts(std::ostringstream& md, const std::vector<const Subject*>
 void compose_lock_verdicts(std::ostringstream& md, const std::vector<const Subject*>& composing) {
   md << "\n## (+): verdicts per peer\n\n"
      << "**Safe down to**, for t1 (+) t2: the same sweep over the distance to lock 1 - |a_x| of the output t1 (+) t2 "
-     << "(peers/lock_sweep.cpp): one pair per decade from 1e-1 to 1e-32, 4 directions of approach (output roll and "
+     << "(peers/judging/lock_sweep.cpp): one pair per decade from 1e-1 to 1e-32, 4 directions of approach (output roll and "
      << "yaw, each from its own generic t1, t2 the angles of R1^T R3), both poles, the rotation against the oracle; "
      << "the smallest distance down to which every point from 1e-1 on is within " << sci(peer::kSafeRotationError, 0)
      << " rad, and the worst error at any point closer to lock. Only the peers that provide a (+); `analytic` is "
@@ -456,7 +456,7 @@ int peers_report(const PeersReportOptions& options) {
 
   md << "\n## Size of the errors by distance to lock\n\n"
      << sample.poses.size() << " poses of the properties' mixed generator (`any_pose`, seed " << options.seed
-     << "), against the oracle, by decade of the output's distance to lock 1 - |a_x| (cli/accuracy.cpp); "
+     << "), against the oracle, by decade of the output's distance to lock 1 - |a_x| (verify/report/accuracy.cpp); "
      << "`analytic` is ours, for scale.\n\n";
   auto finite = [](const Accuracy& a) { return a.cases > a.non_finite; };
   decade_table(md, "Rotation of the returned pose, max [u]", "geodesic angle to the exact rotation, / u.", measured,

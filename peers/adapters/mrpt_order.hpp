@@ -1,6 +1,6 @@
 // MRPT writes a pose x y z yaw pitch roll (CPose3D(x, y, z, yaw, pitch, roll),
 // covariances in that order too); ours is x y z roll pitch yaw.  Its rotation
-// is ours, R = Rz(yaw) Ry(pitch) Rx(roll) (peers/conventions_test.cpp checks
+// is ours, R = Rz(yaw) Ry(pitch) Rx(roll) (peers/tests/mrpt_conventions_test.cpp checks
 // it numerically).
 #pragma once
 

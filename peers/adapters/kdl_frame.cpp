@@ -1,6 +1,6 @@
 // Orocos KDL: Frame(Rotation::RPY(roll, pitch, yaw), Vector(x, y, z)) -- RPY
 // about the fixed x, y, z axes, R = Rz(yaw) Ry(pitch) Rx(roll), ours
-// (peers/conventions_test.cpp checks it numerically) -- then Frame::Inverse()
+// (peers/tests/kdl_conventions_test.cpp checks it numerically) -- then Frame::Inverse()
 // for (-)t and the Frame product F1 * F2 = (R1 R2, R1 p2 + p1) for (+), the
 // angles by Rotation::GetRPY: pitch = atan2(-r31, sqrt(r11^2 + r21^2)), and
 // when |pitch| > pi/2 - 1e-12 (its gimbal-lock branch) roll = 0, yaw from r12,
