@@ -1,7 +1,7 @@
 # ominus::cli: the command line of the tool, as a library, so that a
 # consumer's tool (ominus_add_tool) is the same command line with the
 # consumer's implementations registered.  It holds no logic beyond the
-# options: the work is ominus::verify's.
+# options: the work is ominus::verify's (and the peers' report's, peers/).
 find_package(CLI11 2.1 REQUIRED)  # header-only: a build dependency, not on a consumer's line
 
 add_library(ominus_cli STATIC command_line.cpp)
@@ -13,9 +13,9 @@ target_link_libraries(ominus_cli PUBLIC ominus_verify PRIVATE $<BUILD_INTERFACE:
 add_executable(ominus main.cpp)
 set_target_properties(ominus PROPERTIES EXPORT_NAME tool INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(ominus PRIVATE ominus_cli ominus_warnings)
-if(TARGET ominus_peers)  # `ominus peers`: only when a peer was built
-  target_sources(ominus PRIVATE peers_report.cpp)
-  target_link_libraries(ominus PRIVATE ominus_peers CLI11::CLI11)
+if(TARGET ominus_peers_report)  # `ominus peers`: only when a peer was built
+  target_sources(ominus PRIVATE subcommands/peers.cpp)
+  target_link_libraries(ominus PRIVATE ominus_peers_report CLI11::CLI11)
   target_compile_definitions(ominus PRIVATE OMINUS_WITH_PEERS)
 endif()
 

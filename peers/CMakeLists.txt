@@ -79,13 +79,12 @@ string(JOIN "" peer_list ${peer_lines})
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/peers.list CONTENT "${peer_list}")
 string(JOIN ", " peer_libraries_text ${peer_libraries})
 
-add_library(ominus_peers peers.cpp adapters/jacobian_from_covariance.cpp
-  judging/lock_sweep.cpp judging/angle_ranges.cpp judging/peer_notes.cpp ${peer_sources})
-target_include_directories(ominus_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/adapters
-                                                  ${CMAKE_CURRENT_SOURCE_DIR}/judging PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+# The adapters, and the registry of those built (what the benchmarks and `ominus sweep` run).
+add_library(ominus_peers peers.cpp adapters/jacobian_from_covariance.cpp ${peer_sources})
+target_include_directories(ominus_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/adapters)
 target_compile_definitions(ominus_peers PRIVATE OMINUS_PEER_LIBRARIES="${peer_libraries_text}")
-# ominus_props and the oracle: the sweep to lock and the angle ranges of `ominus peers` judge with them.
-target_link_libraries(ominus_peers PUBLIC ominus_core PRIVATE ominus_props ominus_oracle ominus_warnings)
+target_link_libraries(ominus_peers PUBLIC ominus_core PRIVATE ominus_warnings)
 if(mrpt-poses_FOUND)
   target_link_libraries(ominus_peers PRIVATE mrpt::poses)
 endif()
@@ -122,6 +121,17 @@ function(ominus_use_header_peers target)
 endfunction()
 ominus_use_header_peers(ominus_peers)
 
+# `ominus peers`: the judging beyond the property catalogue (judging/), and the
+# report (report/): the measuring, the results it produces, their Markdown.
+# Part of the verification engine: it uses ominus::verify, and the tool calls it.
+add_library(ominus_peers_report STATIC
+  judging/lock_sweep.cpp judging/angle_ranges.cpp judging/peer_notes.cpp
+  report/measure_peers.cpp report/peers_watch.cpp report/peers_markdown.cpp report/peers_report.cpp)
+# adapters/: peer.hpp, the claim every peer is held to, which the report states.
+target_include_directories(ominus_peers_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/judging ${CMAKE_CURRENT_SOURCE_DIR}/report
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/adapters)
+target_link_libraries(ominus_peers_report PUBLIC ominus_peers ominus_verify PRIVATE ominus_warnings)
+
 if(NOT OMINUS_BUILD_TESTS)
   return()
 endif()
@@ -130,16 +140,17 @@ include(GoogleTest)
 
 # Every property on every peer: records findings, fails only when the harness does.
 add_executable(ominus_peers_test tests/peers_test.cpp)
-target_link_libraries(ominus_peers_test PRIVATE ominus_peers ominus_props GTest::gtest ominus_warnings)
+target_link_libraries(ominus_peers_test PRIVATE ominus_peers_report GTest::gtest ominus_warnings)
 gtest_discover_tests(ominus_peers_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peers)
 
 # The judging catches a deliberately broken copy of a correct peer.
 add_executable(ominus_broken_peer_test tests/broken_peer_test.cpp)
-target_link_libraries(ominus_broken_peer_test PRIVATE ominus_peers ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
+target_link_libraries(ominus_broken_peer_test PRIVATE ominus_peers_report GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_broken_peer_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peers)
 
 # Each library's conventions, checked numerically; the Jacobian recovery from J Sigma J^T.
 add_executable(ominus_peers_conventions_test tests/jacobian_from_covariance_test.cpp ${peer_conventions_tests})
+target_include_directories(ominus_peers_conventions_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/adapters)  # their own headers
 target_link_libraries(ominus_peers_conventions_test
                       PRIVATE ominus_peers ominus_oracle GTest::gtest GTest::gtest_main ominus_warnings)
 if(mrpt-poses_FOUND)

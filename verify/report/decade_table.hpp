@@ -16,12 +16,13 @@ std::string decade_label(int decade);
 
 // measured: (subject, its records keyed by decade); cases: decade -> count;
 // cell: the text of one record.  A decade a subject has no record of shows "-".
+// heading_level: of the title, for a report whose sections hold several tables.
 template <class Record>
 void decade_table(std::ostream& md, const std::string& title, const std::string& note,
                   const std::map<int, int, std::greater<>>& cases,
                   const std::vector<std::pair<std::string, std::map<int, Record, std::greater<>>>>& measured,
-                  const std::type_identity_t<std::function<std::string(const Record&)>>& cell) {
-  md << "## " << title << "\n\n" << note << "\n\n| 1 - \\|a_x\\| | cases |";
+                  const std::type_identity_t<std::function<std::string(const Record&)>>& cell, int heading_level = 2) {
+  md << std::string(heading_level, '#') << " " << title << "\n\n" << note << "\n\n| 1 - \\|a_x\\| | cases |";
   for (const auto& [name, by_decade] : measured) md << " " << name << " |";
   md << "\n|---|---|";
   for (std::size_t i = 0; i < measured.size(); ++i) md << "---|";

@@ -1,14 +1,14 @@
-// `ominus peers`: judges every peer (peers/) by the property catalogue and
-// measures its errors against the oracle by decade of distance to gimbal
-// lock; writes reports/peers.md.  Built only when a peer is (cli/CMakeLists.txt).
+// `ominus peers`: judges every peer by the property catalogue, measures its
+// errors against the oracle by decade of distance to gimbal lock, and writes
+// DIR/peers.md.
 #pragma once
 
-#include <CLI/CLI.hpp>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 
-namespace ominus::cli {
+namespace ominus::peer {
 
 struct PeersReportOptions {
   std::filesystem::path directory = "reports";
@@ -23,10 +23,7 @@ struct PeersReportOptions {
 
 // 0 once peers.md is written, whatever the peers' verdicts (they are findings)
 // and whatever changed since the baseline; 2 when it cannot read or write.
+// Progress and errors go to stderr.
 int peers_report(const PeersReportOptions& options);
 
-// Adds the `peers` subcommand to the tool; it runs from its callback and ends
-// the program with peers_report's exit status.
-void add_peers_command(CLI::App& app);
-
-}  // namespace ominus::cli
+}  // namespace ominus::peer

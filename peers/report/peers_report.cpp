@@ -1,0 +1,39 @@
+#include "peers_report.hpp"
+
+#include <exception>
+#include <fstream>
+#include <iostream>
+
+#include "measure_peers.hpp"
+#include "peers_markdown.hpp"
+#include "peers_watch.hpp"
+
+namespace ominus::peer {
+
+int peers_report(const PeersReportOptions& options) {
+  const PeersResults results = measure_peers(options.seed, options.accuracy_samples, std::cerr);
+  BaselineComparison baseline;
+  try {
+    baseline = compare_with_baseline(watch_table(results), options.baseline, options.update_baseline);
+  } catch (const std::exception& e) {
+    std::cerr << "ominus peers: " << e.what() << "\n";
+    return 2;
+  }
+  if (baseline.kind == BaselineComparison::Kind::compared)
+    std::cerr << "ominus peers: " << baseline.changes.size() << " change(s) since the baseline\n";
+
+  std::filesystem::create_directories(options.directory);
+  const std::filesystem::path path = options.directory / "peers.md";
+  std::ofstream out(path);
+  out << peers_markdown(results, baseline);
+  if (!out) {
+    std::cerr << "ominus peers: cannot write " << path.string() << "\n";
+    return 2;
+  }
+  int findings = 0;
+  for (const Verdict& v : results.verdicts) findings += is_finding(v);
+  std::cerr << "ominus peers: wrote " << path.string() << "; " << findings << " findings\n";
+  return 0;
+}
+
+}  // namespace ominus::peer
