@@ -4,7 +4,9 @@
 # options: the work is ominus::verify's (and the peers' report's, peers/).
 find_package(CLI11 2.1 REQUIRED)  # header-only: a build dependency, not on a consumer's line
 
-add_library(ominus_cli STATIC command_line.cpp)
+add_library(ominus_cli STATIC command_line.cpp
+  subcommands/list.cpp subcommands/eval.cpp subcommands/report.cpp subcommands/gate.cpp subcommands/check.cpp
+  subcommands/sweep.cpp)
 add_library(ominus::cli ALIAS ominus_cli)
 set_target_properties(ominus_cli PROPERTIES EXPORT_NAME cli)
 target_include_directories(ominus_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
