@@ -18,7 +18,8 @@ void add_peers_subcommand(CLI::App& app) {
   command->add_option("--seed", options->seed, "The seed of the properties and of the sample")->capture_default_str();
   command->add_option("--samples", options->accuracy_samples, "Poses in the accuracy sample")->capture_default_str();
   command->add_option("--baseline", options->baseline,
-                      "Directory of peers.csv: report what changed in the peers' verdicts and error sizes (information)");
+                      "Directory of peers.csv: report what changed in the peers' verdicts and error sizes "
+                      "(information)");
   command->add_flag("--update-baseline", options->update_baseline, "Record this run in the baseline's peers.csv");
   command->callback([options] { throw CLI::RuntimeError(peer::peers_report(*options)); });
 }

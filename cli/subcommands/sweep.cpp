@@ -24,7 +24,10 @@ void add_sweep_subcommand(CLI::App& app, std::span<const Implementation* const> 
   auto* command = app.add_subcommand("sweep", description);
   auto options = std::make_shared<verify::SweepOptions>();
   options->also_known.assign(sweepable.begin(), sweepable.end());
-  command->add_option("--impl", options->implementations, "Implementations (repeat, or a comma list; default: all registered; `peers`: every peer, where built)")
+  command
+      ->add_option("--impl", options->implementations,
+                   "Implementations (repeat, or a comma list; default: all registered; `peers`: every peer, "
+                   "where built)")
       ->delimiter(',');
   command->add_option("--approach", options->approaches, "Families of approach (repeat, or a comma list; default: all)")
       ->delimiter(',');

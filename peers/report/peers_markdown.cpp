@@ -42,7 +42,8 @@ void decade_table(std::ostream& md, const std::string& title, const std::string&
       by_decade[decade] = cell(*subjects[i], record);
     }
   }
-  verify::decade_table<std::string>(md, title, note, cases, cells, [](const std::string& text) { return text; }, 3);
+  verify::decade_table<std::string>(
+      md, title, note, cases, cells, [](const std::string& text) { return text; }, 3);
 }
 
 std::string pose_text(const Pose& t) {
@@ -114,8 +115,8 @@ void sweep_details(std::ostream& md, const LockSweep& sweep) {
        << sci(w.rotation_error, 2) << " rad at " << input_text(w) << ".\n";
   } else {
     md << "- Rotation within " << sci(kSafeRotationError, 0) << " rad at every point of the sweep, down to "
-       << "1 - |a_x| = " << sci(*sweep.safe_down_to, 0) << " (worst " << sci(sweep.points[sweep.worst].rotation_error, 2)
-       << " rad).\n";
+       << "1 - |a_x| = " << sci(*sweep.safe_down_to, 0) << " (worst "
+       << sci(sweep.points[sweep.worst].rotation_error, 2) << " rad).\n";
   }
 }
 
@@ -144,7 +145,10 @@ void peers_table(std::ostream& md, const PeersResults& results) {
   md << "## The peers\n\n| peer | what | Jacobian | (+) |\n|---|---|---|---|\n";
   for (const Implementation* peer : results.peers)
     md << "| " << peer->name << " | " << peer->summary << " | " << (peer->has_jacobian ? "yes" : "no (value only)")
-       << " | " << (peer->compose == nullptr ? "-" : peer->has_jacobian ? "yes, with J1 and J2" : "yes, value only")
+       << " | "
+       << (peer->compose == nullptr ? "-"
+           : peer->has_jacobian     ? "yes, with J1 and J2"
+                                    : "yes, value only")
        << " |\n";
 }
 
@@ -181,8 +185,8 @@ void per_peer_verdicts(std::ostream& md, const PeersResults& results) {
         "non-canonical (mixed) | off by, read as canonical [rad] |\n|---|---|---|---|---|---|---|---|\n";
   for (const LockVerdict& v : results.lock_verdicts) {
     const AngleRanges& ranges = v.mixed_ranges;
-    md << "| " << v.subject->name << " | " << safe_down_to_text(v.sweep) << " | " << worst_below_text(v.sweep)
-       << " | " << range_text(ranges, 0) << " | " << range_text(ranges, 1) << " | " << range_text(ranges, 2) << " | "
+    md << "| " << v.subject->name << " | " << safe_down_to_text(v.sweep) << " | " << worst_below_text(v.sweep) << " | "
+       << range_text(ranges, 0) << " | " << range_text(ranges, 1) << " | " << range_text(ranges, 2) << " | "
        << ranges.non_canonical << " of " << ranges.cases << " (" << ranges.minus_pi << " only by a -pi) | "
        << sci(v.generic_ranges.max_angle_difference, 1) << " |\n";
   }
@@ -208,8 +212,8 @@ void compose_lock_verdicts(std::ostream& md, const ComposeResults& compose) {
      << "**Safe down to**, for t1 (+) t2: the same sweep over the distance to lock 1 - |a_x| of the output t1 (+) t2 "
      << "(peers/judging/lock_sweep.cpp): one pair per decade from 1e-1 to 1e-32, 4 directions of approach (output "
      << "roll and yaw, each from its own generic t1, t2 the angles of R1^T R3), both poles, the rotation against the "
-     << "oracle; the smallest distance down to which every point from 1e-1 on is within "
-     << sci(kSafeRotationError, 0) << " rad, and the worst error at any point closer to lock. Only the peers that "
+     << "oracle; the smallest distance down to which every point from 1e-1 on is within " << sci(kSafeRotationError, 0)
+     << " rad, and the worst error at any point closer to lock. Only the peers that "
      << "provide a (+); `analytic` is ours, for scale.\n\n"
      << "| subject | safe down to 1 - \\|a_x\\| = | worst error below [rad] |\n|---|---|---|\n";
   std::vector<std::pair<const Subject*, const LockSweep*>> table;
@@ -302,8 +306,10 @@ void compose_error_sizes(std::ostream& md, const ComposeResults& compose, std::u
     const ComposeAccuracy& a = compose.generic_accuracy[i];
     md << "| " << compose.composing[i]->name << " | " << ulps_text(a.max_rotation_ulps) << " | "
        << ulps_text(a.max_translation_ulps) << " | ";
-    if (compose.composing[i]->has_jacobian) md << sci(a.max_J1_block) << " | " << sci(a.max_J2_block);
-    else md << "no J | no J";
+    if (compose.composing[i]->has_jacobian)
+      md << sci(a.max_J1_block) << " | " << sci(a.max_J2_block);
+    else
+      md << "no J | no J";
     md << " | " << a.non_finite << " |\n";
   }
 
@@ -330,8 +336,8 @@ void compose_error_sizes(std::ostream& md, const ComposeResults& compose, std::u
                "d(t1 (+) t2)/dt1, translation rows and angle rows each against their own norm "
                "(props/error_model.hpp); no J: a value-only peer.",
                composing, compose.by_decade, jacobian(&ComposeAccuracy::max_J1_block));
-  decade_table(md, "(+): J2 error by output block, max", "the same for d(t1 (+) t2)/dt2.", composing,
-               compose.by_decade, jacobian(&ComposeAccuracy::max_J2_block));
+  decade_table(md, "(+): J2 error by output block, max", "the same for d(t1 (+) t2)/dt2.", composing, compose.by_decade,
+               jacobian(&ComposeAccuracy::max_J2_block));
   md << "The same pairs with every input angle reduced to [-pi, pi] by remainder(angle, 2 pi) before the call (new "
      << "exact inputs, the oracle recomputed): what is left without angles of many turns.\n\n";
   decade_table(md, "(+): rotation, max [u], angles reduced", "as above.", composing, compose.reduced_by_decade,
@@ -363,8 +369,10 @@ void baseline_changes(std::ostream& md, const BaselineComparison& baseline) {
   md << "Each peer's verdict on each property and the size of its errors on generic poses (and of its (+) "
      << "on generic pairs), against " << baseline.file.string() << ": information about the libraries (an upgrade "
      << "that fixed or broke something), never a failure.\n\n";
-  if (baseline.changes.empty()) md << "None.\n";
-  else md << "| where | change |\n|---|---|\n";
+  if (baseline.changes.empty())
+    md << "None.\n";
+  else
+    md << "| where | change |\n|---|---|\n";
   for (const verify::Finding& f : baseline.changes)
     md << "| " << f.subject << " | "
        << (f.kind == verify::Finding::Kind::regression    ? "worse: "

@@ -9,12 +9,14 @@ verify::WatchTable watch_table(const PeersResults& results) {
   verify::WatchTable watch;
   for (const Verdict& v : results.verdicts)
     if (!v.not_applicable)
-      watch[{v.peer->name, std::string(v.property->name)}] = {v.outcome.passed, std::numeric_limits<double>::quiet_NaN()};
+      watch[{v.peer->name, std::string(v.property->name)}] = {v.outcome.passed,
+                                                              std::numeric_limits<double>::quiet_NaN()};
   for (std::size_t i = 0; i < results.measured.size(); ++i) {
     const props::Subject* s = results.measured[i];
     const verify::Accuracy& a = results.generic_accuracy[i];
     watch[{s->name, "max rotation error on generic poses [u]"}] = {true, a.max_rotation_ulps};
-    if (s->has_jacobian) watch[{s->name, "max J error by output block on generic poses"}] = {true, a.max_jacobian_block};
+    if (s->has_jacobian)
+      watch[{s->name, "max J error by output block on generic poses"}] = {true, a.max_jacobian_block};
   }
   if (!results.compose) return watch;
   const ComposeResults& compose = *results.compose;
