@@ -19,27 +19,27 @@ set(peer_conventions_tests)
 set(peer_libraries)
 if(mrpt-poses_FOUND)
   list(APPEND peer_names mrpt_cpose3d mrpt_pdf_gaussian)
-  list(APPEND peer_sources mrpt_cpose3d.cpp mrpt_pdf_gaussian.cpp)
-  list(APPEND peer_conventions_tests mrpt_conventions_test.cpp)
+  list(APPEND peer_sources adapters/mrpt_cpose3d.cpp adapters/mrpt_pdf_gaussian.cpp)
+  list(APPEND peer_conventions_tests tests/mrpt_conventions_test.cpp)
   list(APPEND peer_libraries "MRPT ${mrpt-poses_VERSION}")
 endif()
 if(Ceres_FOUND)
   list(APPEND peer_names ceres_jet_value ceres_rotation)
-  list(APPEND peer_sources ceres_jet_value.cpp ceres_rotation.cpp)
-  list(APPEND peer_conventions_tests ceres_conventions_test.cpp)
+  list(APPEND peer_sources adapters/ceres_jet_value.cpp adapters/ceres_rotation.cpp)
+  list(APPEND peer_conventions_tests tests/ceres_conventions_test.cpp)
   list(APPEND peer_libraries "Ceres ${Ceres_VERSION}")
 endif()
 if(orocos_kdl_FOUND)
   list(APPEND peer_names kdl_frame)
-  list(APPEND peer_sources kdl_frame.cpp)
-  list(APPEND peer_conventions_tests kdl_conventions_test.cpp)
+  list(APPEND peer_sources adapters/kdl_frame.cpp)
+  list(APPEND peer_conventions_tests tests/kdl_conventions_test.cpp)
   list(APPEND peer_libraries "Orocos KDL ${orocos_kdl_VERSION}")
 endif()
 
 if(TF2_LINEARMATH_INCLUDE_DIR)
   list(APPEND peer_names tf2_transform)
-  list(APPEND peer_sources tf2_transform.cpp)
-  list(APPEND peer_conventions_tests tf2_conventions_test.cpp)
+  list(APPEND peer_sources adapters/tf2_transform.cpp)
+  list(APPEND peer_conventions_tests tests/tf2_conventions_test.cpp)
   # No CMake version to ask (see find_path above): the package's manifest has it.
   file(STRINGS ${TF2_LINEARMATH_INCLUDE_DIR}/../share/tf2/package.xml tf2_version_line REGEX "<version>")
   string(REGEX REPLACE ".*<version>(.*)</version>.*" "\\1" tf2_version "${tf2_version_line}")
@@ -47,20 +47,20 @@ if(TF2_LINEARMATH_INCLUDE_DIR)
 endif()
 if(BULLET_FOUND)
   list(APPEND peer_names bullet_euler_zyx bullet_euler_ypr)
-  list(APPEND peer_sources bullet_euler_zyx.cpp bullet_euler_ypr.cpp)
-  list(APPEND peer_conventions_tests bullet_conventions_test.cpp)
+  list(APPEND peer_sources adapters/bullet_euler_zyx.cpp adapters/bullet_euler_ypr.cpp)
+  list(APPEND peer_conventions_tests tests/bullet_conventions_test.cpp)
   list(APPEND peer_libraries "Bullet ${BULLET_VERSION_STRING} (double)")
 endif()
 if(urdfdom_headers_FOUND)
   list(APPEND peer_names urdf_rotation)
-  list(APPEND peer_sources urdf_rotation.cpp)
-  list(APPEND peer_conventions_tests urdf_conventions_test.cpp)
+  list(APPEND peer_sources adapters/urdf_rotation.cpp)
+  list(APPEND peer_conventions_tests tests/urdf_conventions_test.cpp)
   list(APPEND peer_libraries "urdfdom_headers ${urdfdom_headers_VERSION}")
 endif()
 if(EIGEN_EULER_ANGLES_INCLUDE_DIR)
   list(APPEND peer_names eigen_euler_angles eigen_euler_system)
-  list(APPEND peer_sources eigen_euler_angles.cpp eigen_euler_system.cpp)
-  list(APPEND peer_conventions_tests eigen_conventions_test.cpp)
+  list(APPEND peer_sources adapters/eigen_euler_angles.cpp adapters/eigen_euler_system.cpp)
+  list(APPEND peer_conventions_tests tests/eigen_conventions_test.cpp)
   list(APPEND peer_libraries "Eigen ${Eigen3_VERSION}")
 endif()
 
@@ -79,11 +79,12 @@ string(JOIN "" peer_list ${peer_lines})
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/peers.list CONTENT "${peer_list}")
 string(JOIN ", " peer_libraries_text ${peer_libraries})
 
-add_library(ominus_peers peers.cpp jacobian_from_covariance.cpp lock_sweep.cpp angle_ranges.cpp peer_notes.cpp ${peer_sources})
-target_include_directories(ominus_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+# The adapters, and the registry of those built (what the benchmarks and `ominus sweep` run).
+add_library(ominus_peers peers.cpp adapters/jacobian_from_covariance.cpp ${peer_sources})
+target_include_directories(ominus_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/adapters)
 target_compile_definitions(ominus_peers PRIVATE OMINUS_PEER_LIBRARIES="${peer_libraries_text}")
-# ominus_props and the oracle: the sweep to lock and the angle ranges of `ominus peers` judge with them.
-target_link_libraries(ominus_peers PUBLIC ominus_core PRIVATE ominus_props ominus_oracle ominus_warnings)
+target_link_libraries(ominus_peers PUBLIC ominus_core PRIVATE ominus_warnings)
 if(mrpt-poses_FOUND)
   target_link_libraries(ominus_peers PRIVATE mrpt::poses)
 endif()
@@ -120,6 +121,17 @@ function(ominus_use_header_peers target)
 endfunction()
 ominus_use_header_peers(ominus_peers)
 
+# `ominus peers`: the judging beyond the property catalogue (judging/), and the
+# report (report/): the measuring, the results it produces, their Markdown.
+# Part of the verification engine: it uses ominus::verify, and the tool calls it.
+add_library(ominus_peers_report STATIC
+  judging/lock_sweep.cpp judging/angle_ranges.cpp judging/peer_notes.cpp
+  report/measure_peers.cpp report/peers_watch.cpp report/peers_markdown.cpp report/peers_report.cpp)
+# adapters/: peer.hpp, the claim every peer is held to, which the report states.
+target_include_directories(ominus_peers_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/judging ${CMAKE_CURRENT_SOURCE_DIR}/report
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/adapters)
+target_link_libraries(ominus_peers_report PUBLIC ominus_peers ominus_verify PRIVATE ominus_warnings)
+
 if(NOT OMINUS_BUILD_TESTS)
   return()
 endif()
@@ -127,17 +139,18 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Every property on every peer: records findings, fails only when the harness does.
-add_executable(ominus_peers_test peers_test.cpp)
-target_link_libraries(ominus_peers_test PRIVATE ominus_peers ominus_props GTest::gtest ominus_warnings)
+add_executable(ominus_peers_test tests/peers_test.cpp)
+target_link_libraries(ominus_peers_test PRIVATE ominus_peers_report GTest::gtest ominus_warnings)
 gtest_discover_tests(ominus_peers_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peers)
 
 # The judging catches a deliberately broken copy of a correct peer.
-add_executable(ominus_broken_peer_test broken_peer_test.cpp)
-target_link_libraries(ominus_broken_peer_test PRIVATE ominus_peers ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
+add_executable(ominus_broken_peer_test tests/broken_peer_test.cpp)
+target_link_libraries(ominus_broken_peer_test PRIVATE ominus_peers_report GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_broken_peer_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peers)
 
 # Each library's conventions, checked numerically; the Jacobian recovery from J Sigma J^T.
-add_executable(ominus_peers_conventions_test jacobian_from_covariance_test.cpp ${peer_conventions_tests})
+add_executable(ominus_peers_conventions_test tests/jacobian_from_covariance_test.cpp ${peer_conventions_tests})
+target_include_directories(ominus_peers_conventions_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/adapters)  # their own headers
 target_link_libraries(ominus_peers_conventions_test
                       PRIVATE ominus_peers ominus_oracle GTest::gtest GTest::gtest_main ominus_warnings)
 if(mrpt-poses_FOUND)
