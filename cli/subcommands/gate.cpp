@@ -18,7 +18,7 @@ void add_gate_subcommand(CLI::App& app, std::string program) {
       "  against the baseline's ratios, and instructions per pose (--instructions, counted under valgrind)\n"
       "  against the baseline's counts.  Writes gate.md and the reports (and JUnit XML with --junit).\n"
       "  Exit status: 0 pass; 1 a regression or a failed check; 2 it could not run (bad or missing\n"
-      "  baseline, unknown implementation, bad option).");
+      "  baseline, unknown implementation, bad option, a file it could not write).");
   auto options = std::make_shared<verify::GateOptions>();
   auto fresh_seed = std::make_shared<std::uint64_t>(0);
   command->add_option("--out", options->report.directory, "Directory for the reports")->capture_default_str();
