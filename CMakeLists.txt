@@ -33,6 +33,7 @@ if(NOT PROJECT_IS_TOP_LEVEL)
 endif()
 
 include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")  # FindSLEEF.cmake
 
 # Warnings on our own targets only (a build requirement: exported as link-only, so empty for a consumer).
 add_library(ominus_warnings INTERFACE)

@@ -21,18 +21,23 @@ add_library(ominus_core ${OMINUS_LIBRARY_TYPE}
   impl/simd_avx512.cpp
 )
 add_library(ominus::ominus ALIAS ominus_core)
+
+# The internals of lib/ominus/ (lanes, kernels, duals, the cancellation-free
+# helpers): reachable only by linking this target, which is neither exported
+# nor installed.  Linked PRIVATE by lib itself and by the in-tree code that
+# tests or measures the internals (the property harness, verify, bench, peers).
+add_library(ominus_internal INTERFACE)
+target_include_directories(ominus_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(ominus_core PROPERTIES EXPORT_NAME ominus OUTPUT_NAME ominus
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-# Public headers (installed) under include/; the internals of lib/ominus/
-# (lanes, kernels, duals, the cancellation-free helpers) only in this build.
+# Public headers (installed) under include/.
 target_include_directories(ominus_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(ominus_core PUBLIC cxx_std_20)
 # quadmath: the 113-bit entries of compose_lock.cpp, next to the lock of t1 (+) t2.
-target_link_libraries(ominus_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:Boost::headers> quadmath
-                      ominus_warnings)
+target_link_libraries(ominus_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:ominus_internal>
+                      $<BUILD_INTERFACE:Boost::headers> quadmath ominus_warnings)
 # Calls between the library's own functions need not go through the PLT.
 target_compile_options(ominus_core PRIVATE -fno-semantic-interposition)
 
@@ -40,10 +45,8 @@ target_compile_options(ominus_core PRIVATE -fno-semantic-interposition)
 # only where the CPU has it (simd_dispatch.cpp); SLEEF's 1-ulp vector math.
 # No contraction into fma, so that the exact two-sums and the Cody-Waite
 # reduction of inverse_rotation.hpp stay exact, as in the scalar build.
-find_library(SLEEF_LIBRARY sleef REQUIRED)
-find_path(SLEEF_INCLUDE_DIR sleef.h REQUIRED)
-target_include_directories(ominus_core PRIVATE ${SLEEF_INCLUDE_DIR})
-target_link_libraries(ominus_core PRIVATE ${SLEEF_LIBRARY})
+find_package(SLEEF REQUIRED)  # cmake/FindSLEEF.cmake
+target_link_libraries(ominus_core PRIVATE SLEEF::sleef)
 set(simd_avx512_flags -mavx512f -mfma -ffp-contract=off)
 set(simd_avx2_flags -mavx2 -mfma -ffp-contract=off)
 set_source_files_properties(impl/simd_avx512.cpp PROPERTIES COMPILE_OPTIONS "${simd_avx512_flags}")
@@ -68,8 +71,8 @@ add_library(ominus_oracle ${OMINUS_LIBRARY_TYPE} oracle.cpp)
 add_library(ominus::oracle ALIAS ominus_oracle)
 set_target_properties(ominus_oracle PROPERTIES EXPORT_NAME oracle
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_link_libraries(ominus_oracle PUBLIC ominus_core PRIVATE $<BUILD_INTERFACE:Boost::headers> quadmath
-                      ominus_warnings)
+target_link_libraries(ominus_oracle PUBLIC ominus_core PRIVATE $<BUILD_INTERFACE:ominus_internal>
+                      $<BUILD_INTERFACE:Boost::headers> quadmath ominus_warnings)
 
 # Implementations from outside the tree: -DOMINUS_EXTRA_IMPLEMENTATIONS=/path/my_inverse.cpp;...
 # Each file defines `const ominus::Implementation <file stem>` in namespace

@@ -83,7 +83,7 @@ add_library(ominus_peers peers.cpp jacobian_from_covariance.cpp lock_sweep.cpp a
 target_include_directories(ominus_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(ominus_peers PRIVATE OMINUS_PEER_LIBRARIES="${peer_libraries_text}")
 # ominus_props and the oracle: the sweep to lock and the angle ranges of `ominus peers` judge with them.
-target_link_libraries(ominus_peers PUBLIC ominus_core PRIVATE ominus_props ominus_oracle ominus_warnings)
+target_link_libraries(ominus_peers PUBLIC ominus_core ominus_internal PRIVATE ominus_props ominus_oracle ominus_warnings)
 if(mrpt-poses_FOUND)
   target_link_libraries(ominus_peers PRIVATE mrpt::poses)
 endif()

@@ -15,7 +15,7 @@ add_library(ominus::props ALIAS ominus_props)
 set_target_properties(ominus_props PROPERTIES EXPORT_NAME props)
 target_include_directories(ominus_props PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(ominus_props PUBLIC ominus_core ominus_oracle rapidcheck
-                      PRIVATE $<BUILD_INTERFACE:Boost::headers> ominus_warnings)
+                      PRIVATE $<BUILD_INTERFACE:ominus_internal> $<BUILD_INTERFACE:Boost::headers> ominus_warnings)
 
 if(NOT OMINUS_BUILD_TESTS)
   return()
@@ -29,11 +29,11 @@ target_link_libraries(ominus_mutants_rejected_test PRIVATE ominus_props GTest::g
 gtest_discover_tests(ominus_mutants_rejected_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS props)
 
 add_executable(ominus_oracle_test oracle_test.cpp)
-target_link_libraries(ominus_oracle_test PRIVATE ominus_oracle Boost::headers quadmath GTest::gtest GTest::gtest_main ominus_warnings)
+target_link_libraries(ominus_oracle_test PRIVATE ominus_oracle ominus_internal Boost::headers quadmath GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_oracle_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
 
 add_executable(ominus_conventions_test conventions_test.cpp)
-target_link_libraries(ominus_conventions_test PRIVATE ominus_core GTest::gtest GTest::gtest_main ominus_warnings)
+target_link_libraries(ominus_conventions_test PRIVATE ominus_core ominus_internal GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_conventions_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conventions)
 
 add_executable(ominus_mutation_test mutation_test.cpp)
@@ -60,12 +60,12 @@ set_tests_properties(props.failure_prints_seed_and_replays PROPERTIES LABELS pro
 # The SIMD implementation at every level the CPU supports (the whole
 # catalogue on it at AVX2: verify/CMakeLists.txt).
 add_executable(ominus_simd_test simd_test.cpp)
-target_link_libraries(ominus_simd_test PRIVATE ominus_props rapidcheck_gtest GTest::gtest GTest::gtest_main ominus_warnings)
+target_link_libraries(ominus_simd_test PRIVATE ominus_props ominus_internal rapidcheck_gtest GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_simd_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS simd)
 
 # The double-double primitives of analytic's (+) next to lock, against libquadmath.
 add_executable(ominus_double_double_test double_double_test.cpp)
-target_link_libraries(ominus_double_double_test PRIVATE ominus_core rapidcheck_gtest GTest::gtest GTest::gtest_main
+target_link_libraries(ominus_double_double_test PRIVATE ominus_core ominus_internal rapidcheck_gtest GTest::gtest GTest::gtest_main
                                                         quadmath ominus_warnings)
 gtest_discover_tests(ominus_double_double_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
 

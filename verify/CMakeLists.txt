@@ -17,7 +17,7 @@ add_library(ominus::verify ALIAS ominus_verify)
 set_target_properties(ominus_verify PROPERTIES EXPORT_NAME verify)
 target_include_directories(ominus_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(ominus_verify PUBLIC ominus_core ominus_oracle ominus_props GTest::gtest
-                      PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:Boost::headers> quadmath
+                      PRIVATE $<BUILD_INTERFACE:ominus_internal> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:Boost::headers> quadmath
                               ominus_warnings)
 
 if(NOT OMINUS_BUILD_TESTS)
