@@ -6,7 +6,6 @@ add_library(ominus_core ${OMINUS_LIBRARY_TYPE}
   recommended.cpp
   compose_lock.cpp
   transcendental_chain_floor.cpp
-  double_double_sin_cos.cpp
   conventions.cpp
   impl/reference.cpp
   impl/analytic.cpp
@@ -28,8 +27,26 @@ add_library(ominus::ominus ALIAS ominus_core)
 # tests or measures the internals (the property harness, verify, bench, peers).
 add_library(ominus_internal INTERFACE)
 target_include_directories(ominus_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-set_target_properties(ominus_core PROPERTIES EXPORT_NAME ominus OUTPUT_NAME ominus
+
+# The shared libraries export only what include/ominus/ marks OMINUS_API
+# (ominus/export.hpp): not the internals, nor the instances of Eigen's, the
+# standard library's or Boost's templates (tests/exported_symbols.sh checks it).
+set(hidden_visibility CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# The few internal functions that code outside the shared library calls
+# directly: the paper's printed form of (-)t (a mutant of the property
+# harness), the double-double sine and cosine, when the SIMD kernels stream.
+# Compiled once and linked into the library, hidden there, and into the
+# harness (props/) and the tests that call them.
+add_library(ominus_internal_objects OBJECT reference_inverse.cpp double_double_sin_cos.cpp impl/simd_streams.cpp)
+set_target_properties(ominus_internal_objects PROPERTIES POSITION_INDEPENDENT_CODE ON ${hidden_visibility})
+target_include_directories(ominus_internal_objects PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_compile_features(ominus_internal_objects PUBLIC cxx_std_20)
+target_link_libraries(ominus_internal_objects PUBLIC Eigen3::Eigen ominus_internal quadmath PRIVATE ominus_warnings)
+
+set_target_properties(ominus_core PROPERTIES EXPORT_NAME ominus OUTPUT_NAME ominus ${hidden_visibility}
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_sources(ominus_core PRIVATE $<TARGET_OBJECTS:ominus_internal_objects>)
 # Public headers (installed) under include/.
 target_include_directories(ominus_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -69,10 +86,14 @@ set_property(GLOBAL PROPERTY OMINUS_SIMD_KERNEL_FLAGS
 # double-precision entry points, so Boost and libquadmath stay private.
 add_library(ominus_oracle ${OMINUS_LIBRARY_TYPE} oracle.cpp)
 add_library(ominus::oracle ALIAS ominus_oracle)
-set_target_properties(ominus_oracle PROPERTIES EXPORT_NAME oracle
+set_target_properties(ominus_oracle PROPERTIES EXPORT_NAME oracle ${hidden_visibility}
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(ominus_oracle PUBLIC ominus_core PRIVATE $<BUILD_INTERFACE:ominus_internal>
                       $<BUILD_INTERFACE:Boost::headers> quadmath ominus_warnings)
+if(OMINUS_SHARED_LIBS)
+  target_link_options(ominus_oracle PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/oracle_exports.map")
+  set_property(TARGET ominus_oracle APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/oracle_exports.map)
+endif()
 
 # Implementations from outside the tree: -DOMINUS_EXTRA_IMPLEMENTATIONS=/path/my_inverse.cpp;...
 # Each file defines `const ominus::Implementation <file stem>` in namespace

@@ -4,13 +4,6 @@ namespace ominus::oracle {
 namespace {
 
 template <class R>
-PoseOf<R> widen(const Pose& t) {
-  PoseOf<R> r;
-  for (int i = 0; i < 6; ++i) r[static_cast<std::size_t>(i)] = R(t[i]);
-  return r;
-}
-
-template <class R>
 Pose narrow(const PoseOf<R>& t) {
   Pose r;
   for (int i = 0; i < 6; ++i) r[i] = static_cast<double>(t[static_cast<std::size_t>(i)]);
@@ -37,10 +30,6 @@ Compose narrow(const ComposeJet<R>& jet) {
 }
 
 }  // namespace
-
-InverseJet<Real> inverse_jet(const Pose& t) { return inverse_jet(widen<Real>(t)); }
-
-ComposeJet<Real> compose_jet(const Pose& t1, const Pose& t2) { return compose_jet(widen<Real>(t1), widen<Real>(t2)); }
 
 Inverse inverse(const Pose& t) {
   const InverseJet<Real> jet = inverse_jet(t);

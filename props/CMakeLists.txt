@@ -12,6 +12,8 @@ add_library(ominus_props STATIC
   mutation.cpp
 )
 add_library(ominus::props ALIAS ominus_props)
+# The printed form of (-)t, a mutant here, is internal to libominus.so: the harness has its own copy.
+target_sources(ominus_props PRIVATE $<TARGET_OBJECTS:ominus_internal_objects>)
 set_target_properties(ominus_props PROPERTIES EXPORT_NAME props)
 target_include_directories(ominus_props PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(ominus_props PUBLIC ominus_core ominus_oracle rapidcheck
@@ -33,7 +35,7 @@ target_link_libraries(ominus_oracle_test PRIVATE ominus_oracle ominus_internal B
 gtest_discover_tests(ominus_oracle_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
 
 add_executable(ominus_conventions_test conventions_test.cpp)
-target_link_libraries(ominus_conventions_test PRIVATE ominus_core ominus_internal GTest::gtest GTest::gtest_main ominus_warnings)
+target_link_libraries(ominus_conventions_test PRIVATE ominus_core ominus_internal_objects GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_conventions_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conventions)
 
 add_executable(ominus_mutation_test mutation_test.cpp)
@@ -65,7 +67,7 @@ gtest_discover_tests(ominus_simd_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim
 
 # The double-double primitives of analytic's (+) next to lock, against libquadmath.
 add_executable(ominus_double_double_test double_double_test.cpp)
-target_link_libraries(ominus_double_double_test PRIVATE ominus_core ominus_internal rapidcheck_gtest GTest::gtest GTest::gtest_main
+target_link_libraries(ominus_double_double_test PRIVATE ominus_core ominus_internal_objects rapidcheck_gtest GTest::gtest GTest::gtest_main
                                                         quadmath ominus_warnings)
 gtest_discover_tests(ominus_double_double_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
 

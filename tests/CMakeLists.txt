@@ -24,3 +24,12 @@ set_tests_properties(tests.names_are_stable tests.names_check_rejects_a_dump PRO
 
 add_test(NAME tests.readme_snippets COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippets.cmake)
 set_tests_properties(tests.readme_snippets PROPERTIES LABELS names)
+
+# The shared libraries export their public API only (label `package`: what a
+# consumer links; a sanitizer's runtime adds symbols of its own).
+if(OMINUS_SHARED_LIBS)
+  add_test(NAME package.exported_symbols
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.sh ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.allow
+                   $<TARGET_FILE:ominus_core> $<TARGET_FILE:ominus_oracle>)
+  set_tests_properties(package.exported_symbols PROPERTIES LABELS package)
+endif()

@@ -5,19 +5,21 @@
 
 #include <span>
 
+#include "ominus/export.hpp"
 #include "ominus/pose.hpp"
 
 namespace ominus {
 
 // status is singular when the result is at gimbal lock, where the angle rows
 // of J1 and J2 do not exist (they are then NaN).
-PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1 = nullptr, Jacobian* J_compose_t2 = nullptr);
+OMINUS_API PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1 = nullptr,
+                              Jacobian* J_compose_t2 = nullptr);
 
 // The recommended batch (+) (the `simd` implementation: AVX-512, AVX2 or one
 // lane, chosen at run time; bit-identical to `compose` pair by pair):
 // out[i] = t1[i] (+) t2[i]; J_compose_t1 and J_compose_t2 each empty (not
 // wanted) or as long as t1.
-void compose_many(std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
-                  std::span<Jacobian> J_compose_t1 = {}, std::span<Jacobian> J_compose_t2 = {});
+OMINUS_API void compose_many(std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
+                             std::span<Jacobian> J_compose_t1 = {}, std::span<Jacobian> J_compose_t2 = {});
 
 }  // namespace ominus

@@ -18,6 +18,7 @@
 #include <array>
 #include <string_view>
 
+#include "ominus/export.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/pose.hpp"
 
@@ -54,10 +55,10 @@ struct Convention {
 // still reaches the other code with an absolute error of up to ~u rad, which
 // next to the output's gimbal lock moves J's angle rows by ~u / c': claim a
 // J accuracy that grows as 1/c' (jacobian_lock_power 1) for code in degrees.
-Pose to_convention(const Pose& ours, const Convention& convention);
-Pose from_convention(const Pose& theirs, const Convention& convention);
+OMINUS_API Pose to_convention(const Pose& ours, const Convention& convention);
+OMINUS_API Pose from_convention(const Pose& theirs, const Convention& convention);
 // J in ours from J in theirs (rows and columns reordered, degrees scaled, transposed).
-Jacobian jacobian_from_convention(const Jacobian& theirs, const Convention& convention);
+OMINUS_API Jacobian jacobian_from_convention(const Jacobian& theirs, const Convention& convention);
 
 // Another library's (-)t: their pose in, their pose out; when J is not null,
 // also their Jacobian (ignored for value-only code).
@@ -68,8 +69,8 @@ using ForeignInverse = Pose (*)(const Pose& t, Jacobian* J);
 // pose is converted back as returned (not made canonical, so that the
 // properties see the other code's own ranges), c' is |(n'_x, n'_y)| of its
 // rotation, and the status is singular where c' = 0, else ok.
-PoseResult adapted_inverse(ForeignInverse inverse, const Convention& convention, const Pose& t, Jacobian* J_inv_t,
-                           bool has_jacobian);
+OMINUS_API PoseResult adapted_inverse(ForeignInverse inverse, const Convention& convention, const Pose& t,
+                                      Jacobian* J_inv_t, bool has_jacobian);
 
 // The entry point for Implementation::inverse of fn in convention c.
 template <ForeignInverse fn, Convention c, bool has_jacobian = true>
@@ -100,12 +101,12 @@ enum class QuaternionOrder {
 using QuaternionPose = Eigen::Matrix<double, 7, 1>;
 using ForeignQuaternionInverse = QuaternionPose (*)(const QuaternionPose& t);
 
-QuaternionPose to_quaternion_pose(const Pose& ours, QuaternionOrder order);
+OMINUS_API QuaternionPose to_quaternion_pose(const Pose& ours, QuaternionOrder order);
 // The returned quaternion is normalised first (code that keeps |q| = 1 only
 // to rounding is not penalised for it); angles canonical.
-Pose from_quaternion_pose(const QuaternionPose& theirs, QuaternionOrder order);
-PoseResult adapted_quaternion_inverse(ForeignQuaternionInverse inverse, QuaternionOrder order, const Pose& t,
-                                      Jacobian* J_inv_t);
+OMINUS_API Pose from_quaternion_pose(const QuaternionPose& theirs, QuaternionOrder order);
+OMINUS_API PoseResult adapted_quaternion_inverse(ForeignQuaternionInverse inverse, QuaternionOrder order, const Pose& t,
+                                                 Jacobian* J_inv_t);
 
 template <ForeignQuaternionInverse fn, QuaternionOrder order>
 PoseResult adapted_quaternion(const Pose& t, Jacobian* J_inv_t) {

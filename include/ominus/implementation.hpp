@@ -7,6 +7,7 @@
 #include <span>
 #include <string_view>
 
+#include "ominus/export.hpp"
 #include "ominus/pose.hpp"
 
 namespace ominus {
@@ -34,7 +35,7 @@ using ComposeBatchFunction = void (*)(std::span<const Pose> t1, std::span<const 
 // t1 (+) t2's for the claim about compose).  The properties
 // hold each implementation to its own claim, inside its own domain; the
 // reports show where each claim is loose or where the domain ends.
-struct AccuracyClaim {
+struct OMINUS_API AccuracyClaim {
   double rotation_ulps;  // geodesic angle between returned and exact rotation
   int rotation_lock_power;
   double jacobian_ulps;  // J, translation rows and angle rows each against their own norm
@@ -57,7 +58,7 @@ inline constexpr AccuracyClaim kClosedFormClaim{
 inline constexpr AccuracyClaim kClosedFormComposeClaim{
     .rotation_ulps = 32, .rotation_lock_power = 1, .jacobian_ulps = 32, .jacobian_lock_power = 1, .min_cos_pitch = 1e-7};
 
-struct Implementation {
+struct OMINUS_API Implementation {
   std::string_view name;
   std::string_view summary;  // one line: what the implementation is
   InverseFunction inverse;
@@ -83,21 +84,21 @@ struct Implementation {
 // Every registered implementation: those of lib/implementations.list, then
 // those compiled in from outside the tree (OMINUS_EXTRA_IMPLEMENTATIONS), then
 // those registered at run time.  A later registration invalidates the span.
-std::span<const Implementation* const> registry();
+OMINUS_API std::span<const Implementation* const> registry();
 
 // Adds a consumer's implementation to registry(), after the others; call it
 // before the registry is used (the checks of ominus::verify, `ominus_add_checks`
 // and `ominus_add_tool` do, from their generated main).  The object must
 // outlive every use.  Throws std::invalid_argument when the name is empty or
 // already registered.
-void register_implementation(const Implementation& implementation);
+OMINUS_API void register_implementation(const Implementation& implementation);
 
 // Only those of lib/implementations.list: what other implementations are
 // cross-checked against, so that a wrong one brought from outside fails its
 // own checks and not ours.
-std::span<const Implementation* const> in_tree_registry();
+OMINUS_API std::span<const Implementation* const> in_tree_registry();
 
 // The registered implementation of that name, or null.
-const Implementation* find_implementation(std::string_view name);
+OMINUS_API const Implementation* find_implementation(std::string_view name);
 
 }  // namespace ominus

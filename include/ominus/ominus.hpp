@@ -18,6 +18,7 @@
 
 #include "ominus/compose.hpp"
 #include "ominus/conventions.hpp"
+#include "ominus/export.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/pose.hpp"
 
@@ -26,7 +27,7 @@ namespace ominus {
 // The recommended scalar (-)t (the `analytic` implementation): pose within a
 // few u of the exact rotation at any distance to lock, J by output block
 // within a few u wherever it exists.  A caller who passes no J pays nothing for it.
-PoseResult inverse(const Pose& t, Jacobian* J_inv_t = nullptr);
+OMINUS_API PoseResult inverse(const Pose& t, Jacobian* J_inv_t = nullptr);
 
 // The recommended batch (-)t (the `simd` implementation: AVX-512, AVX2 or one
 // lane, chosen at run time; bit-identical to its one-pose entry):
@@ -34,7 +35,7 @@ PoseResult inverse(const Pose& t, Jacobian* J_inv_t = nullptr);
 // A call that writes more than 8 MiB of results and J writes them past the
 // caches (non-temporal stores): a big batch's output then evicts nothing the
 // caller still uses, and costs no read of the lines it writes.
-void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t = {});
+OMINUS_API void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t = {});
 
 // t1 (+) t2 with J1 = d/dt1 and J2 = d/dt2 is ominus::compose, and its batch
 // ominus::compose_many (ominus/compose.hpp).

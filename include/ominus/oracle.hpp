@@ -5,6 +5,7 @@
 // the chain rule (the jets are in lib/ominus/oracle_jet.hpp, not installed).
 #pragma once
 
+#include "ominus/export.hpp"
 #include "ominus/pose.hpp"
 
 namespace ominus::oracle {
@@ -20,7 +21,7 @@ struct Compose {
   double cos_pitch;
 };
 
-Inverse inverse(const Pose& t);
-Compose compose(const Pose& t1, const Pose& t2);
+OMINUS_API Inverse inverse(const Pose& t);
+OMINUS_API Compose compose(const Pose& t1, const Pose& t2);
 
 }  // namespace ominus::oracle

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "ominus/export.hpp"
+
 namespace ominus {
 
 // t = [x y z psi theta phi]: translation, then roll (about x), pitch (about y),
@@ -24,7 +26,7 @@ enum class Status : std::uint8_t {
   invalid_input,  // a non-finite input: outputs are NaN
 };
 
-std::string_view to_string(Status status);
+OMINUS_API std::string_view to_string(Status status);
 
 // Result of one inverse compounding or compounding.  cos_pitch = cos(theta')
 // of the output pose, its distance to gimbal lock (0 at lock), reported

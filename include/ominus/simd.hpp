@@ -21,21 +21,22 @@
 #include <string_view>
 #include <vector>
 
+#include "ominus/export.hpp"
 #include "ominus/pose.hpp"
 
 namespace ominus::simd {
 
 enum class Level : std::uint8_t { scalar, avx2, avx512 };
 
-std::string_view to_string(Level level);
-bool supported(Level level);  // by this CPU and operating system
-Level best_level();           // the widest supported
+OMINUS_API std::string_view to_string(Level level);
+OMINUS_API bool supported(Level level);  // by this CPU and operating system
+OMINUS_API Level best_level();           // the widest supported
 namespace detail {
 inline constexpr std::uint8_t kLevelUnset = 0xFF;
 // The active level, kLevelUnset until first asked for (constant-initialised:
 // valid before any constructor runs).
-extern std::atomic<std::uint8_t> active_level;
-Level first_active_level();  // sets it from the environment or the CPU
+extern OMINUS_API std::atomic<std::uint8_t> active_level;
+OMINUS_API Level first_active_level();  // sets it from the environment or the CPU
 }  // namespace detail
 
 // The level the kernels use: best_level(), or OMINUS_SIMD_LEVEL=scalar|avx2|avx512
@@ -47,7 +48,7 @@ inline Level active_level() {
 }
 // Makes a supported level the active one (for all threads); false, and no
 // change, when the CPU does not support it.
-bool use_level(Level level);
+OMINUS_API bool use_level(Level level);
 
 // The structure of each Jacobian, row-major (entry (r, c) at 6 r + c): the
 // value of an entry that is the same constant for every pose whose status
@@ -101,7 +102,7 @@ struct InverseRows {
 };
 
 // (-)t for poses 0 .. count-1 of the rows, at the active level.
-void inverse_rows(const InverseRows& rows, std::size_t count);
+OMINUS_API void inverse_rows(const InverseRows& rows, std::size_t count);
 
 // The same for (+): entry k of pair i is t1[k][i] and t2[k][i]; J1 and J2 as
 // InverseRows' J, each all null when not wanted, null rows not stored (the
@@ -117,7 +118,7 @@ struct ComposeRows {
 // t1 (+) t2 for pairs 0 .. count-1 of the rows, at the active level: analytic's
 // (+), pairs whose output is near lock (c3 < 0.25) given their extended
 // entries one lane at a time.
-void compose_rows(const ComposeRows& rows, std::size_t count);
+OMINUS_API void compose_rows(const ComposeRows& rows, std::size_t count);
 
 // The widest vector: rows of this many doubles hold one vector of poses at any level.
 inline constexpr std::size_t kMaxLanes = 8;
@@ -125,22 +126,23 @@ inline constexpr std::size_t kMaxLanes = 8;
 // What any (-)t costs at least, in the same vector math and at the same
 // level: sine and cosine of 3 input angles and 3 atan2 per pose, over rows of
 // angles (roll, pitch, yaw); out[i] sums the atan2s.  For the benchmarks.
-void transcendental_floor_rows(const std::array<const double*, 3>& angles, double* out, std::size_t count);
+OMINUS_API void transcendental_floor_rows(const std::array<const double*, 3>& angles, double* out, std::size_t count);
 // The same for (+): sine and cosine of 6 angles (t1's, then t2's) and 3 atan2.
-void compose_transcendental_floor_rows(const std::array<const double*, 6>& angles, double* out, std::size_t count);
+OMINUS_API void compose_transcendental_floor_rows(const std::array<const double*, 6>& angles, double* out,
+                                                  std::size_t count);
 // What one pose costs at least when each waits for the one before (latency):
 // its 3 sine-cosine pairs in one call and its 3 atan2 in another, the calls
 // of the scalar entries (4 lanes of SLEEF where the CPU has AVX2 and FMA,
 // glibc otherwise), the next pose's angles offset by 0 times this one's
 // atan2s.  Returns that 0.  For the benchmarks.
-double transcendental_chain_floor(const std::array<const double*, 3>& angles, std::size_t count);
+OMINUS_API double transcendental_chain_floor(const std::array<const double*, 3>& angles, std::size_t count);
 
 // Rows of `count` doubles that own their storage.  Rows that are an exact power
 // of two apart (4096 doubles, say) map the same index of every row to the same
 // cache set, and the 49 rows of one pose then evict each other: the stride is
 // padded by one vector so that they are never so.  Each row starts on a cache
 // line, so that a vector of 8 lanes is one line, not two.
-class Rows {
+class OMINUS_API Rows {
  public:
   static constexpr std::size_t kAlignment = 64;  // bytes: a cache line, an AVX-512 vector
   Rows(std::size_t rows, std::size_t count);
@@ -149,7 +151,7 @@ class Rows {
   std::size_t stride() const { return stride_; }
 
  private:
-  struct AlignedDelete {
+  struct OMINUS_API AlignedDelete {
     void operator()(double* p) const;
   };
   std::size_t stride_;
@@ -161,7 +163,7 @@ enum class JacobianRows : std::uint8_t { none, full, compact };
 
 // Input and output rows for `count` poses, and the InverseRows that views them.
 // jacobian(i) gives the structural entries from the structure when compact.
-struct InverseArrays {
+struct OMINUS_API InverseArrays {
   InverseArrays(std::size_t count, bool with_jacobian, JacobianRows rows_of_J = JacobianRows::full);
   std::size_t count;
   bool with_jacobian;
@@ -177,7 +179,7 @@ struct InverseArrays {
 };
 
 // Input and output rows for `count` pairs, and the ComposeRows that views them.
-struct ComposeArrays {
+struct OMINUS_API ComposeArrays {
   ComposeArrays(std::size_t count, bool with_jacobians, JacobianRows rows_of_J = JacobianRows::full);
   std::size_t count;
   bool with_jacobians;

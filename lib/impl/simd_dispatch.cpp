@@ -145,12 +145,6 @@ void inverse_rows(const InverseRows& rows, std::size_t count) { kernels_of(activ
 
 void compose_rows(const ComposeRows& rows, std::size_t count) { kernels_of(active_level()).compose(rows, count); }
 
-bool streams_past_caches(std::size_t count, std::size_t bytes, std::initializer_list<const double*> destinations) {
-  const bool aligned = std::all_of(destinations.begin(), destinations.end(),
-                                   [](const double* p) { return reinterpret_cast<std::uintptr_t>(p) % 16 == 0; });
-  return aligned && count * bytes > kStreamAboveBytes;
-}
-
 void inverse_records(const InverseRecords& records, std::size_t count) {
   kernels_of(active_level()).inverse_records(records, count);
 }

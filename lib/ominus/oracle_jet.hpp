@@ -83,7 +83,19 @@ ComposeJet<R> compose_jet(const PoseOf<R>& t1, const PoseOf<R>& t2) {
   return jet;
 }
 
-InverseJet<Real> inverse_jet(const Pose& t);  // always 113 bits
-ComposeJet<Real> compose_jet(const Pose& t1, const Pose& t2);
+// A double-precision pose in R.
+template <class R>
+PoseOf<R> widen(const Pose& t) {
+  PoseOf<R> r;
+  for (int i = 0; i < 6; ++i) r[static_cast<std::size_t>(i)] = R(t[i]);
+  return r;
+}
+
+// Always 113 bits.  Inline, as the whole header: its users (the oracle, its
+// test) instantiate it themselves.
+inline InverseJet<Real> inverse_jet(const Pose& t) { return inverse_jet(widen<Real>(t)); }
+inline ComposeJet<Real> compose_jet(const Pose& t1, const Pose& t2) {
+  return compose_jet(widen<Real>(t1), widen<Real>(t2));
+}
 
 }  // namespace ominus::oracle

@@ -47,7 +47,7 @@ inline constexpr std::size_t kStreamAboveBytes = std::size_t{8} << 20;
 // `destinations` (null ones ignored): past kStreamAboveBytes, and only where
 // every destination is 16-byte aligned, as a stream needs (a PoseResult and
 // a Jacobian are).  At the AVX2 and AVX-512 levels; the one-lane level
-// writes through the caches.  (Defined in the baseline's simd_dispatch.cpp.)
+// writes through the caches.  (Defined in the baseline's simd_streams.cpp.)
 bool streams_past_caches(std::size_t count, std::size_t bytes, std::initializer_list<const double*> destinations);
 
 // Records 0 .. count-1 at the active level (simd_dispatch.cpp).
