@@ -66,6 +66,9 @@ if(OMINUS_BUILD_VERIFY)
   endif()
   add_subdirectory(verify ${exclude_unless_linked})
   add_subdirectory(cli ${exclude_unless_linked})
+  # Their public headers, next to the library's in include/ominus/.
+  target_sources(ominus_verify PUBLIC FILE_SET HEADERS BASE_DIRS include FILES include/ominus/verify.hpp)
+  target_sources(ominus_cli PUBLIC FILE_SET HEADERS BASE_DIRS include FILES include/ominus/tool.hpp)
 endif()
 if(OMINUS_BUILD_BENCHMARKS OR OMINUS_BUILD_TESTS)
   add_subdirectory(bench)  # without benchmarks: the instruction-count driver and its test

@@ -4,22 +4,19 @@
 include(CMakePackageConfigHelpers)
 set(OMINUS_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/ominus")
 
-# The library: ominus::ominus and ominus::oracle (Eigen only on the consumer's lines).
+# The library: ominus::ominus and ominus::oracle (Eigen only on the consumer's
+# lines), each with the headers of its FILE_SET HEADERS.
 install(TARGETS ominus_core ominus_oracle ominus_warnings EXPORT ominusTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT ominusTargets NAMESPACE ominus:: DESTINATION ${OMINUS_CMAKE_DIR})
-install(FILES include/ominus/pose.hpp include/ominus/implementation.hpp include/ominus/compose.hpp
-              include/ominus/conventions.hpp include/ominus/ominus.hpp include/ominus/oracle.hpp
-              include/ominus/simd.hpp
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ominus)
 
 # The checks: ominus::verify, ominus::cli, the tool (RapidCheck and GoogleTest on their lines).
 if(OMINUS_BUILD_VERIFY)
   install(TARGETS ominus_props ominus_verify ominus_cli ominus EXPORT ominusVerifyTargets
-          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+          FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(EXPORT ominusVerifyTargets NAMESPACE ominus:: DESTINATION ${OMINUS_CMAKE_DIR})
-  install(FILES include/ominus/verify.hpp include/ominus/tool.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ominus)
 endif()
 
 configure_package_config_file(cmake/ominusConfig.cmake.in "${PROJECT_BINARY_DIR}/ominusConfig.cmake"
@@ -27,7 +24,7 @@ configure_package_config_file(cmake/ominusConfig.cmake.in "${PROJECT_BINARY_DIR}
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/ominusConfigVersion.cmake"
                                  COMPATIBILITY SameMajorVersion)
 install(FILES "${PROJECT_BINARY_DIR}/ominusConfig.cmake" "${PROJECT_BINARY_DIR}/ominusConfigVersion.cmake"
-              cmake/OminusChecks.cmake cmake/checks_main.cpp.in cmake/tool_main.cpp.in
+              cmake/OminusChecks.cmake cmake/checks_main.cpp.in cmake/tool_main.cpp.in cmake/FindSLEEF.cmake
         DESTINATION ${OMINUS_CMAKE_DIR})
 
 # pkg-config: the plain library (Eigen through its own eigen3.pc).

@@ -47,10 +47,15 @@ target_link_libraries(ominus_internal_objects PUBLIC Eigen3::Eigen ominus_intern
 set_target_properties(ominus_core PROPERTIES EXPORT_NAME ominus OUTPUT_NAME ominus ${hidden_visibility}
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_sources(ominus_core PRIVATE $<TARGET_OBJECTS:ominus_internal_objects>)
-# Public headers (installed) under include/.
-target_include_directories(ominus_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The public headers, installed with the library (cmake/Install.cmake).
+target_sources(ominus_core PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/include
+               FILES ${PROJECT_SOURCE_DIR}/include/ominus/ominus.hpp
+                     ${PROJECT_SOURCE_DIR}/include/ominus/pose.hpp
+                     ${PROJECT_SOURCE_DIR}/include/ominus/implementation.hpp
+                     ${PROJECT_SOURCE_DIR}/include/ominus/compose.hpp
+                     ${PROJECT_SOURCE_DIR}/include/ominus/conventions.hpp
+                     ${PROJECT_SOURCE_DIR}/include/ominus/simd.hpp
+                     ${PROJECT_SOURCE_DIR}/include/ominus/export.hpp)
 target_compile_features(ominus_core PUBLIC cxx_std_20)
 # quadmath: the 113-bit entries of compose_lock.cpp, next to the lock of t1 (+) t2.
 target_link_libraries(ominus_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:ominus_internal>
@@ -85,6 +90,8 @@ set_property(GLOBAL PROPERTY OMINUS_SIMD_KERNEL_FLAGS
 # properties, the reports and the command-line tool.  Its header has only the
 # double-precision entry points, so Boost and libquadmath stay private.
 add_library(ominus_oracle ${OMINUS_LIBRARY_TYPE} oracle.cpp)
+target_sources(ominus_oracle PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/include
+               FILES ${PROJECT_SOURCE_DIR}/include/ominus/oracle.hpp)
 add_library(ominus::oracle ALIAS ominus_oracle)
 set_target_properties(ominus_oracle PROPERTIES EXPORT_NAME oracle ${hidden_visibility}
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

@@ -19,6 +19,12 @@ for path in ./usr/include/ominus/ominus.hpp ./usr/include/ominus/conventions.hpp
             ./usr/lib/pkgconfig/ominus.pc; do
   grep -q " $path\( \|$\)" "$work/contents.txt" || { echo "FAIL: $path missing from the package"; cat "$work/contents.txt"; exit 1; }
 done
+# Every public header (the FILE_SETs of include/ominus/), and no internal one.
+source=$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$build/CMakeCache.txt")
+for header in "$source"/include/ominus/*.hpp; do
+  path=./usr/include/ominus/$(basename "$header")
+  grep -q " $path\( \|$\)" "$work/contents.txt" || { echo "FAIL: $path missing from the package"; exit 1; }
+done
 if grep -Eq "lib/ominus/|simd_kernel|oracle_jet|/props/" "$work/contents.txt"; then
   echo "FAIL: internal headers in the package"
   exit 1
