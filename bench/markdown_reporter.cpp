@@ -11,6 +11,8 @@
 #include "ominus/pose.hpp"
 #include "ominus/inverse_rotation.hpp"
 
+using ominus::detail::kNearLockAx;
+
 namespace ominus::bench {
 namespace {
 

@@ -15,7 +15,7 @@ extern const Implementation seed_as_printed;
 const Implementation seed_as_printed{
     "seed_as_printed",
     "the seed's closed form exactly as printed (eq. 6 with +a_z x cos(phi) in N(3,2))",
-    [](const Pose& t, Jacobian* J) { return reference::inverse(t, J, reference::SeedForm::as_printed); },
+    [](const Pose& t, Jacobian* J) { return detail::reference::inverse(t, J, detail::reference::SeedForm::as_printed); },
     // The claim the seed's form would earn if it were right (lib/impl/reference.cpp).
     {.rotation_ulps = 16, .rotation_lock_power = 1, .jacobian_ulps = 8, .jacobian_lock_power = 2,
      .min_cos_pitch = 1e-7}};

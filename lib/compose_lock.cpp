@@ -13,7 +13,7 @@
 #include "ominus/compose_lock.hpp"
 #include "ominus/double_double.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 namespace {
 
 using Q = boost::multiprecision::float128;
@@ -76,4 +76,4 @@ OutputEntries extended_output_entries(const EulerAngles<double>& t1, const Euler
   return output_entries_from_angles(t1, t2, yaw1, roll2, sin_cos_q);
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

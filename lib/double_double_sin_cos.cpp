@@ -16,7 +16,7 @@
 
 #include "ominus/double_double.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 namespace {
 
 constexpr int kPerUnit = 64;
@@ -63,4 +63,4 @@ DoubleDoubleSinCos double_double_sin_cos(double x) {
   return {s, c};
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

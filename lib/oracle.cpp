@@ -1,5 +1,8 @@
 #include "ominus/oracle_jet.hpp"
 
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+using namespace ominus::detail::oracle;  // the jets
+
 namespace ominus::oracle {
 namespace {
 

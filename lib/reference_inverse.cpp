@@ -9,7 +9,9 @@
 #include "ominus/nonfinite.hpp"
 #include "ominus/reference.hpp"
 
-namespace ominus::reference {
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+
+namespace ominus::detail::reference {
 
 PoseResult inverse(const Pose& t, Jacobian* J_inv_t, SeedForm form) {
   if (!all_finite(t)) return invalid_input_result(J_inv_t);
@@ -72,4 +74,4 @@ PoseResult inverse(const Pose& t, Jacobian* J_inv_t, SeedForm form) {
   return r;
 }
 
-}  // namespace ominus::reference
+}  // namespace ominus::detail::reference

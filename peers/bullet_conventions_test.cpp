@@ -8,6 +8,8 @@
 #include "conventions_test_support.hpp"
 #include "ominus/rotation.hpp"
 
+using ominus::detail::rotation_of;
+
 namespace ominus::peer {
 namespace {
 

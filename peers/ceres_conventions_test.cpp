@@ -9,6 +9,9 @@
 #include "conventions_test_support.hpp"
 #include "ominus/rotation.hpp"
 
+using ominus::detail::rotation_distance;
+using ominus::detail::rotation_of;
+
 namespace ominus::peer {
 namespace {
 

@@ -11,12 +11,14 @@
 namespace ominus {
 
 template <int N>
-struct ScalarTraits<ceres::Jet<double, N>> {
+struct detail::ScalarTraits<ceres::Jet<double, N>> {
   static ceres::Jet<double, N> pi() { return ceres::Jet<double, N>(ScalarTraits<double>::pi()); }
   static double value(const ceres::Jet<double, N>& x) { return x.a; }
 };
 
 namespace peer {
+
+using detail::PoseOf;
 
 using Jet = ceres::Jet<double, 6>;  // d/dt of (-)t
 // d/d(t1, t2) of t1 (+) t2 in one pass: lanes 0-5 t1's, 6-11 t2's.  Faster

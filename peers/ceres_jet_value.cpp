@@ -7,6 +7,9 @@
 #include "ominus/nonfinite.hpp"
 #include "peer.hpp"
 
+using ominus::detail::compose_value;
+using ominus::detail::inverse_value;
+
 namespace ominus::peer {
 namespace {
 

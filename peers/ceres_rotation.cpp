@@ -13,6 +13,9 @@
 #include "ominus/nonfinite.hpp"
 #include "peer.hpp"
 
+using ominus::detail::euler_from_rotation;
+using ominus::detail::EulerAngles;
+
 namespace ominus::peer {
 namespace {
 

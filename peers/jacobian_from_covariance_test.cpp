@@ -6,6 +6,8 @@
 #include "jacobian_from_covariance.hpp"
 #include "ominus/rotation.hpp"
 
+using ominus::detail::rotation_of;
+
 namespace ominus::peer {
 namespace {
 

@@ -10,6 +10,13 @@
 #include "ominus/euler.hpp"
 #include "ominus/oracle.hpp"
 
+using ominus::detail::euler_from_rotation;
+using ominus::detail::EulerAngles;
+using ominus::detail::Matrix3;
+using ominus::detail::multiply;
+using ominus::detail::rotation_from_euler;
+using ominus::detail::transpose;
+
 namespace ominus::peer {
 namespace {
 

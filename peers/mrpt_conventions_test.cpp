@@ -8,6 +8,9 @@
 #include "mrpt_order.hpp"
 #include "ominus/rotation.hpp"
 
+using ominus::detail::rotation_distance;
+using ominus::detail::rotation_of;
+
 namespace ominus::peer {
 namespace {
 

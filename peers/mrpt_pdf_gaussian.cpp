@@ -20,6 +20,8 @@
 #include "ominus/rotation.hpp"
 #include "peer.hpp"
 
+using ominus::detail::rotation_of;
+
 namespace ominus::peer {
 namespace {
 

@@ -10,6 +10,13 @@
 
 namespace ominus::peer {
 
+// The internals (lib/ominus/) that the adapters share.
+using detail::all_finite;
+using detail::cos_pitch_of;
+using detail::invalid_input_result;
+using detail::Matrix3;
+using detail::rotation_from_euler;
+
 // The claim every peer is judged by: what we would demand of any
 // implementation of (-)t, namely that it does at least as well as the seed's
 // closed form (lib/impl/reference.cpp): rotation within 16 u / c', J within

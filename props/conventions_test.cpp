@@ -12,6 +12,8 @@
 #include "ominus/reference.hpp"
 #include "ominus/rotation.hpp"
 
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+
 namespace ominus {
 namespace {
 

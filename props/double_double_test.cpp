@@ -12,6 +12,8 @@
 
 #include "ominus/double_double.hpp"
 
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+
 namespace ominus {
 namespace {
 

@@ -6,6 +6,9 @@
 
 #include "ominus/rotation.hpp"
 
+using ominus::detail::rotation_distance;
+using ominus::detail::rotation_of;
+
 namespace ominus::props {
 
 double rotation_error(const Pose& a, const Pose& b) { return rotation_distance(rotation_of(a), rotation_of(b)); }

@@ -9,6 +9,15 @@
 #include "ominus/euler.hpp"
 #include "ominus/rotation.hpp"
 
+using ominus::detail::euler_from_rotation;
+using ominus::detail::EulerAngles;
+using ominus::detail::inverse_value;
+using ominus::detail::Matrix3;
+using ominus::detail::multiply;
+using ominus::detail::PoseOf;
+using ominus::detail::rotation_from_euler;
+using ominus::detail::transpose;
+
 namespace ominus::props {
 namespace {
 constexpr std::int64_t kSteps = std::int64_t{1} << 53;

@@ -18,6 +18,15 @@
 #include "ominus/rotation.hpp"
 #include "subject.hpp"
 
+using ominus::detail::euler_from_rotation;
+using ominus::detail::euler_rates_to_space_velocity;
+using ominus::detail::EulerAngles;
+using ominus::detail::invalid_input_result;
+using ominus::detail::rotation_of;
+using ominus::detail::sin_cos;
+using ominus::detail::skew;
+using ominus::detail::to_array;
+
 namespace ominus::props {
 namespace {
 
@@ -144,7 +153,7 @@ std::vector<Subject> make_reference_mutants() {
   Subject printed = reference;
   printed.name = "seed_as_printed";
   printed.inverse = [](const Pose& t, Jacobian* J) {
-    return reference::inverse(t, J, reference::SeedForm::as_printed);
+    return detail::reference::inverse(t, J, detail::reference::SeedForm::as_printed);
   };
   return {
       printed,

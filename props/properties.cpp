@@ -14,6 +14,8 @@
 #include "ominus/oracle.hpp"
 #include "ominus/rotation.hpp"
 
+using ominus::detail::rotation_of;
+
 namespace ominus::props {
 namespace {
 

@@ -273,7 +273,7 @@ std::vector<Pose> repeated(const std::vector<Pose>& pattern, std::size_t count) 
 // More records of `bytes` than streaming needs, ending in a partial vector
 // of `tail` (mod 8) records.
 std::size_t streamed_count(std::size_t bytes, std::size_t tail) {
-  return (simd::kStreamAboveBytes / bytes / 8 + 1) * 8 + tail;
+  return (detail::simd::kStreamAboveBytes / bytes / 8 + 1) * 8 + tail;
 }
 
 // Arrays of `count` records and one more, a guard that must stay as it is.
@@ -306,7 +306,7 @@ TEST(Simd, BigBatchesStreamedPastTheCachesAgreeBitwiseWithScalarEntryAtEveryLeve
       Guarded<PoseResult> out(poses.size());
       Guarded<Jacobian> J(with_J ? poses.size() : 0);
       const std::span<Jacobian> J_records = with_J ? J.records() : std::span<Jacobian>();
-      EXPECT_TRUE(simd::streams_past_caches(poses.size(), bytes, {words(out.all.data()), words(J.all.data())}));
+      EXPECT_TRUE(detail::simd::streams_past_caches(poses.size(), bytes, {words(out.all.data()), words(J.all.data())}));
       simd_impl().inverse_many(poses, out.records(), J_records);
       ASSERT_TRUE(out.guard_kept() && J.guard_kept()) << simd::to_string(level);
       for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -323,7 +323,7 @@ TEST(Simd, BigBatchesStreamedPastTheCachesAgreeBitwiseWithScalarEntryAtEveryLeve
       const std::vector<Pose> t1 = repeated(pattern, pairs), t2 = repeated(other, pairs);
       Guarded<PoseResult> out(pairs);
       Guarded<Jacobian> J1(with1 ? pairs : 0), J2(with2 ? pairs : 0);
-      EXPECT_TRUE(simd::streams_past_caches(pairs, bytes, {words(out.all.data()), words(J1.all.data())}));
+      EXPECT_TRUE(detail::simd::streams_past_caches(pairs, bytes, {words(out.all.data()), words(J1.all.data())}));
       simd_impl().compose_many(t1, t2, out.records(), with1 ? J1.records() : std::span<Jacobian>(),
                                with2 ? J2.records() : std::span<Jacobian>());
       ASSERT_TRUE(out.guard_kept() && J1.guard_kept() && J2.guard_kept()) << simd::to_string(level);

@@ -9,6 +9,8 @@
 #include "ominus/nonfinite.hpp"
 #include "ominus/vector_math.hpp"
 
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+
 namespace ominus::impl {
 namespace {
 

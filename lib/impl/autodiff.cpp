@@ -14,10 +14,12 @@
 #include "ominus/implementation.hpp"
 #include "ominus/nonfinite.hpp"
 
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+
 namespace ominus {
 
 template <class Derivatives>
-struct ScalarTraits<Eigen::AutoDiffScalar<Derivatives>> {
+struct detail::ScalarTraits<Eigen::AutoDiffScalar<Derivatives>> {
   using AutoDiff = Eigen::AutoDiffScalar<Derivatives>;
   static AutoDiff pi() { return AutoDiff(ScalarTraits<double>::pi()); }
   static double value(const AutoDiff& x) { return x.value(); }

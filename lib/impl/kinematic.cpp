@@ -16,6 +16,8 @@
 #include "ominus/inverse_value.hpp"
 #include "ominus/nonfinite.hpp"
 
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+
 namespace ominus::impl {
 namespace {
 

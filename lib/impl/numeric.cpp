@@ -53,6 +53,8 @@
 #include "ominus/inverse_value.hpp"
 #include "ominus/nonfinite.hpp"
 
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+
 namespace ominus::impl {
 namespace {
 

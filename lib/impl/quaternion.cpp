@@ -19,6 +19,8 @@
 #include "ominus/nonfinite.hpp"
 #include "ominus/quaternion_math.hpp"
 
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+
 namespace ominus::impl {
 namespace {
 using namespace quaternion_math;

@@ -5,6 +5,8 @@
 #include "ominus/implementation.hpp"
 #include "ominus/reference.hpp"
 
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+
 namespace ominus::impl {
 namespace {
 // (+) in the plain closed form (compose_form.hpp): R3 = R1 R2 in double and

@@ -19,12 +19,14 @@
 #include "ominus/simd.hpp"
 #include "ominus/simd_records.hpp"
 
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+
 namespace ominus::impl {
 PoseResult analytic_inverse(const Pose& t, Jacobian* J_inv_t);                            // analytic.cpp
 PoseResult analytic_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2);  // analytic.cpp
 namespace {
 
-namespace lanes = ::ominus::simd;
+namespace lanes = ::ominus::detail::simd;
 
 // The spans as the kernels' records (simd_records.hpp): a Pose is its 6
 // entries, a Jacobian its 36 (column-major), a PoseResult 8 words: pose,

@@ -11,7 +11,9 @@
 #include "ominus/simd_record_moves.hpp"
 #include "ominus/vector_math.hpp"
 
-namespace ominus::simd {
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+
+namespace ominus::detail::simd {
 namespace {
 
 struct Mask {
@@ -117,10 +119,10 @@ void compose_transcendental_floor_avx2(const std::array<const double*, 6>& angle
   transcendental_floor_with<Vec>(angles, out, count);
 }
 
-}  // namespace ominus::simd
+}  // namespace ominus::detail::simd
 
 // vector_math.hpp: one pose's few values through the kernel's functions.
-namespace ominus::vector_math {
+namespace ominus::detail::vector_math {
 
 namespace {
 // The rare vector, a lane at 8 or more: its own function, so that the common
@@ -140,4 +142,4 @@ SinCosLanes sin_cos_4(__m256d angles) {
 
 __m256d atan2_4(__m256d y, __m256d x) { return Sleef_atan2d4_u10avx2(y, x); }
 
-}  // namespace ominus::vector_math
+}  // namespace ominus::detail::vector_math

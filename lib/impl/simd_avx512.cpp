@@ -10,7 +10,9 @@
 #include "ominus/simd_kernel.hpp"
 #include "ominus/simd_record_moves.hpp"
 
-namespace ominus::simd {
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+
+namespace ominus::detail::simd {
 namespace {
 
 struct Mask {
@@ -150,4 +152,4 @@ void compose_transcendental_floor_avx512(const std::array<const double*, 6>& ang
   transcendental_floor_with<Vec>(angles, out, count);
 }
 
-}  // namespace ominus::simd
+}  // namespace ominus::detail::simd

@@ -19,7 +19,10 @@
 #include "ominus/simd_kernel.hpp"
 #include "ominus/simd_record_moves.hpp"
 
-namespace ominus::simd {
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+using namespace ominus::detail::simd;  // the kernels
+
+namespace ominus::detail::simd {
 
 // One lane with glibc's functions: the same arithmetic as `analytic`.
 template <>
@@ -56,6 +59,9 @@ void compose_transcendental_floor_scalar(const std::array<const double*, 6>& ang
   transcendental_floor_with<double>(angles, out, count);
 }
 
+}  // namespace ominus::detail::simd
+
+namespace ominus::simd {
 namespace {
 
 // The kernels of one level.
@@ -145,6 +151,11 @@ void inverse_rows(const InverseRows& rows, std::size_t count) { kernels_of(activ
 
 void compose_rows(const ComposeRows& rows, std::size_t count) { kernels_of(active_level()).compose(rows, count); }
 
+}  // namespace ominus::simd
+
+// (Declared in simd_records.hpp, internal.)
+namespace ominus::detail::simd {
+
 void inverse_records(const InverseRecords& records, std::size_t count) {
   kernels_of(active_level()).inverse_records(records, count);
 }
@@ -152,6 +163,10 @@ void inverse_records(const InverseRecords& records, std::size_t count) {
 void compose_records(const ComposeRecords& records, std::size_t count) {
   kernels_of(active_level()).compose_records(records, count);
 }
+
+}  // namespace ominus::detail::simd
+
+namespace ominus::simd {
 
 void transcendental_floor_rows(const std::array<const double*, 3>& angles, double* out, std::size_t count) {
   kernels_of(active_level()).floor(angles, out, count);

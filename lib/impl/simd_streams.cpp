@@ -7,7 +7,9 @@
 
 #include "ominus/simd_records.hpp"
 
-namespace ominus::simd {
+using namespace ominus::detail;  // lib's internals (lib/ominus/)
+
+namespace ominus::detail::simd {
 
 bool streams_past_caches(std::size_t count, std::size_t bytes, std::initializer_list<const double*> destinations) {
   const bool aligned = std::all_of(destinations.begin(), destinations.end(),
@@ -15,4 +17,4 @@ bool streams_past_caches(std::size_t count, std::size_t bytes, std::initializer_
   return aligned && count * bytes > kStreamAboveBytes;
 }
 
-}  // namespace ominus::simd
+}  // namespace ominus::detail::simd

@@ -9,7 +9,7 @@
 
 #include "ominus/pose.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 
 // A sine and cosine of one angle; S is double or a vector of lanes (simd_*.hpp).
 template <class S>
@@ -63,4 +63,4 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   return S;
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

@@ -29,7 +29,7 @@
 #include "ominus/rotation.hpp"
 #include "ominus/transcendentals.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 
 // The output angles, and what J's angle rows need of them: sin and cos of
 // pitch3 (cos_pitch = c3 >= 0, 0 at the output's lock: status singular, no J
@@ -168,4 +168,4 @@ inline ComposeOutput plain_compose_output(const Pose&, const Pose&, const Compos
           sin_cos_of_difference(sin_cos(a.roll), f.a2.roll), cos_pitch_of(f.R3)};
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

@@ -21,7 +21,7 @@
 #include "ominus/compose_form.hpp"
 #include "ominus/implementation.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 
 // c3 (double estimate) below which the entries are evaluated again.  Above it
 // the double entries' rotation error stays within 13 u (measured: ~2.7 u / c3,
@@ -92,4 +92,4 @@ ComposeOutput accurate_compose_output(const Pose& t1, const Pose& t2, const Comp
   return compose_output_from_entries<Math>(e);
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-namespace ominus {
+namespace ominus::detail {
 
 struct DoubleDouble {
   double hi = 0, lo = 0;
@@ -63,4 +63,4 @@ struct DoubleDoubleSinCos {
 };
 DoubleDoubleSinCos double_double_sin_cos(double x);
 
-}  // namespace ominus
+}  // namespace ominus::detail

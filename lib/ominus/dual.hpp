@@ -9,7 +9,7 @@
 
 #include "ominus/euler.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 
 template <class S, int N>
 struct Dual {
@@ -102,4 +102,4 @@ struct ScalarTraits<Dual<S, N>> {
   static const S& value(const Dual<S, N>& x) { return ScalarTraits<S>::value(x.value); }
 };
 
-}  // namespace ominus
+}  // namespace ominus::detail

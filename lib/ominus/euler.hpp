@@ -8,7 +8,7 @@
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
 
-namespace ominus {
+namespace ominus::detail {
 
 // Per-scalar facts the generic code needs.  Specialised for dual numbers.
 template <class S>
@@ -119,4 +119,4 @@ PoseOf<S> compose_value(const PoseOf<S>& t1, const PoseOf<S>& t2) {
   return {p[0] + t1[0], p[1] + t1[1], p[2] + t1[2], e.roll, e.pitch, e.yaw};
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

@@ -11,7 +11,7 @@
 #include "ominus/lanes.hpp"
 #include "ominus/lock_angles.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 
 // The 36 entries go to put(row, column, value) as they are computed, so that
 // each is stored once, where the caller wants it (a returned array copied
@@ -46,4 +46,4 @@ void inverse_jacobian(const RotationEntriesOf<S>& e, SinCosOf<S> r, SinCosOf<S> 
   put(5, 5, nan_at_lock(-e.az * inv_c2));
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

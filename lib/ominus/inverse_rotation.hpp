@@ -25,7 +25,7 @@
 #include "ominus/lanes.hpp"
 #include "ominus/transcendentals.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 
 // Written once for S = double and for vectors of lanes (simd_*.hpp): branches
 // on a lane's value are selects, and a rarely needed form is computed only
@@ -133,4 +133,4 @@ RotationEntriesOf<S> rotation_entries(const S& roll, const S& yaw, SinCosOf<S> r
   return e;
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

@@ -12,7 +12,7 @@
 #include "ominus/pose.hpp"
 #include "ominus/transcendentals.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 
 // Eq. 3: p' = -R^T p, whose components are -n.p, -o.p, -a.p.
 template <class S>
@@ -65,4 +65,4 @@ InverseValue evaluate_inverse(const Pose& t) {
   return evaluate_inverse<Math>(t, angle[0], angle[1], angle[2]);
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

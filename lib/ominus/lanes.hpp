@@ -4,7 +4,7 @@
 // For double a mask is a bool and these are the plain branch.
 #pragma once
 
-namespace ominus {
+namespace ominus::detail {
 
 inline double select(bool mask, double if_true, double if_false) { return mask ? if_true : if_false; }
 inline bool all_lanes(bool mask) { return mask; }
@@ -18,4 +18,4 @@ S round_to_integer(const S& x) {
   return (x + kRound) - kRound;
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

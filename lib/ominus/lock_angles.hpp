@@ -9,7 +9,7 @@
 #include "ominus/inverse_rotation.hpp"
 #include "ominus/transcendentals.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 
 template <class S>
 struct InverseAnglesOf {
@@ -44,4 +44,4 @@ InverseAnglesOf<S> inverse_angles(const RotationEntriesOf<S>& e) {
   return inverse_angles<Math>(e, cos_pitch_of_inverse(e));
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

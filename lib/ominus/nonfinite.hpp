@@ -6,7 +6,7 @@
 
 #include "ominus/pose.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 
 // x * 0 is 0 for a finite x and NaN for NaN or +-inf: one comparison for the
 // six entries, not a branch per entry.
@@ -21,4 +21,4 @@ inline PoseResult invalid_input_result(Jacobian* J) {
   return {Pose::Constant(nan), nan, Status::invalid_input};
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

@@ -20,7 +20,7 @@
 #include "ominus/oracle.hpp"
 #include "ominus/pose.hpp"
 
-namespace ominus::oracle {
+namespace ominus::detail::oracle {
 
 using Real = boost::multiprecision::float128;
 using Wide = boost::multiprecision::cpp_bin_float_100;
@@ -98,4 +98,4 @@ inline ComposeJet<Real> compose_jet(const Pose& t1, const Pose& t2) {
   return compose_jet(widen<Real>(t1), widen<Real>(t2));
 }
 
-}  // namespace ominus::oracle
+}  // namespace ominus::detail::oracle

@@ -11,7 +11,7 @@
 #include "ominus/euler.hpp"
 #include "ominus/pose.hpp"
 
-namespace ominus::quaternion_math {
+namespace ominus::detail::quaternion_math {
 
 // w + x i + y j + z k.
 struct Quaternion {
@@ -107,4 +107,4 @@ inline QuaternionAngles angles_of(const Quaternion& Q, const HalfAngleFactors& f
   return a;
 }
 
-}  // namespace ominus::quaternion_math
+}  // namespace ominus::detail::quaternion_math

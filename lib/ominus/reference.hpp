@@ -5,7 +5,7 @@
 
 #include "ominus/pose.hpp"
 
-namespace ominus::reference {
+namespace ominus::detail::reference {
 
 enum class SeedForm {
   corrected,   // eqs. 3-7 with the errata of reports/errata.md fixed
@@ -14,4 +14,4 @@ enum class SeedForm {
 
 PoseResult inverse(const Pose& t, Jacobian* J_inv_t, SeedForm form);
 
-}  // namespace ominus::reference
+}  // namespace ominus::detail::reference

@@ -6,7 +6,7 @@
 #include "ominus/euler.hpp"
 #include "ominus/pose.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 
 inline Rotation to_eigen(const Matrix3<double>& R) {
   Rotation M;
@@ -33,4 +33,4 @@ inline double rotation_distance(const Rotation& A, const Rotation& B) {
   return std::atan2(0.5 * axis_sin.norm(), 0.5 * (D.trace() - 1));
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

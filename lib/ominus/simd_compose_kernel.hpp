@@ -14,7 +14,10 @@
 #include "ominus/compose_lock.hpp"
 #include "ominus/simd_kernel.hpp"
 
-namespace ominus::simd {
+namespace ominus::detail::simd {
+
+using namespace ::ominus::simd;  // the public rows and levels the kernels serve
+
 namespace kernel_detail {
 
 namespace {  // internal linkage, as in simd_kernel.hpp
@@ -115,4 +118,4 @@ void compose_rows_scalar(const ComposeRows& rows, std::size_t count);
 void compose_rows_avx2(const ComposeRows& rows, std::size_t count);
 void compose_rows_avx512(const ComposeRows& rows, std::size_t count);
 
-}  // namespace ominus::simd
+}  // namespace ominus::detail::simd

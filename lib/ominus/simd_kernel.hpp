@@ -20,7 +20,9 @@
 #include "ominus/lock_angles.hpp"
 #include "ominus/simd.hpp"
 
-namespace ominus::simd {
+namespace ominus::detail::simd {
+
+using namespace ::ominus::simd;  // the public rows and levels the kernels serve
 
 template <class V>
 struct Lanes;  // count, load(row, n), store(row, value, n), stream, fence, bits(mask): lane j in bit j,
@@ -247,4 +249,4 @@ void compose_transcendental_floor_scalar(const std::array<const double*, 6>& ang
 void compose_transcendental_floor_avx2(const std::array<const double*, 6>& angles, double* out, std::size_t count);
 void compose_transcendental_floor_avx512(const std::array<const double*, 6>& angles, double* out, std::size_t count);
 
-}  // namespace ominus::simd
+}  // namespace ominus::detail::simd

@@ -18,7 +18,10 @@
 #include "ominus/simd_kernel.hpp"
 #include "ominus/simd_records.hpp"
 
-namespace ominus::simd {
+namespace ominus::detail::simd {
+
+using namespace ::ominus::simd;  // the public rows and levels the kernels serve
+
 namespace kernel_detail {
 
 // Entries 0 .. kWidth-1 of records 0 .. n-1 (record j at records + kStride j)
@@ -185,4 +188,4 @@ void compose_records_with(const ComposeRecords& records, std::size_t count) {
                             });
 }
 
-}  // namespace ominus::simd
+}  // namespace ominus::detail::simd

@@ -13,7 +13,7 @@
 
 #include "ominus/pose.hpp"
 
-namespace ominus::simd {
+namespace ominus::detail::simd {
 
 // Record i's results: the 8 doubles at result + kResultWords i, a
 // PoseResult's layout (lib/impl/simd.cpp checks it): the pose, c', and a word
@@ -62,4 +62,4 @@ void compose_records_scalar(const ComposeRecords& records, std::size_t count);
 void compose_records_avx2(const ComposeRecords& records, std::size_t count);
 void compose_records_avx512(const ComposeRecords& records, std::size_t count);
 
-}  // namespace ominus::simd
+}  // namespace ominus::detail::simd

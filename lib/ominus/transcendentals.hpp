@@ -11,7 +11,7 @@
 
 #include "ominus/angular_rates.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 
 // One call per angle: glibc's sin, cos and atan2 for double (the plain path),
 // the kernel's vector functions for a vector of lanes (simd_*.cpp, found by
@@ -33,4 +33,4 @@ struct OneAtATime {
   }
 };
 
-}  // namespace ominus
+}  // namespace ominus::detail

@@ -17,14 +17,14 @@
 #include "ominus/angular_rates.hpp"
 #include "ominus/simd.hpp"
 
-namespace ominus::vector_math {
+namespace ominus::detail::vector_math {
 
 // True when the SIMD level is not scalar: the CPU has AVX2 and FMA (every
 // AVX-512F CPU has both) and OMINUS_SIMD_LEVEL or simd::use_level did not
 // force the plain path.  Compiled for the baseline: it makes the choice.
 inline bool available() { return simd::active_level() != simd::Level::scalar; }
 
-}  // namespace ominus::vector_math
+}  // namespace ominus::detail::vector_math
 
 // Everything below compiled for AVX2 + FMA wherever this header is included,
 // so that a function compiled for the same target (analytic.cpp's one-pose
@@ -36,7 +36,7 @@ inline bool available() { return simd::active_level() != simd::Level::scalar; }
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")
 
-namespace ominus::vector_math {
+namespace ominus::detail::vector_math {
 
 struct SinCosLanes {
   __m256d s, c;
@@ -56,9 +56,9 @@ inline std::array<double, 3> first_three(__m256d lanes) {
 }
 }  // namespace
 
-}  // namespace ominus::vector_math
+}  // namespace ominus::detail::vector_math
 
-namespace ominus {
+namespace ominus::detail {
 namespace {
 
 // The transcendentals of transcendentals.hpp for one pose in double: the
@@ -82,6 +82,6 @@ struct FourLanes {
 };
 }  // namespace
 
-}  // namespace ominus
+}  // namespace ominus::detail
 
 #pragma GCC pop_options

@@ -13,6 +13,9 @@
 #include "ominus/nonfinite.hpp"
 #include "ominus/oracle.hpp"
 
+using ominus::detail::all_finite;
+using ominus::detail::invalid_input_result;
+
 namespace ominus::verify {
 namespace {
 

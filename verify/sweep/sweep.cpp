@@ -78,7 +78,7 @@ Truth truth_at(const SweepPoint& point) {
   }
   if (point.approach->input_lock) {
     using std::abs;
-    const double cos_input = static_cast<double>(abs(cos(oracle::Real(point.pose[kPitch]))));
+    const double cos_input = static_cast<double>(abs(cos(detail::oracle::Real(point.pose[kPitch]))));
     t.distance = props::lock_distance(cos_input);
     t.pole = point.pose[kPitch] > 0 ? 1 : -1;
   } else {
