@@ -118,3 +118,8 @@ foreach(source IN LISTS OMINUS_EXTRA_IMPLEMENTATIONS)
 endforeach()
 file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/extra_implementations.list" CONTENT "${extra_list}")
 target_include_directories(ominus_core PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
+
+# lib's own tests (lib/tests/), with the property harness's dependencies.
+if(OMINUS_BUILD_TESTS AND OMINUS_BUILD_VERIFY)
+  add_subdirectory(tests)
+endif()

@@ -30,25 +30,9 @@ add_executable(ominus_mutants_rejected_test mutants_rejected_test.cpp)
 target_link_libraries(ominus_mutants_rejected_test PRIVATE ominus_props GTest::gtest ominus_warnings)
 gtest_discover_tests(ominus_mutants_rejected_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS props)
 
-add_executable(ominus_oracle_test oracle_test.cpp)
-target_link_libraries(ominus_oracle_test PRIVATE ominus_oracle ominus_internal Boost::headers quadmath GTest::gtest GTest::gtest_main ominus_warnings)
-gtest_discover_tests(ominus_oracle_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
-
-add_executable(ominus_conventions_test conventions_test.cpp)
-target_link_libraries(ominus_conventions_test PRIVATE ominus_core ominus_internal_objects GTest::gtest GTest::gtest_main ominus_warnings)
-gtest_discover_tests(ominus_conventions_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conventions)
-
 add_executable(ominus_mutation_test mutation_test.cpp)
 target_link_libraries(ominus_mutation_test PRIVATE ominus_props GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_mutation_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mutation)
-
-# Every implementation from two threads at once (also under ThreadSanitizer:
-# preset tsan, which builds only this and the benchmarks).
-find_package(Threads REQUIRED)
-add_executable(ominus_threads_test threads_test.cpp)
-target_link_libraries(ominus_threads_test PRIVATE ominus_core Threads::Threads GTest::gtest GTest::gtest_main
-                      ominus_warnings)
-gtest_discover_tests(ominus_threads_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
 
 # Reproducibility: a failure prints its seed and a reproduce string that
 # replays it (replay_demo fails on a mutant on purpose; only the script runs it).
@@ -64,12 +48,6 @@ set_tests_properties(props.failure_prints_seed_and_replays PROPERTIES LABELS pro
 add_executable(ominus_simd_test simd_test.cpp)
 target_link_libraries(ominus_simd_test PRIVATE ominus_props ominus_internal rapidcheck_gtest GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_simd_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS simd)
-
-# The double-double primitives of analytic's (+) next to lock, against libquadmath.
-add_executable(ominus_double_double_test double_double_test.cpp)
-target_link_libraries(ominus_double_double_test PRIVATE ominus_core ominus_internal_objects rapidcheck_gtest GTest::gtest GTest::gtest_main
-                                                        quadmath ominus_warnings)
-gtest_discover_tests(ominus_double_double_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
 
 # The convention adapters: right declarations pass the catalogue, wrong ones fail it.
 add_executable(ominus_adapters_test adapters_test.cpp)

@@ -44,7 +44,7 @@ struct ComposeJet {
 };
 
 // Generic in the real type R so that the oracle can be validated against
-// itself in higher precision (see props/oracle_test.cpp).
+// itself in higher precision (see lib/tests/oracle_test.cpp).
 template <class R>
 InverseJet<R> inverse_jet(const PoseOf<R>& t) {
   using D = Dual<R, 6>;

@@ -1,0 +1,30 @@
+# The tests of lib/ alone: the oracle, the double-double primitives, the
+# convention adapters' arithmetic, every implementation from two threads.
+# (The SIMD kernels' and the adapters' tests run the property harness: props/.)
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)  # Debian: targets rapidcheck, rapidcheck_gtest (no namespace)
+include(GoogleTest)
+
+add_executable(ominus_oracle_test oracle_test.cpp)
+target_link_libraries(ominus_oracle_test PRIVATE ominus_oracle ominus_internal Boost::headers quadmath GTest::gtest
+                                                 GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_oracle_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
+
+# The double-double primitives of analytic's (+) next to lock, against libquadmath.
+add_executable(ominus_double_double_test double_double_test.cpp)
+target_link_libraries(ominus_double_double_test PRIVATE ominus_core ominus_internal_objects rapidcheck_gtest GTest::gtest
+                                                        GTest::gtest_main quadmath ominus_warnings)
+gtest_discover_tests(ominus_double_double_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
+
+add_executable(ominus_conventions_test conventions_test.cpp)
+target_link_libraries(ominus_conventions_test PRIVATE ominus_core ominus_internal_objects GTest::gtest GTest::gtest_main
+                                                      ominus_warnings)
+gtest_discover_tests(ominus_conventions_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conventions)
+
+# Every implementation from two threads at once (also under ThreadSanitizer:
+# preset tsan, which builds only this and the benchmarks).
+find_package(Threads REQUIRED)
+add_executable(ominus_threads_test threads_test.cpp)
+target_link_libraries(ominus_threads_test PRIVATE ominus_core Threads::Threads GTest::gtest GTest::gtest_main
+                      ominus_warnings)
+gtest_discover_tests(ominus_threads_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
