@@ -4,7 +4,7 @@
 add_library(ominus_core ${OMINUS_LIBRARY_TYPE}
   registry.cpp
   recommended.cpp
-  compose_lock.cpp
+  compose_near_lock.cpp
   transcendental_chain_floor.cpp
   conventions.cpp
   impl/reference.cpp
@@ -57,7 +57,7 @@ target_sources(ominus_core PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DI
                      ${PROJECT_SOURCE_DIR}/include/ominus/simd.hpp
                      ${PROJECT_SOURCE_DIR}/include/ominus/export.hpp)
 target_compile_features(ominus_core PUBLIC cxx_std_20)
-# quadmath: the 113-bit entries of compose_lock.cpp, next to the lock of t1 (+) t2.
+# quadmath: the 113-bit entries of compose_near_lock.cpp, next to the lock of t1 (+) t2.
 target_link_libraries(ominus_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:ominus_internal>
                       $<BUILD_INTERFACE:Boost::headers> quadmath ominus_warnings)
 # Calls between the library's own functions need not go through the PLT.

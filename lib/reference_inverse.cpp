@@ -13,7 +13,7 @@ using namespace ominus::detail;  // lib's internals (lib/ominus/)
 
 namespace ominus::detail::reference {
 
-PoseResult inverse(const Pose& t, Jacobian* J_inv_t, SeedForm form) {
+PoseResult inverse(const Pose& t, Jacobian* J_inv_t, PaperForm form) {
   if (!all_finite(t)) return invalid_input_result(J_inv_t);
   const double x = t[kX], y = t[kY], z = t[kZ];
   const double cpsi = std::cos(t[kRoll]), spsi = std::sin(t[kRoll]);
@@ -57,7 +57,7 @@ PoseResult inverse(const Pose& t, Jacobian* J_inv_t, SeedForm form) {
 
   // Eq. 6.  The printed N(3,2) has +a_z x cos(phi); the derivative of
   // z' = -a.p with respect to theta has -a_z x cos(phi) (reports/errata.md).
-  const double n32_sign = form == SeedForm::as_printed ? 1.0 : -1.0;
+  const double n32_sign = form == PaperForm::as_printed ? 1.0 : -1.0;
   J.block<3, 3>(0, 3) << 0, -nz * x * cphi - nz * y * sphi + z * ctheta, ny * x - nx * y,  //
       zp, -oz * x * cphi - oz * y * sphi + z * stheta * spsi, oy * x - ox * y,             //
       -yp, n32_sign * az * x * cphi - az * y * sphi + z * stheta * cpsi, ay * x - ax * y;

@@ -151,9 +151,9 @@ Subject double_path_everywhere() {
 std::vector<Subject> make_reference_mutants() {
   const Subject reference = subject_of(*find_implementation("reference"));
   Subject printed = reference;
-  printed.name = "seed_as_printed";
+  printed.name = "paper_as_printed";
   printed.inverse = [](const Pose& t, Jacobian* J) {
-    return detail::reference::inverse(t, J, detail::reference::SeedForm::as_printed);
+    return detail::reference::inverse(t, J, detail::reference::PaperForm::as_printed);
   };
   return {
       printed,
@@ -284,7 +284,7 @@ std::vector<Subject> make_analytic_mutants() {
                          [i, j](const Pose&, PoseResult&, Jacobian* J) {
                            if (J != nullptr) (*J)(i, j) = -(*J)(i, j);
                          }));
-  m.push_back(mutate(analytic, "analytic_seed_printed_N32", [](const Pose& t, PoseResult&, Jacobian* J) {
+  m.push_back(mutate(analytic, "analytic_paper_printed_N32", [](const Pose& t, PoseResult&, Jacobian* J) {
     if (J != nullptr) (*J)(kZ, kPitch) += printed_n32_difference(t);
   }));
   m.push_back(mutate(analytic, "analytic_dropped_z_term_N32", [](const Pose& t, PoseResult&, Jacobian* J) {

@@ -2,7 +2,7 @@
 // with R's vanishing entries computed without cancellation next to the
 // output's gimbal lock (inverse_rotation.hpp), c'^2 = n_x^2 + o_x^2 instead of
 // 1 - a_x^2, one sine-cosine pair per angle and one division.
-#include "ominus/compose_lock.hpp"
+#include "ominus/compose_near_lock.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/inverse_jacobian.hpp"
 #include "ominus/inverse_value.hpp"
@@ -34,7 +34,7 @@ PoseResult inverse_with(const Pose& t, Jacobian* J_inv_t) {
 }
 
 // (+) with the output angles and J's angle rows accurate at any distance to
-// the output's lock (compose_lock.hpp); its six sine-cosine pairs in two
+// the output's lock (compose_near_lock.hpp); its six sine-cosine pairs in two
 // 4-lane calls and its three atan2 in one where the CPU allows, as for (-)t.
 template <class Math>
 PoseResult analytic_compose_with(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {

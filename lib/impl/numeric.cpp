@@ -48,7 +48,7 @@
 #include <limits>
 #include <numbers>
 
-#include "ominus/compose_lock.hpp"
+#include "ominus/compose_near_lock.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/inverse_value.hpp"
 #include "ominus/nonfinite.hpp"
@@ -110,7 +110,7 @@ RotationEntries entries_with(const Pose& t, const InverseValue& v, int j, double
 }
 
 // For each output angle the vector (x, y) it is atan2(y, x) of
-// (lock_angles.hpp): psi' of (a_z, a_y), theta' of (c', -a_x), phi' of (n_x, o_x).
+// (near_lock_angles.hpp): psi' of (a_z, a_y), theta' of (c', -a_x), phi' of (n_x, o_x).
 using AngleVectors = std::array<std::array<double, 2>, 3>;
 
 AngleVectors angle_vectors(const RotationEntries& R) {
@@ -265,7 +265,7 @@ PoseResult numeric_inverse(const Pose& t, Jacobian* J_inv_t) {
 }
 
 // (+): J1 and J2 by the same differences of analytic's value function of
-// t1 (+) t2 (compose_form.hpp, compose_lock.hpp), the pose its own result.
+// t1 (+) t2 (compose_form.hpp, compose_near_lock.hpp), the pose its own result.
 // Its angles are taken from R3 through three vectors, each known relative to
 // c3 (ComposeOutput): (C2, S2) of roll3 - roll2, (c3, s3) of pitch3, (C1, S1)
 // of yaw3 - yaw1; an output angle's change is the angle between a sample's

@@ -20,7 +20,7 @@ extern const Implementation reference;
 const Implementation reference{
     .name = "reference",
     .summary = "the seed's closed form (eqs. 3-7), errata corrected",
-    .inverse = [](const Pose& t, Jacobian* J) { return reference::inverse(t, J, reference::SeedForm::corrected); },
+    .inverse = [](const Pose& t, Jacobian* J) { return reference::inverse(t, J, reference::PaperForm::corrected); },
     // R's entries that vanish at lock carry an absolute error ~u, so psi' and
     // phi' (atan2 of them) are off by ~u/c'; Q divides by 1 - a_x^2, which has
     // an absolute error ~u: a relative error ~u/c'^2.  Below c' ~ 1e-8,

@@ -14,7 +14,7 @@
 #include <span>
 #include <type_traits>
 
-#include "ominus/compose_lock.hpp"
+#include "ominus/compose_near_lock.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/simd.hpp"
 #include "ominus/simd_records.hpp"

@@ -2,7 +2,7 @@
 // doubles (~106 bits), from error-free sums (TwoSum) and products (FMA where
 // the target has it, else Dekker's split).  Addition is the "sloppy" one: its
 // error is ~2^-106 of the operands' magnitudes, not of the result's, which is
-// all compose_lock needs (sums of O(1) products that are accurate in absolute
+// all compose_near_lock needs (sums of O(1) products that are accurate in absolute
 // terms); it costs half of the accurate one.
 #pragma once
 

@@ -9,7 +9,7 @@
 
 #include "ominus/inverse_rotation.hpp"
 #include "ominus/lanes.hpp"
-#include "ominus/lock_angles.hpp"
+#include "ominus/near_lock_angles.hpp"
 
 namespace ominus::detail {
 

@@ -1,6 +1,6 @@
 // The value of (-)t in double precision, as accurate as R's entries allow:
 // R's entries without cancellation next to the output's gimbal lock
-// (inverse_rotation.hpp), the angles of R^T from them (lock_angles.hpp), and
+// (inverse_rotation.hpp), the angles of R^T from them (near_lock_angles.hpp), and
 // p' = -R^T p (eq. 3).  Written once for the implementations that share it.
 #pragma once
 
@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "ominus/inverse_rotation.hpp"
-#include "ominus/lock_angles.hpp"
+#include "ominus/near_lock_angles.hpp"
 #include "ominus/pose.hpp"
 #include "ominus/transcendentals.hpp"
 

@@ -1,5 +1,5 @@
-// The reference implementation: the seed's closed form (eqs. 3-7), line by
-// line.  Exposed beyond the registry so that the seed's printed form, which
+// The reference implementation: the paper's closed form (eqs. 3-7), line by
+// line.  Exposed beyond the registry so that the paper's printed form, which
 // differs from the corrected one (reports/errata.md), can be run as a mutant.
 #pragma once
 
@@ -7,11 +7,11 @@
 
 namespace ominus::detail::reference {
 
-enum class SeedForm {
+enum class PaperForm {
   corrected,   // eqs. 3-7 with the errata of reports/errata.md fixed
-  as_printed,  // eqs. 3-7 exactly as the seed prints them
+  as_printed,  // eqs. 3-7 exactly as the paper prints them
 };
 
-PoseResult inverse(const Pose& t, Jacobian* J_inv_t, SeedForm form);
+PoseResult inverse(const Pose& t, Jacobian* J_inv_t, PaperForm form);
 
 }  // namespace ominus::detail::reference

@@ -1,5 +1,5 @@
 // The (+) kernel of the SIMD implementation: the closed form of
-// compose_form.hpp and the output of compose_lock.hpp on vectors of pairs,
+// compose_form.hpp and the output of compose_near_lock.hpp on vectors of pairs,
 // written once over the lane type V of simd_kernel.hpp and instantiated per
 // instruction set beside the (-)t kernel.  Lanes whose output is near lock
 // (c3 < kComposeExtendedBelowCosPitch: 3 % of random pairs) get their
@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <limits>
 
-#include "ominus/compose_lock.hpp"
+#include "ominus/compose_near_lock.hpp"
 #include "ominus/simd_kernel.hpp"
 
 namespace ominus::detail::simd {

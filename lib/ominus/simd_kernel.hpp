@@ -17,7 +17,7 @@
 #include "ominus/inverse_jacobian.hpp"
 #include "ominus/inverse_rotation.hpp"
 #include "ominus/inverse_value.hpp"
-#include "ominus/lock_angles.hpp"
+#include "ominus/near_lock_angles.hpp"
 #include "ominus/simd.hpp"
 
 namespace ominus::detail::simd {

@@ -1,5 +1,5 @@
 // How the formulas of (-)t take their sines, cosines and atan2s: a policy
-// (`Math` in inverse_value.hpp, inverse_rotation.hpp, lock_angles.hpp), so
+// (`Math` in inverse_value.hpp, inverse_rotation.hpp, near_lock_angles.hpp), so
 // that one code path serves every backend.  The formulas ask for the input
 // angles' three sine-cosine pairs together and for the output's three atan2s
 // together, so that a backend can take each three in one vector call

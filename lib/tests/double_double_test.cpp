@@ -1,5 +1,5 @@
 // The double-double tier of analytic's (+) next to the output's lock
-// (lib/compose_lock.cpp) rests on two primitives: error-free products, and
+// (lib/compose_near_lock.cpp) rests on two primitives: error-free products, and
 // sin and cos within ~2^-72 of the exact values.  Both against 113-bit
 // libquadmath; and the bound is shown to fail on plain double sin and cos.
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@ using namespace ominus::detail;  // lib's internals (lib/ominus/)
 namespace ominus {
 namespace {
 
-constexpr double kSinCosBound = 0x1p-70;  // what compose_lock.hpp's threshold assumes, with margin
+constexpr double kSinCosBound = 0x1p-70;  // what compose_near_lock.hpp's threshold assumes, with margin
 
 // Uniform over the table's range, and next to its points k/64 (where the
 // remainder h changes sign) and next to 0.

@@ -16,7 +16,7 @@ const std::vector<Erratum>& errata() {
        "z' = -a.p and d a / d theta = (cos(phi) cos(theta) cos(psi), sin(phi) cos(theta) cos(psi), -sin(theta) "
        "cos(psi)), so d z' / d theta = -cos(theta) cos(psi) (x cos(phi) + y sin(phi)) + z sin(theta) cos(psi), with "
        "a_z = cos(theta) cos(psi): the first term has the sign of the second, as in N(1,2) and N(2,2).",
-       "seed_as_printed", props::printed_n32_difference},
+       "paper_as_printed", props::printed_n32_difference},
   };
   return all;
 }

@@ -346,7 +346,7 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
        << sci(a.max_jacobian_block) << " | " << a.non_finite << " |\n";
   };
   for (const Subject& s : run.subjects) accuracy_row(s.name, s);
-  accuracy_row("*seed as printed*", *props::find_mutant("seed_as_printed"));
+  accuracy_row("*paper as printed*", *props::find_mutant("paper_as_printed"));
 
   md << "\n## Reproducing\n\n"
      << "Every number above comes from this run. `ominus report --seed " << run.fixed_seed << " --fresh-seed "

@@ -5,7 +5,7 @@
 // n3y, o3z, a3z) are O(c3) but sums of O(1) products of R1's and R2's entries:
 // in double they carry absolute errors ~u, relative ~u / c3.  Where the double
 // estimate of c3 is small they are therefore evaluated again from the input
-// angles with more bits (compose_lock.cpp; only the factor M of
+// angles with more bits (compose_near_lock.cpp; only the factor M of
 // R3 = Rz(yaw1) M Rx(roll2) needs them, from four of the six angles): in
 // double-double, whose absolute error ~2^-72 leaves them accurate to u / 16 down to c3 ~ 2^-16, and below
 // that in 113-bit floating point, absolute error ~1e-34, accurate to u down to
@@ -68,7 +68,7 @@ OutputEntriesOf<S> output_entries_of(const ComposeProductsOf<S>& f) {
 
 // Those of R1 R2, what cancels in double-double or 113 bits, from the input
 // angles (roll, pitch, yaw of t1, then of t2) and the double sines and
-// cosines of yaw1 and roll2 (compose_lock.cpp).
+// cosines of yaw1 and roll2 (compose_near_lock.cpp).
 OutputEntries extended_output_entries(const EulerAngles<double>& angles1, const EulerAngles<double>& angles2,
                                       SinCos yaw1, SinCos roll2);
 

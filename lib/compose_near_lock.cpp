@@ -1,5 +1,5 @@
 // R3 = R1 R2's entries that decide the output angles, evaluated again from
-// the input angles in more than double precision (compose_lock.hpp): the
+// the input angles in more than double precision (compose_near_lock.hpp): the
 // definitions of euler.hpp on double-double where its ~2^-72 absolute error
 // is enough, on 113-bit floating point (libquadmath, private to this
 // library) closer to the lock and for angles beyond the double-double table.
@@ -10,7 +10,7 @@
 #include <boost/multiprecision/float128.hpp>
 #include <cmath>
 
-#include "ominus/compose_lock.hpp"
+#include "ominus/compose_near_lock.hpp"
 #include "ominus/double_double.hpp"
 
 namespace ominus::detail {
