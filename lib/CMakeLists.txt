@@ -4,9 +4,8 @@
 add_library(ominus_core ${OMINUS_LIBRARY_TYPE}
   registry.cpp
   recommended.cpp
-  compose_lock.cpp
+  compose_near_lock.cpp
   transcendental_chain_floor.cpp
-  double_double_sin_cos.cpp
   conventions.cpp
   impl/reference.cpp
   impl/analytic.cpp
@@ -21,18 +20,46 @@ add_library(ominus_core ${OMINUS_LIBRARY_TYPE}
   impl/simd_avx512.cpp
 )
 add_library(ominus::ominus ALIAS ominus_core)
-set_target_properties(ominus_core PROPERTIES EXPORT_NAME ominus OUTPUT_NAME ominus
+
+# The internals of lib/ominus/ (lanes, kernels, duals, the cancellation-free
+# helpers): reachable only by linking this target, which is neither exported
+# nor installed.  Linked PRIVATE by lib itself and by the in-tree code that
+# tests or measures the internals (the property harness, verify, bench, peers).
+add_library(ominus_internal INTERFACE)
+target_include_directories(ominus_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The shared libraries export only what include/ominus/ marks OMINUS_API
+# (ominus/export.hpp): not the internals, nor the instances of Eigen's, the
+# standard library's or Boost's templates (tests/exported_symbols.sh checks it).
+set(hidden_visibility CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# The few internal functions that code outside the shared library calls
+# directly: the paper's printed form of (-)t (a mutant of the property
+# harness), the double-double sine and cosine, when the SIMD kernels stream.
+# Compiled once and linked into the library, hidden there, and into the
+# harness (props/) and the tests that call them.
+add_library(ominus_internal_objects OBJECT reference_inverse.cpp double_double_sin_cos.cpp impl/simd_streams.cpp)
+set_target_properties(ominus_internal_objects PROPERTIES POSITION_INDEPENDENT_CODE ON ${hidden_visibility})
+target_include_directories(ominus_internal_objects PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_compile_features(ominus_internal_objects PUBLIC cxx_std_20)
+target_link_libraries(ominus_internal_objects PUBLIC Eigen3::Eigen ominus_internal quadmath PRIVATE ominus_warnings)
+
+set_target_properties(ominus_core PROPERTIES EXPORT_NAME ominus OUTPUT_NAME ominus ${hidden_visibility}
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-# Public headers (installed) under include/; the internals of lib/ominus/
-# (lanes, kernels, duals, the cancellation-free helpers) only in this build.
-target_include_directories(ominus_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_sources(ominus_core PRIVATE $<TARGET_OBJECTS:ominus_internal_objects>)
+# The public headers, installed with the library (cmake/Install.cmake).
+target_sources(ominus_core PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/include
+               FILES ${PROJECT_SOURCE_DIR}/include/ominus/ominus.hpp
+                     ${PROJECT_SOURCE_DIR}/include/ominus/pose.hpp
+                     ${PROJECT_SOURCE_DIR}/include/ominus/implementation.hpp
+                     ${PROJECT_SOURCE_DIR}/include/ominus/compose.hpp
+                     ${PROJECT_SOURCE_DIR}/include/ominus/conventions.hpp
+                     ${PROJECT_SOURCE_DIR}/include/ominus/simd.hpp
+                     ${PROJECT_SOURCE_DIR}/include/ominus/export.hpp)
 target_compile_features(ominus_core PUBLIC cxx_std_20)
-# quadmath: the 113-bit entries of compose_lock.cpp, next to the lock of t1 (+) t2.
-target_link_libraries(ominus_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:Boost::headers> quadmath
-                      ominus_warnings)
+# quadmath: the 113-bit entries of compose_near_lock.cpp, next to the lock of t1 (+) t2.
+target_link_libraries(ominus_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:ominus_internal>
+                      $<BUILD_INTERFACE:Boost::headers> quadmath ominus_warnings)
 # Calls between the library's own functions need not go through the PLT.
 target_compile_options(ominus_core PRIVATE -fno-semantic-interposition)
 
@@ -40,10 +67,8 @@ target_compile_options(ominus_core PRIVATE -fno-semantic-interposition)
 # only where the CPU has it (simd_dispatch.cpp); SLEEF's 1-ulp vector math.
 # No contraction into fma, so that the exact two-sums and the Cody-Waite
 # reduction of inverse_rotation.hpp stay exact, as in the scalar build.
-find_library(SLEEF_LIBRARY sleef REQUIRED)
-find_path(SLEEF_INCLUDE_DIR sleef.h REQUIRED)
-target_include_directories(ominus_core PRIVATE ${SLEEF_INCLUDE_DIR})
-target_link_libraries(ominus_core PRIVATE ${SLEEF_LIBRARY})
+find_package(SLEEF REQUIRED)  # cmake/FindSLEEF.cmake
+target_link_libraries(ominus_core PRIVATE SLEEF::sleef)
 set(simd_avx512_flags -mavx512f -mfma -ffp-contract=off)
 set(simd_avx2_flags -mavx2 -mfma -ffp-contract=off)
 set_source_files_properties(impl/simd_avx512.cpp PROPERTIES COMPILE_OPTIONS "${simd_avx512_flags}")
@@ -65,11 +90,17 @@ set_property(GLOBAL PROPERTY OMINUS_SIMD_KERNEL_FLAGS
 # properties, the reports and the command-line tool.  Its header has only the
 # double-precision entry points, so Boost and libquadmath stay private.
 add_library(ominus_oracle ${OMINUS_LIBRARY_TYPE} oracle.cpp)
+target_sources(ominus_oracle PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/include
+               FILES ${PROJECT_SOURCE_DIR}/include/ominus/oracle.hpp)
 add_library(ominus::oracle ALIAS ominus_oracle)
-set_target_properties(ominus_oracle PROPERTIES EXPORT_NAME oracle
+set_target_properties(ominus_oracle PROPERTIES EXPORT_NAME oracle ${hidden_visibility}
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_link_libraries(ominus_oracle PUBLIC ominus_core PRIVATE $<BUILD_INTERFACE:Boost::headers> quadmath
-                      ominus_warnings)
+target_link_libraries(ominus_oracle PUBLIC ominus_core PRIVATE $<BUILD_INTERFACE:ominus_internal>
+                      $<BUILD_INTERFACE:Boost::headers> quadmath ominus_warnings)
+if(OMINUS_SHARED_LIBS)
+  target_link_options(ominus_oracle PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/oracle_exports.map")
+  set_property(TARGET ominus_oracle APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/oracle_exports.map)
+endif()
 
 # Implementations from outside the tree: -DOMINUS_EXTRA_IMPLEMENTATIONS=/path/my_inverse.cpp;...
 # Each file defines `const ominus::Implementation <file stem>` in namespace
@@ -87,3 +118,8 @@ foreach(source IN LISTS OMINUS_EXTRA_IMPLEMENTATIONS)
 endforeach()
 file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/extra_implementations.list" CONTENT "${extra_list}")
 target_include_directories(ominus_core PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
+
+# lib's own tests (lib/tests/), with the property harness's dependencies.
+if(OMINUS_BUILD_TESTS AND OMINUS_BUILD_VERIFY)
+  add_subdirectory(tests)
+endif()

@@ -84,7 +84,8 @@ add_library(ominus_peers peers.cpp adapters/jacobian_from_covariance.cpp ${peer_
 target_include_directories(ominus_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/adapters)
 target_compile_definitions(ominus_peers PRIVATE OMINUS_PEER_LIBRARIES="${peer_libraries_text}")
-target_link_libraries(ominus_peers PUBLIC ominus_core PRIVATE ominus_warnings)
+# peer.hpp and the adapters use lib's internals (the Euler angles, the rotation).
+target_link_libraries(ominus_peers PUBLIC ominus_core ominus_internal PRIVATE ominus_warnings)
 if(mrpt-poses_FOUND)
   target_link_libraries(ominus_peers PRIVATE mrpt::poses)
 endif()

@@ -14,6 +14,8 @@
 #include "ominus/oracle.hpp"
 #include "ominus/rotation.hpp"
 
+using ominus::detail::rotation_of;
+
 namespace ominus::props {
 namespace {
 
@@ -470,7 +472,8 @@ const std::vector<Property>& catalogue() {
        "(-)t and J(-) agree with the oracle within the implementation's claim: rotation, translation, J by output "
        "block",
        inverse_matches_oracle,
-       {"seed_as_printed", "jacobian_entry_flipped", "rotation_not_inverted", "translation_not_rotated", "yaw_offset"}},
+       {"paper_as_printed", "jacobian_entry_flipped", "rotation_not_inverted", "translation_not_rotated",
+        "yaw_offset"}},
       {"batch_entry_matches_oracle",
        "the batch entry's (-)t and J(-), with J and without, agree with the oracle pose by pose within the "
        "implementation's claim, on batches of every length up to 19 that mix every kind of pose",
@@ -496,22 +499,22 @@ const std::vector<Property>& catalogue() {
       {"jacobian_of_inverse_is_involutive",
        "J(-)((-)t) J(-)(t) = I away from gimbal lock",
        jacobian_of_inverse_is_involutive,
-       {"seed_as_printed", "jacobian_entry_flipped"},
+       {"paper_as_printed", "jacobian_entry_flipped"},
        Judges::jacobian},
       {"compose_and_inverse_jacobians_cancel",
        "J1(+) + J2(+) J(-) = 0 at (t, (-)t)",
        compose_and_inverse_jacobians_cancel,
-       {"seed_as_printed", "jacobian_entry_flipped", "compose_J1_entry_flipped", "compose_J2_entry_flipped"},
+       {"paper_as_printed", "jacobian_entry_flipped", "compose_J1_entry_flipped", "compose_J2_entry_flipped"},
        Judges::jacobian},
       {"first_order_taylor",
        "J(-) delta = (-)(t + delta) - (-)t to first order, row by row",
        first_order_taylor,
-       {"seed_as_printed", "jacobian_entry_flipped"},
+       {"paper_as_printed", "jacobian_entry_flipped"},
        Judges::jacobian},
       {"implementations_agree",
        "agrees with every other registered implementation within both claims",
        implementations_agree,
-       {"seed_as_printed", "jacobian_entry_flipped", "yaw_offset"}},
+       {"paper_as_printed", "jacobian_entry_flipped", "yaw_offset"}},
       {"compose_matches_oracle",
        "t1 (+) t2, J1(+) and J2(+) agree with the oracle within the implementation's claim for (+), concentrated "
        "on the output's gimbal lock: rotation, translation, J1 and J2 by output block",
@@ -556,7 +559,7 @@ const std::vector<Property>& catalogue() {
        "J(-)(t1 (+) t2) J2(+) = J1(+)((-)t2, (-)t1) J(-)(t2), away from gimbal lock",
        jacobian_of_inverse_across_compose,
        {"compose_J1_entry_flipped", "compose_J2_entry_flipped", "compose_J1_angle_entry_flipped",
-        "jacobian_entry_flipped", "seed_as_printed"},
+        "jacobian_entry_flipped", "paper_as_printed"},
        Judges::compose_jacobian},
       {"compose_first_order_taylor",
        "J1(+) d1 + J2(+) d2 = (t1 + d1) (+) (t2 + d2) - t1 (+) t2 to first order, row by row, along t1, t2 and both",

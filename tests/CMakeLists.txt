@@ -33,3 +33,11 @@ add_test(NAME tests.design_references_rejects_bad_ones
                  ${CMAKE_CURRENT_SOURCE_DIR}/design_references_bad.txt)
 set_tests_properties(tests.design_references_rejects_bad_ones PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(tests.design_references tests.design_references_rejects_bad_ones PROPERTIES LABELS names)
+# The shared libraries export their public API only (label `package`: what a
+# consumer links; a sanitizer's runtime adds symbols of its own).
+if(OMINUS_SHARED_LIBS)
+  add_test(NAME package.exported_symbols
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.sh ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.allow
+                   $<TARGET_FILE:ominus_core> $<TARGET_FILE:ominus_oracle>)
+  set_tests_properties(package.exported_symbols PROPERTIES LABELS package)
+endif()

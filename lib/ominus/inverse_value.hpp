@@ -1,6 +1,6 @@
 // The value of (-)t in double precision, as accurate as R's entries allow:
 // R's entries without cancellation next to the output's gimbal lock
-// (inverse_rotation.hpp), the angles of R^T from them (lock_angles.hpp), and
+// (inverse_rotation.hpp), the angles of R^T from them (near_lock_angles.hpp), and
 // p' = -R^T p (eq. 3 of the paper, docs/design.md §1.2).  Written once for the implementations that share it.
 #pragma once
 
@@ -8,11 +8,11 @@
 #include <cmath>
 
 #include "ominus/inverse_rotation.hpp"
-#include "ominus/lock_angles.hpp"
+#include "ominus/near_lock_angles.hpp"
 #include "ominus/pose.hpp"
 #include "ominus/transcendentals.hpp"
 
-namespace ominus {
+namespace ominus::detail {
 
 // Eq. 3 of the paper (docs/design.md §1.2): p' = -R^T p, whose components are -n.p, -o.p, -a.p.
 template <class S>
@@ -65,4 +65,4 @@ InverseValue evaluate_inverse(const Pose& t) {
   return evaluate_inverse<Math>(t, angle[0], angle[1], angle[2]);
 }
 
-}  // namespace ominus
+}  // namespace ominus::detail

@@ -1,5 +1,5 @@
 // The (+) kernel of the SIMD implementation: the closed form of
-// compose_form.hpp and the output of compose_lock.hpp on vectors of pairs,
+// compose_form.hpp and the output of compose_near_lock.hpp on vectors of pairs,
 // written once over the lane type V of simd_kernel.hpp and instantiated per
 // instruction set beside the (-)t kernel.  Lanes whose output is near lock
 // (c3 < kComposeExtendedBelowCosPitch: a small share of random pairs) get their
@@ -11,10 +11,13 @@
 #include <cstddef>
 #include <limits>
 
-#include "ominus/compose_lock.hpp"
+#include "ominus/compose_near_lock.hpp"
 #include "ominus/simd_kernel.hpp"
 
-namespace ominus::simd {
+namespace ominus::detail::simd {
+
+using namespace ::ominus::simd;  // the public rows and levels the kernels serve
+
 namespace kernel_detail {
 
 namespace {  // internal linkage, as in simd_kernel.hpp
@@ -115,4 +118,4 @@ void compose_rows_scalar(const ComposeRows& rows, std::size_t count);
 void compose_rows_avx2(const ComposeRows& rows, std::size_t count);
 void compose_rows_avx512(const ComposeRows& rows, std::size_t count);
 
-}  // namespace ominus::simd
+}  // namespace ominus::detail::simd
