@@ -35,7 +35,7 @@ grep -m 1 -A 1 "FAILED  \]" "$work/wrong.log" || true
    --samples 500 --no-mutation --out gate-check --junit gate.xml > gate-check.log 2>&1) ||
   { echo "FAIL: the consumer's gate against its own baseline"; cat "$work/gate-check.log"; exit 1; }
 xmllint --noout --schema "$source/cli/junit.xsd" "$work/gate.xml"
-grep -q 'name="inverse_matches_oracle__consumer_ypr_degrees (seed 1)"' "$work/gate.xml" ||
+grep -q 'name="inverse_matches_oracle__consumer_ypr_degrees (fixed seed)"' "$work/gate.xml" ||
   { echo "FAIL: gate.xml lacks the consumer's property"; exit 1; }
 
 # The link interface of ominus::ominus: Eigen only.
