@@ -66,8 +66,8 @@ void Implementation::inverse_many(std::span<const Pose> poses, std::span<PoseRes
   // Constructed in place from the returned value, so that the implementation
   // writes its result straight into out[i].  An assignment would copy it from
   // a temporary just written, double by double, with paired loads, which
-  // cannot be forwarded from those stores: a stall per pose, worth ~10% of
-  // analytic's time.  (PoseResult is trivially destructible.)
+  // cannot be forwarded from those stores: a stall per pose.  (PoseResult is
+  // trivially destructible.)
   static_assert(std::is_trivially_destructible_v<PoseResult>);
   for (std::size_t i = 0; i < poses.size(); ++i)
     ::new (static_cast<void*>(&out[i])) PoseResult(inverse(poses[i], with_jacobian ? &J_inv_t[i] : nullptr));

@@ -364,23 +364,20 @@ PoseResult numeric_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobia
 }
 
 // The value function is analytic's, so is the rotation claim.  The Jacobian
-// (error model at the top): median 110 u, 99.9 % below 2.6e3 u over 185 000
-// draws of the properties' pose mix with c' >= 1e-13, the same at every c';
-// the worst, a short theta' row, 2.3e5 u: the claim is 4.6 times that.  Below
-// c' = 1e-13 the steps can no longer shrink far enough.
+// (error model at the top) does not grow toward lock; its claim keeps a
+// margin over the worst short theta' row of the properties' pose mix
+// (reports/accuracy.md).  Below c' = 1e-13 the steps can no longer shrink
+// far enough.
 constexpr AccuracyClaim kAccuracy{.rotation_ulps = 16,
                                   .rotation_lock_power = 0,
                                   .jacobian_ulps = 0x1p20,
                                   .jacobian_lock_power = 0,
                                   .min_cos_pitch = 1e-13};
 
-// (+): the value function is analytic's (rotation at most 9.1 u measured).
-// The Jacobian, against the oracle on 1e5 pairs of the properties'
-// generator: at most 2.2e3 u where c3 > 0.45, 6e6 u at c3 ~ 1e-5 and 4.7e8 u
-// at c3 ~ 1e-10 (short rows of inputs at their own lock), 2.5e5 u at
-// c3 ~ 1e-13: at most 1.5e3 u/c3 by output block in every decade.  The claim
-// is 11 times that; below c3 = 1e-13 the steps cannot shrink far enough, as
-// for (-) (errors of 1e-2 and more from 1 - |a_x| ~ 1e-28 down).
+// (+): the value function is analytic's.  The Jacobian's error grows as
+// 1/c3 (short rows of inputs at their own lock); the claim keeps a margin
+// over it in every decade (reports/accuracy.md).  Below c3 = 1e-13 the steps
+// cannot shrink far enough, as for (-).
 constexpr AccuracyClaim kComposeAccuracy{.rotation_ulps = 16,
                                          .rotation_lock_power = 0,
                                          .jacobian_ulps = 0x1p14,

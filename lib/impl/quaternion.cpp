@@ -174,39 +174,33 @@ PoseResult quaternion_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jaco
   return result;
 }
 
-// Measured against the oracle on 4e6 draws of the property generators
-// (any_pose) and 2e5 poses spread over every decade of 1 - |a_x| down to 0.
 // Rotation: q carries a few ulps from the half-angle products; A and B keep
 // the errors of psi' and phi' correlated next to lock, so the rotation error
-// does not grow there: at most 12.4 u at any c'.
+// does not grow there.
 // Jacobian: the chain rule sums O(1/c') terms (d arg A, d arg B, with A
 // known to an absolute u only, a relative u/c'), so the angle rows carry an
 // absolute error ~u/c'^2 (psi', phi') and ~u/c' (theta'): a row-relative
-// error ~u/c', median 1.5 u/c', 99 % of draws below 35 u/c', flat over 30
-// decades of c'.  Rows that nearly vanish (the input next to its own lock
-// with psi or phi next to +-pi/2: entries that are products of small
-// cosines, which q does not resolve) keep that absolute error, so the
-// row-relative error has a 1/X tail: 1e-3 of draws above 280 u/c', 1e-4
-// above 2.7e3 u/c', the worst of 4e6 at 2.3e6 u/c'.  The constant is set by
-// that tail; exact coincidences (psi = theta = fl(pi/2)) exceed any
-// constant.  The status turns singular (c' rounds to 0) only below c' ~ 1e-15.
-// By output block (props/error_model.hpp), on 2e5 draws: median 1.4 u/c',
-// 99 % below 13 u/c', 99.9 % below 110 u/c', worst 1.3e5 u/c': the same tail.
+// error ~u/c', flat over every decade of c'.  Rows that nearly vanish (the
+// input next to its own lock with psi or phi next to +-pi/2: entries that are
+// products of small cosines, which q does not resolve) keep that absolute
+// error, so the row-relative error has a 1/X tail, and the constant is set by
+// that tail; exact coincidences (psi = theta = fl(pi/2)) exceed any constant.
+// The status turns singular only where c' rounds to 0.  The measured errors
+// by decade of c' are in reports/accuracy.md.
 constexpr AccuracyClaim kAccuracy{.rotation_ulps = 32,
                                   .rotation_lock_power = 0,
                                   .jacobian_ulps = 8e6,
                                   .jacobian_lock_power = 1,
                                   .min_cos_pitch = 1e-14};
 
-// (+), measured against the oracle on 3e5 pairs of the properties'
-// generator.  Rotation: at most 10.6 u at any c3 (q3's errors move roll3 and
-// yaw3 together, as for (-)).  Jacobian: d(angles)/dq3 is O(1/c3) with a
-// relative error u/c3 (A or B small, known to an absolute u), so the angle
-// rows carry an absolute error ~u/c3^2; where the angle block is O(1) (an
-// input at its own lock, which the pairs whose pitches sum to +-pi/2 always
-// have) that is its relative error: at most 6.1 u/c3^2 by output block, 3.2
-// below 1 - |a_x| = 0.1.  The claim is 5 times that, where it says something
-// (c3 >= 1e-7, as kClosedFormClaim's).
+// (+).  Rotation: q3's errors move roll3 and yaw3 together, as for (-), so
+// the rotation error does not grow next to lock.  Jacobian: d(angles)/dq3 is
+// O(1/c3) with a relative error u/c3 (A or B small, known to an absolute u),
+// so the angle rows carry an absolute error ~u/c3^2; where the angle block is
+// O(1) (an input at its own lock, which the pairs whose pitches sum to
+// +-pi/2 always have) that is its relative error.  The claim holds where it
+// says something (c3 >= 1e-7, as kClosedFormClaim's), with a margin over the
+// errors of reports/accuracy.md.
 constexpr AccuracyClaim kComposeAccuracy{.rotation_ulps = 32,
                                          .rotation_lock_power = 0,
                                          .jacobian_ulps = 32,
