@@ -126,7 +126,7 @@ ominus_use_header_peers(ominus_peers)
 # report (report/): the measuring, the results it produces, their Markdown.
 # Part of the verification engine: it uses ominus::verify, and the tool calls it.
 add_library(ominus_peers_report STATIC
-  judging/lock_sweep.cpp judging/angle_ranges.cpp judging/peer_notes.cpp
+  judging/near_lock_sweep.cpp judging/angle_ranges.cpp judging/peer_notes.cpp
   report/measure_peers.cpp report/peers_watch.cpp report/peers_markdown.cpp report/peers_report.cpp)
 # adapters/: peer.hpp, the claim every peer is held to, which the report states.
 target_include_directories(ominus_peers_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/judging ${CMAKE_CURRENT_SOURCE_DIR}/report

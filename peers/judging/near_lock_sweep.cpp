@@ -1,4 +1,4 @@
-#include "lock_sweep.hpp"
+#include "near_lock_sweep.hpp"
 
 #include <array>
 #include <cmath>
@@ -62,7 +62,7 @@ double rotation_error_of(const PoseResult& r, const Pose& exact) {
 }
 
 // The verdicts from the points, in the grid's order (by decade).
-void summarize(LockSweep& sweep) {
+void summarize(NearLockSweep& sweep) {
   // A non-finite pose (NaN error) is never safe, and worse than any finite error.
   const auto& points = sweep.points;
   const auto worse = [](double a, double b) { return std::isnan(a) ? !std::isnan(b) : a > b; };
@@ -79,8 +79,8 @@ void summarize(LockSweep& sweep) {
 
 }  // namespace
 
-LockSweep sweep_lock(const Implementation& implementation) {
-  LockSweep sweep;
+NearLockSweep sweep_lock(const Implementation& implementation) {
+  NearLockSweep sweep;
   for (int decade = kFarthestDecade; decade <= kClosestDecade; ++decade)
     for (const double pole : {1.0, -1.0})
       for (const auto& [out_roll, out_yaw] : kDirections) {
@@ -93,8 +93,8 @@ LockSweep sweep_lock(const Implementation& implementation) {
   return sweep;
 }
 
-LockSweep sweep_compose_lock(const Implementation& implementation) {
-  LockSweep sweep;
+NearLockSweep sweep_compose_lock(const Implementation& implementation) {
+  NearLockSweep sweep;
   for (int decade = kFarthestDecade; decade <= kClosestDecade; ++decade)
     for (const double pole : {1.0, -1.0})
       for (std::size_t direction = 0; direction < kDirections.size(); ++direction) {

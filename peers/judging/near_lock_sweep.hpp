@@ -16,7 +16,7 @@ namespace ominus::peer {
 // The tolerance of "safe": the rotation within 1e-12 rad of the exact one.
 inline constexpr double kSafeRotationError = 1e-12;
 
-struct LockSweepPoint {
+struct NearLockSweepPoint {
   int decade;  // of the grid: the output was made at 1 - |a_x| = 10^-decade
   Pose input;                        // t, or t1 of (+)
   std::optional<Pose> second_input;  // t2 of (+)
@@ -24,8 +24,8 @@ struct LockSweepPoint {
   double rotation_error;  // geodesic angle to the oracle's rotation [rad]; NaN if the pose is not finite
 };
 
-struct LockSweep {
-  std::vector<LockSweepPoint> points;  // by decade, then pole and direction
+struct NearLockSweep {
+  std::vector<NearLockSweepPoint> points;  // by decade, then pole and direction
   // The smallest grid distance down to which every point, from 1e-1 on, is
   // within kSafeRotationError (none when not even 1e-1 is), and the worst
   // error at any point closer to lock than that (NaN if one is not finite; 0
@@ -36,10 +36,10 @@ struct LockSweep {
   std::size_t worst = 0;                    // the point of the largest error (a NaN one first)
 };
 
-LockSweep sweep_lock(const Implementation& implementation);
+NearLockSweep sweep_lock(const Implementation& implementation);
 
 // The same for its (+) (implementation.compose, not null): each direction of
 // approach from its own generic t1, t2 the angles of R1^T R3 for the output R3.
-LockSweep sweep_compose_lock(const Implementation& implementation);
+NearLockSweep sweep_compose_lock(const Implementation& implementation);
 
 }  // namespace ominus::peer

@@ -109,7 +109,7 @@ std::vector<LockVerdict> lock_verdicts(const std::vector<const Subject*>& measur
   for (const Subject* s : measured) {
     const Implementation& impl = *implementation_named(s->name);
     AngleRanges mixed_ranges = angle_ranges(impl, mixed.poses, mixed_truth);
-    LockSweep sweep = sweep_lock(impl);
+    NearLockSweep sweep = sweep_lock(impl);
     verdicts.push_back(
         {s, std::move(sweep), std::move(mixed_ranges), angle_ranges(impl, generic.poses, generic_truth)});
   }

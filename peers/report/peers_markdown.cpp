@@ -56,7 +56,7 @@ std::string pose_text(const Pose& t) {
 }
 
 // A sweep point's input: t, or t1 and t2 of (+).
-std::string input_text(const LockSweepPoint& p) {
+std::string input_text(const NearLockSweepPoint& p) {
   if (!p.second_input) return "t = `" + pose_text(p.input) + "`";
   return "t1 = `" + pose_text(p.input) + "`, t2 = `" + pose_text(*p.second_input) + "`";
 }
@@ -69,17 +69,17 @@ std::string range_text(const AngleRanges& r, int angle) {
   return text + "]";
 }
 
-std::string safe_down_to_text(const LockSweep& sweep) {
+std::string safe_down_to_text(const NearLockSweep& sweep) {
   return sweep.safe_down_to ? sci(*sweep.safe_down_to, 0) : std::string("not even 1e-1");
 }
 
-std::string worst_below_text(const LockSweep& sweep) {
+std::string worst_below_text(const NearLockSweep& sweep) {
   return sweep.first_unsafe ? sci(sweep.worst_below, 1) : std::string("-");
 }
 
 // The sweeps side by side: the worst error of each decade's 8 points (4 directions, 2 poles).
 void sweep_table(std::ostream& md, const std::string& title,
-                 const std::vector<std::pair<const Subject*, const LockSweep*>>& sweeps) {
+                 const std::vector<std::pair<const Subject*, const NearLockSweep*>>& sweeps) {
   md << "\n### " << title << "\n\n"
      << "Each row: the 8 inputs (4 directions, 2 poles) made at that 1 - |a_x|; the distance the oracle measures "
      << "for them may differ below 1e-30, where the double input cannot express it. NaN: a non-finite pose.\n\n"
@@ -104,10 +104,10 @@ void sweep_table(std::ostream& md, const std::string& title,
 }
 
 // One sweep's verdict as a list item: down to where, the first point beyond and the worst.
-void sweep_details(std::ostream& md, const LockSweep& sweep) {
+void sweep_details(std::ostream& md, const NearLockSweep& sweep) {
   if (sweep.first_unsafe) {
-    const LockSweepPoint& p = sweep.points[*sweep.first_unsafe];
-    const LockSweepPoint& w = sweep.points[sweep.worst];
+    const NearLockSweepPoint& p = sweep.points[*sweep.first_unsafe];
+    const NearLockSweepPoint& w = sweep.points[sweep.worst];
     md << "- Rotation within " << sci(kSafeRotationError, 0) << " rad down to 1 - |a_x| = "
        << (sweep.safe_down_to ? sci(*sweep.safe_down_to, 0) : std::string("(not even 1e-1)"))
        << "; the first point beyond: 1 - |a_x| = " << sci(p.distance, 2) << ", error " << sci(p.rotation_error, 2)
@@ -171,7 +171,7 @@ void verdicts_table(std::ostream& md, const PeersResults& results) {
 // them for canonical ones gets, and (checked by hand, peer_notes.cpp) the cause and what to do instead.
 void per_peer_verdicts(std::ostream& md, const PeersResults& results) {
   md << "\n## Verdicts per peer\n\n"
-     << "**Safe down to**: a sweep over the output's distance to lock 1 - |a_x| (peers/judging/lock_sweep.cpp): one "
+     << "**Safe down to**: a sweep over the output's distance to lock 1 - |a_x| (peers/judging/near_lock_sweep.cpp): one "
      << "input per decade from 1e-1 to 1e-32, "
      << "4 directions of approach (output roll and yaw), both poles, the rotation "
      << "against the oracle; the smallest distance down to which every point from 1e-1 on is within "
@@ -190,7 +190,7 @@ void per_peer_verdicts(std::ostream& md, const PeersResults& results) {
        << ranges.non_canonical << " of " << ranges.cases << " (" << ranges.minus_pi << " only by a -pi) | "
        << sci(v.generic_ranges.max_angle_difference, 1) << " |\n";
   }
-  std::vector<std::pair<const Subject*, const LockSweep*>> sweeps;
+  std::vector<std::pair<const Subject*, const NearLockSweep*>> sweeps;
   for (const LockVerdict& v : results.lock_verdicts) sweeps.emplace_back(v.subject, &v.sweep);
   sweep_table(md, "The sweep to lock: rotation error by decade, max [rad]", sweeps);
   for (const LockVerdict& v : results.lock_verdicts) {
@@ -210,15 +210,15 @@ void per_peer_verdicts(std::ostream& md, const PeersResults& results) {
 void compose_lock_verdicts(std::ostream& md, const ComposeResults& compose) {
   md << "\n## (+): verdicts per peer\n\n"
      << "**Safe down to**, for t1 (+) t2: the same sweep over the distance to lock 1 - |a_x| of the output t1 (+) t2 "
-     << "(peers/judging/lock_sweep.cpp): one pair per decade from 1e-1 to 1e-32, 4 directions of approach (output "
+     << "(peers/judging/near_lock_sweep.cpp): one pair per decade from 1e-1 to 1e-32, 4 directions of approach (output "
      << "roll and yaw, each from its own generic t1, t2 the angles of R1^T R3), both poles, the rotation against the "
      << "oracle; the smallest distance down to which every point from 1e-1 on is within " << sci(kSafeRotationError, 0)
      << " rad, and the worst error at any point closer to lock. Only the peers that "
      << "provide a (+); `analytic` is ours, for scale.\n\n"
      << "| subject | safe down to 1 - \\|a_x\\| = | worst error below [rad] |\n|---|---|---|\n";
-  std::vector<std::pair<const Subject*, const LockSweep*>> table;
+  std::vector<std::pair<const Subject*, const NearLockSweep*>> table;
   for (std::size_t i = 0; i < compose.composing.size(); ++i) {
-    const LockSweep& sweep = compose.lock_sweeps[i];
+    const NearLockSweep& sweep = compose.lock_sweeps[i];
     md << "| " << compose.composing[i]->name << " | " << safe_down_to_text(sweep) << " | " << worst_below_text(sweep)
        << " |\n";
     table.emplace_back(compose.composing[i], &sweep);

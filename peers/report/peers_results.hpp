@@ -15,7 +15,7 @@
 #include "angle_ranges.hpp"
 #include "check.hpp"
 #include "gate/baseline.hpp"
-#include "lock_sweep.hpp"
+#include "near_lock_sweep.hpp"
 #include "ominus/implementation.hpp"
 #include "properties.hpp"
 #include "report/accuracy.hpp"
@@ -35,7 +35,7 @@ struct Verdict {
 // One subject next to lock and in its angles.
 struct LockVerdict {
   const props::Subject* subject;
-  LockSweep sweep;
+  NearLockSweep sweep;
   AngleRanges mixed_ranges;    // over the mixed poses
   AngleRanges generic_ranges;  // over the generic poses: what reading the angles as canonical costs
 };
@@ -43,7 +43,7 @@ struct LockVerdict {
 // (+), for the subjects that provide one; every vector in the order of `composing`.
 struct ComposeResults {
   std::vector<const props::Subject*> composing;  // analytic, for scale, and the peers with a (+)
-  std::vector<LockSweep> lock_sweeps;            // to the lock of t1 (+) t2
+  std::vector<NearLockSweep> lock_sweeps;            // to the lock of t1 (+) t2
   std::size_t generic_pairs = 0;
   double closest_generic_pair = 1;  // the smallest 1 - |a_x| of t1 (+) t2 over the generic pairs
   std::vector<verify::ComposeAccuracy> generic_accuracy;
