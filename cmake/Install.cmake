@@ -30,7 +30,7 @@ install(FILES "${PROJECT_BINARY_DIR}/ominusConfig.cmake" "${PROJECT_BINARY_DIR}/
 # pkg-config: the plain library (Eigen through its own eigen3.pc).
 configure_file(cmake/ominus.pc.in "${PROJECT_BINARY_DIR}/ominus.pc" @ONLY)
 install(FILES "${PROJECT_BINARY_DIR}/ominus.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
-install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md LICENSE CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # cpack -G DEB: the same tree as a Debian package, with Debian's names for
 # what the installed files need.
