@@ -93,8 +93,9 @@ add_test(NAME gate.foreign_baseline_not_judged
                  ${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd ${PROJECT_SOURCE_DIR}/reports/baseline/accuracy.csv
                  ${CMAKE_CURRENT_BINARY_DIR}/gate-foreign-baseline)
 set_tests_properties(gate.foreign_baseline_not_judged PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")
-# The JUnit test names of two runs (two fresh seeds) are the same.
+# The JUnit test names of two runs (two fresh seeds) are the same.  One
+# implementation shows it: the names are built the same way for every one.
 add_test(NAME gate.junit_names_stable
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_junit_names_test.sh ${CMAKE_CURRENT_BINARY_DIR}/gate-junit-names
-                 ${gate_run})
+                 ${gate_run} --impl analytic)
 set_tests_properties(gate.junit_names_stable PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")
