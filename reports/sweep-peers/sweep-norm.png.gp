@@ -18,70 +18,36 @@ set x2tics font ',8' ('10^{-1}' 0.00501256, '10^{-2}' 5.00013e-05, '10^{-3}' 5e-
 set multiplot layout 3,2 title 'Frobenius norm of J vs distance to gimbal lock (first direction of each approach)' font ',13'
 set title 'output\_lock: 8 directions'
 plot 'sweep-plot.dat' index 0 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 0 using 6:7 with linespoints lw 4.8 pt 4 ps 0.6 lc rgb '#1b9e77' title 'analytic', \
-     'sweep-plot.dat' index 1 using 6:7 with linespoints lw 4.5 pt 6 ps 0.6 lc rgb '#d95f02' title 'mrpt\_cpose3d', \
-     'sweep-plot.dat' index 2 using 6:7 with linespoints lw 4.2 pt 8 ps 0.6 lc rgb '#7570b3' title 'mrpt\_pdf\_gaussian (110 non-finite)', \
-     'sweep-plot.dat' index 3 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' title 'ceres\_jet\_value', \
-     'sweep-plot.dat' index 4 using 6:7 with linespoints lw 3.4 pt 12 ps 0.6 lc rgb '#66a61e' title 'ceres\_rotation', \
-     'sweep-plot.dat' index 5 using 6:7 with linespoints lw 3.1 pt 14 ps 0.6 lc rgb '#e6ab02' title 'kdl\_frame', \
-     'sweep-plot.dat' index 6 using 6:7 with linespoints lw 2.8 pt 4 ps 0.6 lc rgb '#a6761d' title 'tf2\_transform', \
-     'sweep-plot.dat' index 7 using 6:7 with linespoints lw 2.4 pt 6 ps 0.6 lc rgb '#1b9e77' title 'bullet\_euler\_zyx', \
-     'sweep-plot.dat' index 8 using 6:7 with linespoints lw 2.0 pt 8 ps 0.6 lc rgb '#d95f02' title 'bullet\_euler\_ypr', \
-     'sweep-plot.dat' index 9 using 6:7 with linespoints lw 1.7 pt 10 ps 0.6 lc rgb '#7570b3' title 'urdf\_rotation', \
-     'sweep-plot.dat' index 10 using 6:7 with linespoints lw 1.4 pt 12 ps 0.6 lc rgb '#e7298a' title 'eigen\_euler\_angles', \
-     'sweep-plot.dat' index 11 using 6:7 with linespoints lw 1.0 pt 14 ps 0.6 lc rgb '#66a61e' title 'eigen\_euler\_system'
+     'sweep-plot.dat' index 0 using 6:7 with linespoints lw 4.85 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 2 using 6:7 with linespoints lw 4.15 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian (110 non-finite)', \
+     'sweep-plot.dat' index 3 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value', \
+     'sweep-plot.dat' index 4 using 6:7 with linespoints lw 3.45 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'ceres\_rotation'
 set title 'pitch\_family: 6 directions'
 plot 'sweep-plot.dat' index 12 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 12 using 6:7 with linespoints lw 4.8 pt 4 ps 0.6 lc rgb '#1b9e77' title 'analytic', \
-     'sweep-plot.dat' index 13 using 6:7 with linespoints lw 4.5 pt 6 ps 0.6 lc rgb '#d95f02' title 'mrpt\_cpose3d', \
-     'sweep-plot.dat' index 14 using 6:7 with linespoints lw 4.2 pt 8 ps 0.6 lc rgb '#7570b3' title 'mrpt\_pdf\_gaussian (14 non-finite)', \
-     'sweep-plot.dat' index 15 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' title 'ceres\_jet\_value', \
-     'sweep-plot.dat' index 16 using 6:7 with linespoints lw 3.4 pt 12 ps 0.6 lc rgb '#66a61e' title 'ceres\_rotation', \
-     'sweep-plot.dat' index 17 using 6:7 with linespoints lw 3.1 pt 14 ps 0.6 lc rgb '#e6ab02' title 'kdl\_frame', \
-     'sweep-plot.dat' index 18 using 6:7 with linespoints lw 2.8 pt 4 ps 0.6 lc rgb '#a6761d' title 'tf2\_transform', \
-     'sweep-plot.dat' index 19 using 6:7 with linespoints lw 2.4 pt 6 ps 0.6 lc rgb '#1b9e77' title 'bullet\_euler\_zyx', \
-     'sweep-plot.dat' index 20 using 6:7 with linespoints lw 2.0 pt 8 ps 0.6 lc rgb '#d95f02' title 'bullet\_euler\_ypr', \
-     'sweep-plot.dat' index 21 using 6:7 with linespoints lw 1.7 pt 10 ps 0.6 lc rgb '#7570b3' title 'urdf\_rotation', \
-     'sweep-plot.dat' index 22 using 6:7 with linespoints lw 1.4 pt 12 ps 0.6 lc rgb '#e7298a' title 'eigen\_euler\_angles', \
-     'sweep-plot.dat' index 23 using 6:7 with linespoints lw 1.0 pt 14 ps 0.6 lc rgb '#66a61e' title 'eigen\_euler\_system'
+     'sweep-plot.dat' index 12 using 6:7 with linespoints lw 4.85 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 14 using 6:7 with linespoints lw 4.15 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian (14 non-finite)', \
+     'sweep-plot.dat' index 15 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value', \
+     'sweep-plot.dat' index 16 using 6:7 with linespoints lw 3.45 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'ceres\_rotation'
 set title 'roll\_yaw\_family: 6 directions'
 plot 'sweep-plot.dat' index 24 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 24 using 6:7 with linespoints lw 4.8 pt 4 ps 0.6 lc rgb '#1b9e77' title 'analytic', \
-     'sweep-plot.dat' index 25 using 6:7 with linespoints lw 4.5 pt 6 ps 0.6 lc rgb '#d95f02' title 'mrpt\_cpose3d', \
-     'sweep-plot.dat' index 26 using 6:7 with linespoints lw 4.2 pt 8 ps 0.6 lc rgb '#7570b3' title 'mrpt\_pdf\_gaussian (10 non-finite)', \
-     'sweep-plot.dat' index 27 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' title 'ceres\_jet\_value', \
-     'sweep-plot.dat' index 28 using 6:7 with linespoints lw 3.4 pt 12 ps 0.6 lc rgb '#66a61e' title 'ceres\_rotation (1 non-finite)', \
-     'sweep-plot.dat' index 29 using 6:7 with linespoints lw 3.1 pt 14 ps 0.6 lc rgb '#e6ab02' title 'kdl\_frame', \
-     'sweep-plot.dat' index 30 using 6:7 with linespoints lw 2.8 pt 4 ps 0.6 lc rgb '#a6761d' title 'tf2\_transform', \
-     'sweep-plot.dat' index 31 using 6:7 with linespoints lw 2.4 pt 6 ps 0.6 lc rgb '#1b9e77' title 'bullet\_euler\_zyx', \
-     'sweep-plot.dat' index 32 using 6:7 with linespoints lw 2.0 pt 8 ps 0.6 lc rgb '#d95f02' title 'bullet\_euler\_ypr', \
-     'sweep-plot.dat' index 33 using 6:7 with linespoints lw 1.7 pt 10 ps 0.6 lc rgb '#7570b3' title 'urdf\_rotation', \
-     'sweep-plot.dat' index 34 using 6:7 with linespoints lw 1.4 pt 12 ps 0.6 lc rgb '#e7298a' title 'eigen\_euler\_angles', \
-     'sweep-plot.dat' index 35 using 6:7 with linespoints lw 1.0 pt 14 ps 0.6 lc rgb '#66a61e' title 'eigen\_euler\_system'
+     'sweep-plot.dat' index 24 using 6:7 with linespoints lw 4.85 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 26 using 6:7 with linespoints lw 4.15 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian (10 non-finite)', \
+     'sweep-plot.dat' index 27 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value', \
+     'sweep-plot.dat' index 28 using 6:7 with linespoints lw 3.45 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'ceres\_rotation (1 non-finite)'
 set title 'input\_lock: 6 directions ({/Symbol q} = input pitch)'
 plot 'sweep-plot.dat' index 36 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 36 using 6:7 with linespoints lw 4.8 pt 4 ps 0.6 lc rgb '#1b9e77' title 'analytic', \
-     'sweep-plot.dat' index 37 using 6:7 with linespoints lw 4.5 pt 6 ps 0.6 lc rgb '#d95f02' title 'mrpt\_cpose3d', \
-     'sweep-plot.dat' index 38 using 6:7 with linespoints lw 4.2 pt 8 ps 0.6 lc rgb '#7570b3' title 'mrpt\_pdf\_gaussian (6 non-finite)', \
-     'sweep-plot.dat' index 39 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' title 'ceres\_jet\_value', \
-     'sweep-plot.dat' index 40 using 6:7 with linespoints lw 3.4 pt 12 ps 0.6 lc rgb '#66a61e' title 'ceres\_rotation', \
-     'sweep-plot.dat' index 41 using 6:7 with linespoints lw 3.1 pt 14 ps 0.6 lc rgb '#e6ab02' title 'kdl\_frame', \
-     'sweep-plot.dat' index 42 using 6:7 with linespoints lw 2.8 pt 4 ps 0.6 lc rgb '#a6761d' title 'tf2\_transform', \
-     'sweep-plot.dat' index 43 using 6:7 with linespoints lw 2.4 pt 6 ps 0.6 lc rgb '#1b9e77' title 'bullet\_euler\_zyx', \
-     'sweep-plot.dat' index 44 using 6:7 with linespoints lw 2.0 pt 8 ps 0.6 lc rgb '#d95f02' title 'bullet\_euler\_ypr', \
-     'sweep-plot.dat' index 45 using 6:7 with linespoints lw 1.7 pt 10 ps 0.6 lc rgb '#7570b3' title 'urdf\_rotation', \
-     'sweep-plot.dat' index 46 using 6:7 with linespoints lw 1.4 pt 12 ps 0.6 lc rgb '#e7298a' title 'eigen\_euler\_angles', \
-     'sweep-plot.dat' index 47 using 6:7 with linespoints lw 1.0 pt 14 ps 0.6 lc rgb '#66a61e' title 'eigen\_euler\_system'
+     'sweep-plot.dat' index 36 using 6:7 with linespoints lw 4.85 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 38 using 6:7 with linespoints lw 4.15 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian (6 non-finite)', \
+     'sweep-plot.dat' index 39 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value', \
+     'sweep-plot.dat' index 40 using 6:7 with linespoints lw 3.45 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'ceres\_rotation'
 set title 'compose\_output\_lock: 8 directions'
 plot 'sweep-plot.dat' index 48 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 48 using 6:7 with linespoints lw 4.8 pt 4 ps 0.6 lc rgb '#1b9e77' title 'analytic', \
-     'sweep-plot.dat' index 50 using 6:7 with linespoints lw 4.2 pt 8 ps 0.6 lc rgb '#7570b3' title 'mrpt\_pdf\_gaussian', \
-     'sweep-plot.dat' index 51 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' title 'ceres\_jet\_value', \
-     'sweep-plot.dat' index 53 using 6:7 with linespoints lw 3.1 pt 14 ps 0.6 lc rgb '#e6ab02' title 'kdl\_frame'
+     'sweep-plot.dat' index 48 using 6:7 with linespoints lw 4.85 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 50 using 6:7 with linespoints lw 4.15 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian', \
+     'sweep-plot.dat' index 51 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value'
 set title 'compose\_pitch\_sum: 6 directions'
 plot 'sweep-plot.dat' index 60 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 60 using 6:7 with linespoints lw 4.8 pt 4 ps 0.6 lc rgb '#1b9e77' title 'analytic', \
-     'sweep-plot.dat' index 62 using 6:7 with linespoints lw 4.2 pt 8 ps 0.6 lc rgb '#7570b3' title 'mrpt\_pdf\_gaussian', \
-     'sweep-plot.dat' index 63 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' title 'ceres\_jet\_value', \
-     'sweep-plot.dat' index 65 using 6:7 with linespoints lw 3.1 pt 14 ps 0.6 lc rgb '#e6ab02' title 'kdl\_frame'
+     'sweep-plot.dat' index 60 using 6:7 with linespoints lw 4.85 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 62 using 6:7 with linespoints lw 4.15 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian', \
+     'sweep-plot.dat' index 63 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value'
 unset multiplot

@@ -18,54 +18,54 @@ set x2tics font ',8' ('10^{-1}' 0.00501256, '10^{-2}' 5.00013e-05, '10^{-3}' 5e-
 set multiplot layout 3,2 title 'Frobenius norm of J vs distance to gimbal lock (first direction of each approach)' font ',13'
 set title 'output\_lock: 8 directions'
 plot 'sweep-plot.dat' index 0 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 0 using 6:7 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' title 'reference (253 non-finite)', \
-     'sweep-plot.dat' index 1 using 6:7 with linespoints lw 2.8 pt 6 ps 0.6 lc rgb '#d95f02' title 'analytic', \
-     'sweep-plot.dat' index 2 using 6:7 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' title 'autodiff', \
-     'sweep-plot.dat' index 3 using 6:7 with linespoints lw 2.0 pt 10 ps 0.6 lc rgb '#e7298a' title 'kinematic', \
-     'sweep-plot.dat' index 4 using 6:7 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' title 'numeric', \
-     'sweep-plot.dat' index 5 using 6:7 with linespoints lw 1.4 pt 14 ps 0.6 lc rgb '#e6ab02' title 'quaternion', \
-     'sweep-plot.dat' index 6 using 6:7 with linespoints lw 1.0 pt 4 ps 0.6 lc rgb '#a6761d' title 'simd'
+     'sweep-plot.dat' index 0 using 6:7 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'reference (253 non-finite)', \
+     'sweep-plot.dat' index 1 using 6:7 with linespoints lw 2.75 pt 6 ps 0.6 lc rgb '#d95f02' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 2 using 6:7 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'autodiff', \
+     'sweep-plot.dat' index 3 using 6:7 with linespoints lw 2.05 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'kinematic', \
+     'sweep-plot.dat' index 4 using 6:7 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'numeric', \
+     'sweep-plot.dat' index 5 using 6:7 with linespoints lw 1.35 pt 14 ps 0.6 lc rgb '#e6ab02' dt 1 title 'quaternion', \
+     'sweep-plot.dat' index 6 using 6:7 with linespoints lw 1 pt 4 ps 0.6 lc rgb '#a6761d' dt 1 title 'simd'
 set title 'pitch\_family: 6 directions'
 plot 'sweep-plot.dat' index 7 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 7 using 6:7 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' title 'reference (193 non-finite)', \
-     'sweep-plot.dat' index 8 using 6:7 with linespoints lw 2.8 pt 6 ps 0.6 lc rgb '#d95f02' title 'analytic', \
-     'sweep-plot.dat' index 9 using 6:7 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' title 'autodiff', \
-     'sweep-plot.dat' index 10 using 6:7 with linespoints lw 2.0 pt 10 ps 0.6 lc rgb '#e7298a' title 'kinematic', \
-     'sweep-plot.dat' index 11 using 6:7 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' title 'numeric', \
-     'sweep-plot.dat' index 12 using 6:7 with linespoints lw 1.4 pt 14 ps 0.6 lc rgb '#e6ab02' title 'quaternion', \
-     'sweep-plot.dat' index 13 using 6:7 with linespoints lw 1.0 pt 4 ps 0.6 lc rgb '#a6761d' title 'simd'
+     'sweep-plot.dat' index 7 using 6:7 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'reference (193 non-finite)', \
+     'sweep-plot.dat' index 8 using 6:7 with linespoints lw 2.75 pt 6 ps 0.6 lc rgb '#d95f02' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 9 using 6:7 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'autodiff', \
+     'sweep-plot.dat' index 10 using 6:7 with linespoints lw 2.05 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'kinematic', \
+     'sweep-plot.dat' index 11 using 6:7 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'numeric', \
+     'sweep-plot.dat' index 12 using 6:7 with linespoints lw 1.35 pt 14 ps 0.6 lc rgb '#e6ab02' dt 1 title 'quaternion', \
+     'sweep-plot.dat' index 13 using 6:7 with linespoints lw 1 pt 4 ps 0.6 lc rgb '#a6761d' dt 1 title 'simd'
 set title 'roll\_yaw\_family: 6 directions'
 plot 'sweep-plot.dat' index 14 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 14 using 6:7 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' title 'reference (194 non-finite)', \
-     'sweep-plot.dat' index 15 using 6:7 with linespoints lw 2.8 pt 6 ps 0.6 lc rgb '#d95f02' title 'analytic', \
-     'sweep-plot.dat' index 16 using 6:7 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' title 'autodiff', \
-     'sweep-plot.dat' index 17 using 6:7 with linespoints lw 2.0 pt 10 ps 0.6 lc rgb '#e7298a' title 'kinematic', \
-     'sweep-plot.dat' index 18 using 6:7 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' title 'numeric', \
-     'sweep-plot.dat' index 19 using 6:7 with linespoints lw 1.4 pt 14 ps 0.6 lc rgb '#e6ab02' title 'quaternion (2 non-finite)', \
-     'sweep-plot.dat' index 20 using 6:7 with linespoints lw 1.0 pt 4 ps 0.6 lc rgb '#a6761d' title 'simd'
+     'sweep-plot.dat' index 14 using 6:7 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'reference (194 non-finite)', \
+     'sweep-plot.dat' index 15 using 6:7 with linespoints lw 2.75 pt 6 ps 0.6 lc rgb '#d95f02' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 16 using 6:7 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'autodiff', \
+     'sweep-plot.dat' index 17 using 6:7 with linespoints lw 2.05 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'kinematic', \
+     'sweep-plot.dat' index 18 using 6:7 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'numeric', \
+     'sweep-plot.dat' index 19 using 6:7 with linespoints lw 1.35 pt 14 ps 0.6 lc rgb '#e6ab02' dt 1 title 'quaternion (2 non-finite)', \
+     'sweep-plot.dat' index 20 using 6:7 with linespoints lw 1 pt 4 ps 0.6 lc rgb '#a6761d' dt 1 title 'simd'
 set title 'input\_lock: 6 directions ({/Symbol q} = input pitch)'
 plot 'sweep-plot.dat' index 21 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 21 using 6:7 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' title 'reference', \
-     'sweep-plot.dat' index 22 using 6:7 with linespoints lw 2.8 pt 6 ps 0.6 lc rgb '#d95f02' title 'analytic', \
-     'sweep-plot.dat' index 23 using 6:7 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' title 'autodiff', \
-     'sweep-plot.dat' index 24 using 6:7 with linespoints lw 2.0 pt 10 ps 0.6 lc rgb '#e7298a' title 'kinematic', \
-     'sweep-plot.dat' index 25 using 6:7 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' title 'numeric', \
-     'sweep-plot.dat' index 26 using 6:7 with linespoints lw 1.4 pt 14 ps 0.6 lc rgb '#e6ab02' title 'quaternion', \
-     'sweep-plot.dat' index 27 using 6:7 with linespoints lw 1.0 pt 4 ps 0.6 lc rgb '#a6761d' title 'simd'
+     'sweep-plot.dat' index 21 using 6:7 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'reference', \
+     'sweep-plot.dat' index 22 using 6:7 with linespoints lw 2.75 pt 6 ps 0.6 lc rgb '#d95f02' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 23 using 6:7 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'autodiff', \
+     'sweep-plot.dat' index 24 using 6:7 with linespoints lw 2.05 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'kinematic', \
+     'sweep-plot.dat' index 25 using 6:7 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'numeric', \
+     'sweep-plot.dat' index 26 using 6:7 with linespoints lw 1.35 pt 14 ps 0.6 lc rgb '#e6ab02' dt 1 title 'quaternion', \
+     'sweep-plot.dat' index 27 using 6:7 with linespoints lw 1 pt 4 ps 0.6 lc rgb '#a6761d' dt 1 title 'simd'
 set title 'compose\_output\_lock: 8 directions'
 plot 'sweep-plot.dat' index 28 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 28 using 6:7 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' title 'reference', \
-     'sweep-plot.dat' index 29 using 6:7 with linespoints lw 2.8 pt 6 ps 0.6 lc rgb '#d95f02' title 'analytic', \
-     'sweep-plot.dat' index 30 using 6:7 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' title 'autodiff', \
-     'sweep-plot.dat' index 32 using 6:7 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' title 'numeric', \
-     'sweep-plot.dat' index 33 using 6:7 with linespoints lw 1.4 pt 14 ps 0.6 lc rgb '#e6ab02' title 'quaternion', \
-     'sweep-plot.dat' index 34 using 6:7 with linespoints lw 1.0 pt 4 ps 0.6 lc rgb '#a6761d' title 'simd'
+     'sweep-plot.dat' index 28 using 6:7 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'reference', \
+     'sweep-plot.dat' index 29 using 6:7 with linespoints lw 2.75 pt 6 ps 0.6 lc rgb '#d95f02' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 30 using 6:7 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'autodiff', \
+     'sweep-plot.dat' index 32 using 6:7 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'numeric', \
+     'sweep-plot.dat' index 33 using 6:7 with linespoints lw 1.35 pt 14 ps 0.6 lc rgb '#e6ab02' dt 1 title 'quaternion', \
+     'sweep-plot.dat' index 34 using 6:7 with linespoints lw 1 pt 4 ps 0.6 lc rgb '#a6761d' dt 1 title 'simd'
 set title 'compose\_pitch\_sum: 6 directions'
 plot 'sweep-plot.dat' index 35 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 35 using 6:7 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' title 'reference', \
-     'sweep-plot.dat' index 36 using 6:7 with linespoints lw 2.8 pt 6 ps 0.6 lc rgb '#d95f02' title 'analytic', \
-     'sweep-plot.dat' index 37 using 6:7 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' title 'autodiff', \
-     'sweep-plot.dat' index 39 using 6:7 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' title 'numeric', \
-     'sweep-plot.dat' index 40 using 6:7 with linespoints lw 1.4 pt 14 ps 0.6 lc rgb '#e6ab02' title 'quaternion', \
-     'sweep-plot.dat' index 41 using 6:7 with linespoints lw 1.0 pt 4 ps 0.6 lc rgb '#a6761d' title 'simd'
+     'sweep-plot.dat' index 35 using 6:7 with linespoints lw 3.1 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'reference', \
+     'sweep-plot.dat' index 36 using 6:7 with linespoints lw 2.75 pt 6 ps 0.6 lc rgb '#d95f02' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 37 using 6:7 with linespoints lw 2.4 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'autodiff', \
+     'sweep-plot.dat' index 39 using 6:7 with linespoints lw 1.7 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'numeric', \
+     'sweep-plot.dat' index 40 using 6:7 with linespoints lw 1.35 pt 14 ps 0.6 lc rgb '#e6ab02' dt 1 title 'quaternion', \
+     'sweep-plot.dat' index 41 using 6:7 with linespoints lw 1 pt 4 ps 0.6 lc rgb '#a6761d' dt 1 title 'simd'
 unset multiplot
