@@ -84,6 +84,12 @@ add_test(NAME cli.sweep_unwritable_out_exits_2
                  $<TARGET_FILE:ominus> sweep --impl analytic --approach input_lock --from 1e-2 --to 1e-3 --no-plots)
 set_tests_properties(gate.unwritable_out_exits_2 PROPERTIES LABELS gate ENVIRONMENT "RC_PARAMS=max_success=30")
 set_tests_properties(cli.report_unwritable_out_exits_2 cli.sweep_unwritable_out_exits_2 PROPERTIES LABELS cli)
+if(TARGET ominus_peers)
+  add_test(NAME cli.peers_unwritable_out_exits_2
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unwritable_out_test.sh ${CMAKE_CURRENT_BINARY_DIR}/peers-unwritable
+                   $<TARGET_FILE:ominus> peers --samples 300 --baseline ${PROJECT_SOURCE_DIR}/reports/baseline)
+  set_tests_properties(cli.peers_unwritable_out_exits_2 PROPERTIES LABELS cli)
+endif()
 
 # A baseline recorded on another CPU or SIMD level: its speed and instruction
 # findings are listed as not judged, never as improvements, and skipped in

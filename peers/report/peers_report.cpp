@@ -1,9 +1,9 @@
 #include "peers_report.hpp"
 
 #include <exception>
-#include <fstream>
 #include <iostream>
 
+#include "io/output_file.hpp"
 #include "measure_peers.hpp"
 #include "peers_markdown.hpp"
 #include "peers_watch.hpp"
@@ -22,12 +22,11 @@ int peers_report(const PeersReportOptions& options) {
   if (baseline.kind == BaselineComparison::Kind::compared)
     std::cerr << "ominus peers: " << baseline.changes.size() << " change(s) since the baseline\n";
 
-  std::filesystem::create_directories(options.directory);
   const std::filesystem::path path = options.directory / "peers.md";
-  std::ofstream out(path);
-  out << peers_markdown(results, baseline);
-  if (!out) {
-    std::cerr << "ominus peers: cannot write " << path.string() << "\n";
+  try {
+    verify::write_output_file(path, peers_markdown(results, baseline));
+  } catch (const verify::OutputError& e) {
+    std::cerr << "ominus peers: " << e.what() << "\n";
     return 2;
   }
   int findings = 0;
