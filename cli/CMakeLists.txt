@@ -8,7 +8,9 @@ add_library(ominus_cli STATIC command_line.cpp
   subcommands/list.cpp subcommands/eval.cpp subcommands/report.cpp subcommands/gate.cpp subcommands/check.cpp
   subcommands/sweep.cpp)
 add_library(ominus::cli ALIAS ominus_cli)
-set_target_properties(ominus_cli PROPERTIES EXPORT_NAME cli)
+# One translation unit: CLI11 is header-only, and every file that adds
+# options would compile its App code again.
+set_target_properties(ominus_cli PROPERTIES EXPORT_NAME cli UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_include_directories(ominus_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(ominus_cli PUBLIC ominus_verify PRIVATE $<BUILD_INTERFACE:CLI11::CLI11> ominus_warnings)
 

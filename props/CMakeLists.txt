@@ -12,6 +12,9 @@ add_library(ominus_props STATIC
   mutation.cpp
 )
 add_library(ominus::props ALIAS ominus_props)
+# Two translation units, not seven: each file instantiates much the same
+# RapidCheck and Eigen code, which is most of its compile time.
+set_target_properties(ominus_props PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
 # The printed form of (-)t, a mutant here, is internal to libominus.so: the harness has its own copy.
 target_sources(ominus_props PRIVATE $<TARGET_OBJECTS:ominus_internal_objects>)
 set_target_properties(ominus_props PROPERTIES EXPORT_NAME props)

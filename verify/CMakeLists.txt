@@ -15,7 +15,9 @@ add_library(ominus_verify STATIC
   sweep/sweep.cpp sweep/approaches.cpp sweep/plot.cpp
   io/csv.cpp io/csv_reader.cpp io/eval.cpp io/progress.cpp io/output_file.cpp)
 add_library(ominus::verify ALIAS ominus_verify)
-set_target_properties(ominus_verify PROPERTIES EXPORT_NAME verify)
+# Two translation units, not twenty-six: their headers (Eigen, GoogleTest,
+# RapidCheck, nlohmann-json) are most of each file's compile time.
+set_target_properties(ominus_verify PROPERTIES EXPORT_NAME verify UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 13)
 target_include_directories(ominus_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(ominus_verify PUBLIC ominus_core ominus_oracle ominus_props GTest::gtest
                       PRIVATE $<BUILD_INTERFACE:ominus_internal> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:Boost::headers> quadmath
