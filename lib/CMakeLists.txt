@@ -7,6 +7,7 @@ add_library(ominus_core ${OMINUS_LIBRARY_TYPE}
   compose_near_lock.cpp
   transcendental_chain_floor.cpp
   conventions.cpp
+  sequence.cpp
   impl/reference.cpp
   impl/analytic.cpp
   impl/autodiff.cpp
@@ -54,6 +55,7 @@ target_sources(ominus_core PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DI
                      ${PROJECT_SOURCE_DIR}/include/ominus/implementation.hpp
                      ${PROJECT_SOURCE_DIR}/include/ominus/compose.hpp
                      ${PROJECT_SOURCE_DIR}/include/ominus/conventions.hpp
+                     ${PROJECT_SOURCE_DIR}/include/ominus/sequence.hpp
                      ${PROJECT_SOURCE_DIR}/include/ominus/simd.hpp
                      ${PROJECT_SOURCE_DIR}/include/ominus/export.hpp)
 target_compile_features(ominus_core PUBLIC cxx_std_20)

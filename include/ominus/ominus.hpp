@@ -21,6 +21,7 @@
 #include "ominus/export.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/pose.hpp"
+#include "ominus/sequence.hpp"
 
 namespace ominus {
 

@@ -1,5 +1,6 @@
 # The tests of lib/ alone: the oracle, the double-double primitives, the
-# convention adapters' arithmetic, every implementation from two threads.
+# convention adapters' arithmetic, the Euler-angle sequences, every
+# implementation from two threads.
 # (The SIMD kernels' and the adapters' tests run the property harness: props/.)
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)  # Debian: targets rapidcheck, rapidcheck_gtest (no namespace)
@@ -20,6 +21,12 @@ add_executable(ominus_conventions_test conventions_test.cpp)
 target_link_libraries(ominus_conventions_test PRIVATE ominus_core ominus_internal_objects GTest::gtest GTest::gtest_main
                                                       ominus_warnings)
 gtest_discover_tests(ominus_conventions_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conventions)
+
+# The Euler-angle sequences: names, definitions, the exact reduction to the two cores.
+add_executable(ominus_sequence_test sequence_test.cpp)
+target_link_libraries(ominus_sequence_test PRIVATE ominus_core ominus_internal Boost::headers rapidcheck_gtest
+                                                   GTest::gtest GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_sequence_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sequence)
 
 # Every implementation from two threads at once (also under ThreadSanitizer:
 # preset tsan, which builds only this and the benchmarks).
