@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "ominus/dual.hpp"
 #include "ominus/euler.hpp"
 #include "ominus/rotation.hpp"
 #include "ominus/sequence.hpp"
@@ -216,13 +217,18 @@ rc::Gen<double> middle_angle(bool proper) {
                                          std::nextafter(-pi / 2, 0.0), 1e-300, -1e-300));
 }
 
-// In range, and no zero is -0.
-bool is_canonical(Sequence s, const Pose& t) {
+// The ranges of docs/design.md §12.3.
+bool in_canonical_ranges(Sequence s, const Pose& t) {
   const auto in_outer = [](double a) { return a > -pi && a <= pi; };
   const bool middle = s.proper() ? t[4] >= 0 && t[4] <= pi : t[4] >= -pi / 2 && t[4] <= pi / 2;
+  return in_outer(t[3]) && middle && in_outer(t[5]);
+}
+
+// In range, and no zero is -0.
+bool is_canonical(Sequence s, const Pose& t) {
   for (int i = 3; i < 6; ++i)
     if (t[i] == 0 && std::signbit(t[i])) return false;
-  return in_outer(t[3]) && middle && in_outer(t[5]);
+  return in_canonical_ranges(s, t);
 }
 
 bool same_bits(const Pose& a, const Pose& b) {
@@ -299,6 +305,93 @@ TEST(Sequence, JacobianIsConjugatedByD) {
     for (int j = 0; j < 6; ++j) D.col(j) = to_core(r, Pose::Unit(j));
     EXPECT_EQ(jacobian_from_core(r, J_core), D.transpose() * J_core * D) << name_of(s);
   }
+}
+
+// Angles of moderate size for the through-the-core tests, also at and next to lock.
+rc::Gen<double> moderate_angle() {
+  const auto fraction = rc::gen::map(rc::gen::inRange(0, 1 << 30), [](int k) { return std::ldexp(k, -30); });
+  const auto lock = rc::gen::element(0.0, pi / 2, -pi / 2, pi);
+  const auto offset = rc::gen::map(rc::gen::inRange(-40, -1), [](int e) { return std::ldexp(1.0, e); });
+  return rc::gen::oneOf(rc::gen::map(fraction, [](double u) { return 8 * u - 4; }), lock,
+                        rc::gen::apply([](double a, double d) { return a + d; }, lock, offset));
+}
+
+rc::Gen<Sequence> tait_bryan_sequence() {
+  return rc::gen::suchThat(any_sequence(), [](Sequence s) { return !s.proper(); });
+}
+
+PoseOf<double> any_pose() {
+  return {*moderate_angle(), *moderate_angle(), *moderate_angle(),
+          *moderate_angle(), *moderate_angle(), *moderate_angle()};
+}
+
+Matrix3<double> rotation_of_pose(Sequence s, const PoseOf<double>& t) { return rotation_of(s, t[3], t[4], t[5]); }
+
+// The plain angles of euler.hpp lose about u / c' next to the output's lock
+// (docs/design.md §5): the tolerance of a rotation through them.
+double plain_tolerance(const PoseOf<double>& core_output, double ulps) {
+  return ulps * eps / std::min(1.0, std::abs(std::cos(core_output[4])));
+}
+
+// (-)_s = D^-1 (-)_xyz D (docs/design.md §12.5), with the plain (-) of euler.hpp
+// as the core: the translation is -R^T p, the rotation R^T, the angles canonical.
+RC_GTEST_PROP(Sequence, InverseThroughTheCoreIsTheInverse, ()) {
+  const Sequence s = *tait_bryan_sequence();
+  const SequenceReduction r = reduction_of(s);
+  const PoseOf<double> t = any_pose();
+  const PoseOf<double> core = inverse_value(to_core(r, t));
+  const PoseOf<double> inv = from_core(r, core);
+  const Matrix3<double> Rt = transpose(rotation_of_pose(s, t));
+  const Vector3<double> p = multiply(Rt, Vector3<double>{t[0], t[1], t[2]});
+  RC_LOG() << name_of(s) << "\n";
+  for (std::size_t i = 0; i < 3; ++i) RC_ASSERT(std::abs(inv[i] + p[i]) <= 32 * eps);
+  RC_ASSERT(max_difference(rotation_of_pose(s, inv), Rt) <= plain_tolerance(core, 32));
+  RC_ASSERT(in_canonical_ranges(s, as_pose(inv)));  // the plain core may give -0
+}
+
+// t1 (+)_s t2 = D^-1 ((D t1) (+)_xyz (D t2)): translation R1 p2 + p1, rotation R1 R2.
+RC_GTEST_PROP(Sequence, ComposeThroughTheCoreIsTheComposition, ()) {
+  const Sequence s = *tait_bryan_sequence();
+  const SequenceReduction r = reduction_of(s);
+  const PoseOf<double> t1 = any_pose(), t2 = any_pose();
+  const PoseOf<double> core = compose_value(to_core(r, t1), to_core(r, t2));
+  const PoseOf<double> t12 = from_core(r, core);
+  const Matrix3<double> R1 = rotation_of_pose(s, t1);
+  const Vector3<double> p = multiply(R1, Vector3<double>{t2[0], t2[1], t2[2]});
+  RC_LOG() << name_of(s) << "\n";
+  for (std::size_t i = 0; i < 3; ++i) RC_ASSERT(std::abs(t12[i] - (p[i] + t1[i])) <= 64 * eps);
+  RC_ASSERT(max_difference(rotation_of_pose(s, t12), multiply(R1, rotation_of_pose(s, t2))) <=
+            plain_tolerance(core, 64));
+}
+
+using Dual6 = Dual<double, 6>;
+
+// The translation of (-)t, -R^T p, of a sequence's pose by its definition, with
+// its derivative in each of the 6 components.
+std::array<Dual6, 3> inverse_translation(Sequence s, const PoseOf<double>& t) {
+  PoseOf<Dual6> x;
+  for (std::size_t i = 0; i < 6; ++i) x[i] = Dual6::variable(t[i], static_cast<int>(i));
+  const Matrix3<Dual6> Rt = transpose(rotation_of(s, x[3], x[4], x[5]));
+  const Vector3<Dual6> p = multiply(Rt, Vector3<Dual6>{x[0], x[1], x[2]});
+  return {-p[0], -p[1], -p[2]};
+}
+
+// J_s = D^-1 J_core(D t) D, on J(-)'s translation rows (which D keeps apart
+// from the angle rows), each side differentiated from the definition.
+RC_GTEST_PROP(Sequence, JacobianThroughTheCoreIsTheDerivative, ()) {
+  const Sequence s = *any_sequence();
+  const SequenceReduction r = reduction_of(s);
+  const PoseOf<double> t = any_pose();
+  const std::array<Dual6, 3> direct = inverse_translation(s, t);
+  const std::array<Dual6, 3> core = inverse_translation(core_of(r), to_core(r, t));
+  Jacobian J_core = Jacobian::Zero();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 6; ++j) J_core(i, j) = core[static_cast<std::size_t>(i)].d[static_cast<std::size_t>(j)];
+  const Jacobian J = jacobian_from_core(r, J_core);
+  RC_LOG() << name_of(s) << "\n";
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 6; ++j)
+      RC_ASSERT(std::abs(J(i, j) - direct[static_cast<std::size_t>(i)].d[static_cast<std::size_t>(j)]) <= 32 * eps);
 }
 
 }  // namespace
