@@ -8,6 +8,7 @@ add_library(ominus_core ${OMINUS_LIBRARY_TYPE}
   transcendental_chain_floor.cpp
   conventions.cpp
   sequence.cpp
+  proper_inverse.cpp
   impl/reference.cpp
   impl/analytic.cpp
   impl/autodiff.cpp

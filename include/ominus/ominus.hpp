@@ -30,6 +30,14 @@ namespace ominus {
 // within a few u wherever it exists.  A caller who passes no J pays nothing for it.
 OMINUS_API PoseResult inverse(const Pose& t, Jacobian* J_inv_t = nullptr);
 
+// The same for a pose in any Euler-angle sequence (ominus/sequence.hpp, e.g.
+// ominus::parse_sequence("ZYZ")): t = [x y z a1 a2 a3], (-)t and J in that
+// sequence, r.cos_pitch its distance to lock (|cos a2| for Tait-Bryan angles,
+// |sin a2| for proper Euler ones), with the same accuracy and contract
+// (docs/design.md §12).  For kXyz it is the call above.  Throws
+// std::invalid_argument for a Sequence that is not valid().
+OMINUS_API PoseResult inverse(const Pose& t, Sequence sequence, Jacobian* J_inv_t = nullptr);
+
 // The recommended batch (-)t (the `simd` implementation: AVX-512, AVX2 or one
 // lane, chosen at run time; bit-identical to its one-pose entry):
 // out[i] = (-)poses[i]; J_inv_t is empty (no Jacobians) or as long as poses.

@@ -7,6 +7,7 @@
 
 #include "ominus/export.hpp"
 #include "ominus/pose.hpp"
+#include "ominus/sequence.hpp"
 
 namespace ominus::oracle {
 
@@ -23,5 +24,12 @@ struct Compose {
 
 OMINUS_API Inverse inverse(const Pose& t);
 OMINUS_API Compose compose(const Pose& t1, const Pose& t2);
+
+// The same in any Euler-angle sequence (ominus/sequence.hpp): poses, J and c'
+// in that sequence's terms, c' its distance to lock (|cos a2| of Tait-Bryan
+// angles, |sin a2| of proper Euler ones).  Throws std::invalid_argument for a
+// Sequence that is not valid().
+OMINUS_API Inverse inverse(const Pose& t, Sequence sequence);
+OMINUS_API Compose compose(const Pose& t1, const Pose& t2, Sequence sequence);
 
 }  // namespace ominus::oracle

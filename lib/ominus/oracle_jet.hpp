@@ -19,6 +19,7 @@
 #include "ominus/euler.hpp"
 #include "ominus/oracle.hpp"
 #include "ominus/pose.hpp"
+#include "ominus/proper_euler.hpp"
 
 namespace ominus::detail::oracle {
 
@@ -44,32 +45,34 @@ struct ComposeJet {
 };
 
 // Generic in the real type R so that the oracle can be validated against
-// itself in higher precision (see lib/tests/oracle_test.cpp).
+// itself in higher precision (see lib/tests/oracle_test.cpp).  proper: the
+// core 'zyz' (proper_euler.hpp, docs/design.md §12.8) instead of 'xyz'.
 template <class R>
-InverseJet<R> inverse_jet(const PoseOf<R>& t) {
+InverseJet<R> inverse_jet(const PoseOf<R>& t, bool proper = false) {
   using D = Dual<R, 6>;
   PoseOf<D> td;
   for (int i = 0; i < 6; ++i) td[static_cast<std::size_t>(i)] = D::variable(t[static_cast<std::size_t>(i)], i);
-  const PoseOf<D> out = inverse_value(td);
+  const PoseOf<D> out = proper ? proper_inverse_value(td) : inverse_value(td);
   InverseJet<R> jet;
   for (std::size_t i = 0; i < 6; ++i) {
     jet.pose[i] = out[i].value;
     jet.J_inv_t[i] = out[i].d;
   }
   // Not cos(theta'): next to lock that would inherit theta''s absolute error.
-  jet.cos_pitch = cos_pitch_of(transpose(rotation_from_euler(t[3], t[4], t[5])));
+  jet.cos_pitch = proper ? proper_lock_distance_of(transpose(rotation_of(kZyz, t[3], t[4], t[5])))
+                         : cos_pitch_of(transpose(rotation_from_euler(t[3], t[4], t[5])));
   return jet;
 }
 
 template <class R>
-ComposeJet<R> compose_jet(const PoseOf<R>& t1, const PoseOf<R>& t2) {
+ComposeJet<R> compose_jet(const PoseOf<R>& t1, const PoseOf<R>& t2, bool proper = false) {
   using D = Dual<R, 12>;
   PoseOf<D> d1, d2;
   for (int i = 0; i < 6; ++i) {
     d1[static_cast<std::size_t>(i)] = D::variable(t1[static_cast<std::size_t>(i)], i);
     d2[static_cast<std::size_t>(i)] = D::variable(t2[static_cast<std::size_t>(i)], 6 + i);
   }
-  const PoseOf<D> out = compose_value(d1, d2);
+  const PoseOf<D> out = proper ? proper_compose_value(d1, d2) : compose_value(d1, d2);
   ComposeJet<R> jet;
   for (std::size_t i = 0; i < 6; ++i) {
     jet.pose[i] = out[i].value;
@@ -79,7 +82,8 @@ ComposeJet<R> compose_jet(const PoseOf<R>& t1, const PoseOf<R>& t2) {
     }
   }
   jet.cos_pitch =
-      cos_pitch_of(multiply(rotation_from_euler(t1[3], t1[4], t1[5]), rotation_from_euler(t2[3], t2[4], t2[5])));
+      proper ? proper_lock_distance_of(multiply(rotation_of(kZyz, t1[3], t1[4], t1[5]), rotation_of(kZyz, t2[3], t2[4], t2[5])))
+             : cos_pitch_of(multiply(rotation_from_euler(t1[3], t1[4], t1[5]), rotation_from_euler(t2[3], t2[4], t2[5])));
   return jet;
 }
 
@@ -93,9 +97,9 @@ PoseOf<R> widen(const Pose& t) {
 
 // Always 113 bits.  Inline, as the whole header: its users (the oracle, its
 // test) instantiate it themselves.
-inline InverseJet<Real> inverse_jet(const Pose& t) { return inverse_jet(widen<Real>(t)); }
-inline ComposeJet<Real> compose_jet(const Pose& t1, const Pose& t2) {
-  return compose_jet(widen<Real>(t1), widen<Real>(t2));
+inline InverseJet<Real> inverse_jet(const Pose& t, bool proper = false) { return inverse_jet(widen<Real>(t), proper); }
+inline ComposeJet<Real> compose_jet(const Pose& t1, const Pose& t2, bool proper = false) {
+  return compose_jet(widen<Real>(t1), widen<Real>(t2), proper);
 }
 
 }  // namespace ominus::detail::oracle
