@@ -34,6 +34,14 @@ add_test(NAME cli.eval_bad_line_exit_status
          COMMAND sh -c "printf 'x,y,z,psi,theta,phi\\n1,2,3,0,0,0\\nbad\\n' | $<TARGET_FILE:ominus> eval --impl reference")
 set_tests_properties(cli.eval_bad_line_exit_status PROPERTIES WILL_FAIL TRUE LABELS cli)
 add_test(NAME cli.help COMMAND ominus eval --help)
+# A ZYZ pose 1e-20 from lock, whose (-)t has the angles (-a3 - pi, a2, pi - a1)
+# (docs/design.md §12.8), and one at lock, singular with the rule a3' = 0.
+add_test(NAME cli.eval_sequence_zyz
+         COMMAND sh -c "printf 'x,y,z,a1,a2,a3\\n1,2,3,0.3,1e-20,0.4\\n1,2,3,0.3,0,0.4\\n' | $<TARGET_FILE:ominus> eval --impl analytic --sequence zyz --jacobian")
+set_tests_properties(cli.eval_sequence_zyz PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+                     "x_inv,y_inv,z_inv,a1_inv,a2_inv,a3_inv.*,2.7415926535897932,9.9999999999999995e-21,2.8415926535897933,.*ok,9.9999999999999995e-21\n.*,-0.69999999999999996,0,0,.*singular,0\n")
+add_test(NAME cli.eval_unknown_sequence COMMAND ominus eval --impl oracle --sequence xxz)
+set_tests_properties(cli.eval_unknown_sequence PROPERTIES WILL_FAIL TRUE LABELS cli)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--jacobian" LABELS cli)
 
 # A small sweep, and an unknown implementation refused by name.

@@ -28,8 +28,19 @@ void add_eval_subcommand(CLI::App& app) {
       ->check(CLI::IsMember({"inverse", "compose"}))
       ->capture_default_str();
   command->add_flag("--jacobian", options->jacobian, "inverse: also write the Jacobian J11..J66, row-major");
-  command->callback([options, operation] {
+  auto sequence = std::make_shared<std::string>("xyz");
+  command
+      ->add_option("--sequence", *sequence,
+                   "Euler-angle sequence of the poses: scipy's name (xyz extrinsic, ZYX intrinsic, zyz, ...) or\n"
+                   "  transforms3d's (sxyz, rzyx, ...).  Angle columns a1,a2,a3 (psi,theta,phi for xyz); other than\n"
+                   "  xyz, --impl analytic (inverse) and oracle (both operations)")
+      ->check([](const std::string& name) {
+        return parse_sequence(name) ? std::string() : "not an Euler-angle sequence: " + name;
+      })
+      ->capture_default_str();
+  command->callback([options, operation, sequence] {
     options->operation = *operation == "compose" ? verify::Operation::compose : verify::Operation::inverse;
+    options->sequence = *parse_sequence(*sequence);
     throw CLI::RuntimeError(verify::eval(std::cin, std::cout, std::cerr, *options));
   });
 }

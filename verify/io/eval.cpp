@@ -11,6 +11,7 @@
 #include "io/csv_reader.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/nonfinite.hpp"
+#include "ominus/ominus.hpp"
 #include "ominus/oracle.hpp"
 
 using ominus::detail::all_finite;
@@ -24,29 +25,31 @@ using ComposeFn = std::function<PoseResult(const Pose&, const Pose&, Jacobian*, 
 
 Status oracle_status(double cos_pitch) { return cos_pitch > 0 ? Status::ok : Status::singular; }
 
-PoseResult oracle_inverse(const Pose& t, Jacobian* J) {
+PoseResult oracle_inverse(const Pose& t, Sequence sequence, Jacobian* J) {
   if (!all_finite(t)) return invalid_input_result(J);
-  const oracle::Inverse o = oracle::inverse(t);
+  const oracle::Inverse o = oracle::inverse(t, sequence);
   if (J != nullptr) *J = o.J_inv_t;
   return {o.pose, o.cos_pitch, oracle_status(o.cos_pitch)};
 }
 
-PoseResult oracle_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
+PoseResult oracle_compose(const Pose& t1, const Pose& t2, Sequence sequence, Jacobian* J1, Jacobian* J2) {
   if (!all_finite(t1) || !all_finite(t2)) {
     invalid_input_result(J2);
     return invalid_input_result(J1);
   }
-  const oracle::Compose o = oracle::compose(t1, t2);
+  const oracle::Compose o = oracle::compose(t1, t2, sequence);
   *J1 = o.J_compose_t1;
   *J2 = o.J_compose_t2;
   return {o.pose, o.cos_pitch, oracle_status(o.cos_pitch)};
 }
 
 const std::array<std::string_view, 6> kPoseColumns = {"x", "y", "z", "psi", "theta", "phi"};
+const std::array<std::string_view, 6> kSequencePoseColumns = {"x", "y", "z", "a1", "a2", "a3"};
 
-std::vector<std::string> pose_columns(std::string_view suffix) {
+std::vector<std::string> pose_columns(Sequence sequence, std::string_view suffix) {
   std::vector<std::string> names;
-  for (auto c : kPoseColumns) names.push_back(std::string(c) + std::string(suffix));
+  for (auto c : sequence == kXyz ? kPoseColumns : kSequencePoseColumns)
+    names.push_back(std::string(c) + std::string(suffix));
   return names;
 }
 
@@ -81,9 +84,20 @@ int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOp
   const bool compose_op = options.operation == Operation::compose;
   InverseFn inverse_fn;
   ComposeFn compose_fn;
+  const Sequence sequence = options.sequence;
   if (options.implementation == "oracle") {
-    inverse_fn = oracle_inverse;
-    compose_fn = oracle_compose;
+    inverse_fn = [sequence](const Pose& t, Jacobian* J) { return oracle_inverse(t, sequence, J); };
+    compose_fn = [sequence](const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
+      return oracle_compose(t1, t2, sequence, J1, J2);
+    };
+  } else if (sequence != kXyz) {
+    // The registry's implementations take 'xyz' poses; ominus::inverse takes every sequence.
+    if (options.implementation != "analytic" || compose_op) {
+      errors << "ominus eval: in sequence '" << name_of(sequence) << "' only `analytic` (--op inverse) and `oracle`"
+             << " are available; `" << options.implementation << "` takes 'xyz' poses\n";
+      return 2;
+    }
+    inverse_fn = [sequence](const Pose& t, Jacobian* J) { return inverse(t, sequence, J); };
   } else if (const Implementation* impl = find_implementation(options.implementation)) {
     inverse_fn = impl->inverse;
     if (impl->compose != nullptr) compose_fn = impl->compose;
@@ -103,10 +117,10 @@ int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOp
 
   std::vector<std::string> wanted;
   if (compose_op) {
-    wanted = pose_columns("1");
-    for (auto& c : pose_columns("2")) wanted.push_back(c);
+    wanted = pose_columns(sequence, "1");
+    for (auto& c : pose_columns(sequence, "2")) wanted.push_back(c);
   } else {
-    wanted = pose_columns("");
+    wanted = pose_columns(sequence, "");
   }
 
   csv::Reader reader(in, wanted);
@@ -114,7 +128,8 @@ int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOp
   if (!reader.read_header(problem)) {
     if (problem.line_number == 0)
       errors << "ominus eval: empty input: expected a header line naming the columns "
-             << (compose_op ? "x1..phi1,x2..phi2" : "x,y,z,psi,theta,phi") << "\n";
+             << (compose_op ? "x1.." + wanted[5] + ",x2.." + wanted[11] : "x,y,z," + wanted[3] + "," + wanted[4] + "," + wanted[5])
+             << "\n";
     else
       errors << "ominus eval: line " << problem.line_number << ": " << problem.reason << "\n";
     return 2;
@@ -126,7 +141,7 @@ int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOp
     text += ',';
   }
   for (std::size_t w = 0; w < wanted.size(); ++w) text += (w ? "," : "") + wanted[w];
-  for (auto& c : pose_columns(compose_op ? "3" : "_inv")) text += "," + c;
+  for (auto& c : pose_columns(sequence, compose_op ? "3" : "_inv")) text += "," + c;
   if (compose_op) {
     append_jacobian_header(text, "J1_");
     append_jacobian_header(text, "J2_");

@@ -4,6 +4,8 @@
 #include <iosfwd>
 #include <string>
 
+#include "ominus/sequence.hpp"
+
 namespace ominus::verify {
 
 enum class Operation { inverse, compose };
@@ -12,6 +14,10 @@ struct EvalOptions {
   std::string implementation = "reference";  // a registered name, or "oracle"
   Operation operation = Operation::inverse;
   bool jacobian = false;  // inverse only: add J11..J66 (compose always has J1, J2)
+  // The poses' Euler-angle sequence (docs/design.md §12): its angle columns are
+  // a1, a2, a3 (psi, theta, phi for the default 'xyz').  Other than 'xyz',
+  // `analytic` (the recommended (-)) and `oracle` take every sequence.
+  Sequence sequence = kXyz;
 };
 
 // Returns 0 when every line was good, 1 when some line was bad (reported on
