@@ -28,6 +28,12 @@ target_link_libraries(ominus_sequence_test PRIVATE ominus_core ominus_internal B
                                                    GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_sequence_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sequence)
 
+# (+) of the proper-Euler core 'zyz' against its definition in 100 digits, by decade of c'.
+add_executable(ominus_proper_compose_test proper_compose_test.cpp)
+target_link_libraries(ominus_proper_compose_test PRIVATE ominus_core ominus_internal Boost::headers rapidcheck_gtest
+                                                         GTest::gtest GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_proper_compose_test DISCOVERY_TIMEOUT 120 PROPERTIES LABELS sequence)
+
 # Every implementation from two threads at once (also under ThreadSanitizer:
 # preset tsan, which builds only this and the benchmarks).
 find_package(Threads REQUIRED)
