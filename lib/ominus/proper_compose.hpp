@@ -8,10 +8,11 @@
 // column of R3 is Rz(g1) M e_z, its third row e_z^T M Rz(a2).  M's four
 // entries that decide the output (M_xz, M_yz, M_zx, M_zy, each O(c')) are
 // written as sums of products that are each O(c') on every lock family, of
-// factors taken accurately relative to themselves (§13.3): no extended
+// factors taken accurately relative to themselves (docs/design.md §13.3): no extended
 // precision, at any c' down to the smallest double.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -110,7 +111,7 @@ inline PoseResult proper_core_compose(const Pose& t1, const Pose& t2, Jacobian* 
     r.pose[3] = canonical_angle(std::atan2(row_y, -row_x));
     r.pose[5] = canonical_angle(std::atan2(column_y, column_x));
   }
-  r.cos_pitch = c_column;  // the distance to lock, sin(a2') (docs/design.md §13.1)
+  r.cos_pitch = std::min(c_column, 1.0);  // sin(a2') (docs/design.md §13.1); hypot can round past 1
   r.status = at_lock ? Status::singular : Status::ok;
   if (J1 == nullptr && J2 == nullptr) return r;
 

@@ -9,7 +9,9 @@
 #include <array>
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -30,7 +32,7 @@ using WideDual = Dual<Wide, 12>;  // d / d(t1, t2)
 
 constexpr double pi = std::numbers::pi;
 constexpr double u = 0x1p-53;
-constexpr double kRotationUlps = 16;       // docs/design.md §13.5
+constexpr double kRotationUlps = 16;  // docs/design.md §13.5
 constexpr double kJacobianRelative = 2e-14;
 // c' below which J is not judged: the reference's own R3 entries, sums of
 // O(1) products in 100 digits, are then short of 40 digits relative to c'.
@@ -53,7 +55,7 @@ std::array<S, 3> zyz_angles(const Matrix3<S>& R) {
 struct Reference {
   Matrix3<Wide> R3;
   std::array<Wide, 3> p3;
-  Wide c;  // c' = |(R3_xz, R3_yz)|
+  Wide c;                                 // c' = |(R3_xz, R3_yz)|
   std::array<std::array<Wide, 12>, 6> J;  // [output][t1 then t2]
 };
 
@@ -142,8 +144,8 @@ Pair near_lock_pair(int family, int k, std::mt19937_64& random) {
   std::uniform_real_distribution<double> unit(0, 1), any(-pi, pi), translation(-10, 10);
   const auto epsilon = [&] { return std::pow(10.0, -k) * (1 + 9 * unit(random)) * (unit(random) < 0.5 ? -1 : 1); };
   const auto pick = [&](std::initializer_list<int> options) {
-    return options.begin()[static_cast<std::size_t>(unit(random) * static_cast<double>(options.size())) %
-                           options.size()];
+    return options
+        .begin()[static_cast<std::size_t>(unit(random) * static_cast<double>(options.size())) % options.size()];
   };
   double a1 = any(random), g2 = any(random), b1 = 0, b2 = 0;
   switch (family) {
@@ -285,24 +287,24 @@ TEST(ProperCompose, LargestAnglesGiveFiniteCanonicalOutput) {
 }
 
 // At exact lock: singular, J's angle rows NaN, a3' = 0 and a1' the whole
-// rotation about z (docs/design.md §12.3), on both lock families.
+// rotation about z (docs/design.md §12.3).  Doubles reach exact lock only
+// with M = I (d = 0, b2 = -b1) or M = Rz(d) (b1 = b2 = 0): sin of a nonzero
+// double is never 0, so a2' = pi is approached (near-lock tests), not reached.
 TEST(ProperCompose, ExactLockIsSingularWithTheRule) {
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> any(-pi, pi);
   for (int n = 0; n < 200; ++n) {
     const double a1 = any(random), b = std::abs(any(random)), g1 = any(random), a2 = any(random);
     Pose t1, t2;
-    // d = a1 + g2 = 0 and b2 = -b: M = I.  d = pi-ish is not exact in doubles;
-    // b1 = b2 = 0 is the other exact family (M = Rz(d)), and b1 = pi, b2 = 0 gives m2 = pi.
-    const int kind = n % 3;
-    const double b1 = kind == 0 ? b : kind == 1 ? 0.0 : pi;
+    const int kind = n % 2;
+    const double b1 = kind == 0 ? b : 0.0;
     const double b2 = kind == 0 ? -b : 0.0;
     t1 << 1, 2, 3, a1, b1, g1;
     t2 << -1, 0.5, 2, a2, b2, kind == 0 ? -a1 : any(random);
     Jacobian J1, J2;
     const PoseResult r = proper_core_compose(t1, t2, &J1, &J2);
     const Reference ref = reference(t1, t2);
-    if (ref.c != 0) continue;  // sin(pi) of the double pi is not 0: b1 = pi is near, not at, lock
+    ASSERT_LT(ref.c, 1e-90);  // 0 but for the reference's own rounding in 100 digits
     EXPECT_EQ(r.status, Status::singular);
     EXPECT_EQ(r.cos_pitch, 0.0);
     EXPECT_EQ(r.pose[5], 0.0);
