@@ -20,6 +20,7 @@
 #include "ominus/dual.hpp"
 #include "ominus/euler.hpp"
 #include "ominus/proper_compose.hpp"
+#include "ominus/sequence_reduction.hpp"
 #include "ominus/sequence_rotation.hpp"
 
 using namespace ominus::detail;  // lib's internals (lib/ominus/)
@@ -331,6 +332,56 @@ TEST(ProperCompose, NonFiniteInputIsInvalid) {
       EXPECT_TRUE(r.pose.array().isNaN().all() && std::isnan(r.cos_pitch));
       EXPECT_TRUE(J1.array().isNaN().all() && J2.array().isNaN().all());
     }
+}
+
+// Every proper-Euler sequence through the core (docs/design.md §12.5): D^-1 of
+// the core's result has the sequence's R1 R2 and R1 p2 + p1, near lock too,
+// and the translation rows of J1, J2 conjugated by D are the derivatives of
+// the sequence's definition.
+RC_GTEST_PROP(ProperCompose, EveryProperSequenceThroughTheCore, ()) {
+  const Sequence s = *rc::gen::suchThat(rc::gen::elementOf(kAllSequences), [](Sequence q) { return q.proper(); });
+  std::mt19937_64 random(*rc::gen::arbitrary<std::uint64_t>());
+  const bool near = *rc::gen::arbitrary<bool>();
+  const Pair core =
+      near ? near_lock_pair(*rc::gen::inRange(0, 4), *rc::gen::inRange(1, 31), random) : random_pair(random);
+  const SequenceReduction r = reduction_of(s);
+  const Pose t1 = from_core(r, core.t1), t2 = from_core(r, core.t2);
+  RC_LOG() << name_of(s) << ": " << t1.transpose() << " | " << t2.transpose() << "\n";
+  Jacobian J1c, J2c;
+  const PoseResult result = proper_core_compose(to_core(r, t1), to_core(r, t2), &J1c, &J2c);
+  const Pose out = from_core(r, result.pose);
+  const auto wide = [](Sequence q, const Pose& t) { return rotation_of(q, Wide(t[3]), Wide(t[4]), Wide(t[5])); };
+  Reference ref;
+  ref.R3 = multiply(wide(s, t1), wide(s, t2));
+  const Vector3<Wide> v = multiply(wide(s, t1), Vector3<Wide>{Wide(t2[0]), Wide(t2[1]), Wide(t2[2])});
+  for (std::size_t i = 0; i < 3; ++i) ref.p3[i] = v[i] + Wide(t1[static_cast<int>(i)]);
+  const Matrix3<Wide> A = rotation_of(s, Wide(out[3]), Wide(out[4]), Wide(out[5]));
+  const Matrix3<Wide> D = multiply(transpose(A), ref.R3);
+  const Wide sx = D[2][1] - D[1][2], sy = D[0][2] - D[2][0], sz = D[1][0] - D[0][1];
+  const double angle =
+      static_cast<double>(atan2(sqrt(sx * sx + sy * sy + sz * sz) / 2, (D[0][0] + D[1][1] + D[2][2] - 1) / 2));
+  RC_ASSERT(angle / u <= kRotationUlps);
+  RC_ASSERT(translation_error(out, ref) <= 16 * u);
+  // J's translation rows through D against the sequence's definition
+  // differentiated directly (its angle rows are the core's, moved by D).
+  std::array<WideDual, 12> x;
+  for (int i = 0; i < 6; ++i) {
+    x[static_cast<std::size_t>(i)] = WideDual::variable(Wide(t1[i]), i);
+    x[static_cast<std::size_t>(i + 6)] = WideDual::variable(Wide(t2[i]), i + 6);
+  }
+  const Vector3<WideDual> p = multiply(rotation_of(s, x[3], x[4], x[5]), Vector3<WideDual>{x[6], x[7], x[8]});
+  const Jacobian J1 = jacobian_from_core(r, J1c), J2 = jacobian_from_core(r, J2c);
+  Wide d2 = 0, n2 = 1;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const WideDual p3 = p[i] + x[i];
+    for (std::size_t j = 0; j < 12; ++j) {
+      const double entry =
+          j < 6 ? J1(static_cast<int>(i), static_cast<int>(j)) : J2(static_cast<int>(i), static_cast<int>(j - 6));
+      d2 += (Wide(entry) - p3.d[j]) * (Wide(entry) - p3.d[j]);
+      n2 += p3.d[j] * p3.d[j];
+    }
+  }
+  RC_ASSERT(static_cast<double>(sqrt(d2 / n2)) <= kJacobianRelative);
 }
 
 // The worst errors per decade of c', over every family, printed; each decade
