@@ -33,7 +33,7 @@ void add_eval_subcommand(CLI::App& app) {
       ->add_option("--sequence", *sequence,
                    "Euler-angle sequence of the poses: scipy's name (xyz extrinsic, ZYX intrinsic, zyz, ...) or\n"
                    "  transforms3d's (sxyz, rzyx, ...).  Angle columns a1,a2,a3 (psi,theta,phi for xyz); other than\n"
-                   "  xyz, --impl analytic (inverse) and oracle (both operations)")
+                   "  xyz, --impl analytic and oracle")
       ->check([](const std::string& name) {
         return parse_sequence(name) ? std::string() : "not an Euler-angle sequence: " + name;
       })

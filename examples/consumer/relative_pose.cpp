@@ -1,6 +1,7 @@
 // ominus::ominus in a program: the pose of a landmark seen from the robot,
 // (-)robot (+) landmark, and the Jacobian of (-) for the EKF's covariance;
-// then many landmarks at once through the batch (+).
+// then many landmarks at once through the batch (+); then a wrist's pose in
+// ZYZ Euler angles.
 #include <iostream>
 #include <numbers>
 #include <ominus/ominus.hpp>
@@ -43,5 +44,18 @@ int main() {
 
   std::cout << "batch of " << seen.size() << " landmarks agrees with one at a time: " << std::boolalpha
             << (batch_agrees && rows_agree) << "\n";
-  return relative.pose.allFinite() && J_relative.allFinite() && batch_agrees && rows_agree ? 0 : 1;
+
+  // [sequence]
+  // A wrist in intrinsic ZYZ angles (t = [x y z a1 a2 a3]), its middle joint next to lock.
+  const ominus::Sequence zyz = *ominus::parse_sequence("ZYZ");
+  ominus::Pose wrist;
+  wrist << 0.1, 0.0, 0.3, 0.5, 1e-12, -0.2;
+  ominus::Jacobian J_wrist;
+  const ominus::PoseResult back = ominus::inverse(wrist, zyz, &J_wrist);
+  const ominus::PoseResult identity = ominus::compose(wrist, back.pose, zyz);
+  // [sequence]
+  const bool zyz_ok = back.status == ominus::Status::ok && identity.pose.head<3>().norm() < 1e-15 && J_wrist.allFinite();
+  std::cout << "ZYZ wrist: distance to lock of (-)wrist " << back.cos_pitch << ", wrist (+) (-)wrist = "
+            << identity.pose.transpose() << "\n";
+  return relative.pose.allFinite() && J_relative.allFinite() && batch_agrees && rows_agree && zyz_ok ? 0 : 1;
 }

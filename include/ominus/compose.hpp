@@ -7,12 +7,21 @@
 
 #include "ominus/export.hpp"
 #include "ominus/pose.hpp"
+#include "ominus/sequence.hpp"
 
 namespace ominus {
 
 // status is singular when the result is at gimbal lock, where the angle rows
 // of J1 and J2 do not exist (they are then NaN).
 OMINUS_API PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1 = nullptr,
+                              Jacobian* J_compose_t2 = nullptr);
+
+// The same for poses in any Euler-angle sequence (ominus/sequence.hpp): t1, t2
+// and the result in that sequence, r.cos_pitch the result's distance to lock
+// (|cos a2| for Tait-Bryan angles, |sin a2| for proper Euler ones), with the
+// same accuracy and contract (docs/design.md §12).  For kXyz it is the call
+// above.  Throws std::invalid_argument for a Sequence that is not valid().
+OMINUS_API PoseResult compose(const Pose& t1, const Pose& t2, Sequence sequence, Jacobian* J_compose_t1 = nullptr,
                               Jacobian* J_compose_t2 = nullptr);
 
 // The recommended batch (+) (the `simd` implementation: AVX-512, AVX2 or one

@@ -40,6 +40,12 @@ target_link_libraries(ominus_proper_compose_test PRIVATE ominus_core ominus_inte
                                                          GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_proper_compose_test DISCOVERY_TIMEOUT 120 PROPERTIES LABELS sequence)
 
+# ominus::compose in every sequence against the oracle in that sequence.
+add_executable(ominus_sequence_compose_test sequence_compose_test.cpp)
+target_link_libraries(ominus_sequence_compose_test PRIVATE ominus_oracle ominus_internal Boost::headers quadmath
+                                                           GTest::gtest GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_sequence_compose_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sequence)
+
 # Every implementation from two threads at once (also under ThreadSanitizer:
 # preset tsan, which builds only this and the benchmarks).
 find_package(Threads REQUIRED)

@@ -4,7 +4,6 @@
 // contract of docs/design.md §2 (status, canonical ranges, NaN).
 #include <gtest/gtest.h>
 
-#include <boost/multiprecision/float128.hpp>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -13,38 +12,15 @@
 
 #include "ominus/ominus.hpp"
 #include "ominus/oracle.hpp"
-#include "ominus/sequence_rotation.hpp"
+#include "sequence_accuracy.hpp"
 
 using namespace ominus::detail;  // lib's internals (lib/ominus/)
 
 namespace ominus {
 namespace {
 
-using Real = boost::multiprecision::float128;
 constexpr double pi = std::numbers::pi;
-constexpr double u = 0x1p-53;
-
-// The geodesic angle between the rotations of two poses' angles, in 113 bits
-// from the definition: 2 asin(|Ra - Rb|_F / sqrt(8)).
-double rotation_error(Sequence s, const Pose& a, const Pose& b) {
-  const Matrix3<Real> Ra = rotation_of(s, Real(a[3]), Real(a[4]), Real(a[5]));
-  const Matrix3<Real> Rb = rotation_of(s, Real(b[3]), Real(b[4]), Real(b[5]));
-  Real sum = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) sum += (Ra[i][j] - Rb[i][j]) * (Ra[i][j] - Rb[i][j]);
-  return static_cast<double>(2 * asin(sqrt(sum / 8)));
-}
-
-// max |J - J_oracle| over the rows [row, row + 3), relative to those rows of the oracle's J.
-double block_error(const Jacobian& J, const Jacobian& exact, int row) {
-  const double scale = exact.middleRows<3>(row).cwiseAbs().maxCoeff();
-  return (J.middleRows<3>(row) - exact.middleRows<3>(row)).cwiseAbs().maxCoeff() / std::max(scale, 1e-300);
-}
-
-bool canonical(Sequence s, const Pose& t) {
-  const bool a2_in_range = s.proper() ? (0 <= t[4] && t[4] <= pi) : (-pi / 2 <= t[4] && t[4] <= pi / 2);
-  return a2_in_range && -pi < t[3] && t[3] <= pi && -pi < t[5] && t[5] <= pi;
-}
+constexpr double u = kUnitRoundoff;
 
 struct Worst {
   double rotation = 0, translation = 0, jacobian = 0;
@@ -55,11 +31,7 @@ void check(Sequence s, const Pose& t, Worst& worst) {
   Jacobian J;
   const PoseResult r = inverse(t, s, &J);
   const oracle::Inverse exact = oracle::inverse(t, s);
-  const std::string where = name_of(s) + " at t = " + [&] {
-    std::string text;
-    for (int i = 0; i < 6; ++i) text += std::to_string(t[i]) + " ";
-    return text;
-  }();
+  const std::string where = name_of(s) + " at t = " + text_of(t);
   ASSERT_TRUE(canonical(s, r.pose)) << where;
   const double rotation = rotation_error(s, r.pose, exact.pose) / u;
   const double translation =

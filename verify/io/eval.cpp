@@ -10,6 +10,7 @@
 #include "io/csv.hpp"
 #include "io/csv_reader.hpp"
 #include "ominus/implementation.hpp"
+#include "ominus/compose.hpp"
 #include "ominus/nonfinite.hpp"
 #include "ominus/ominus.hpp"
 #include "ominus/oracle.hpp"
@@ -91,13 +92,17 @@ int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOp
       return oracle_compose(t1, t2, sequence, J1, J2);
     };
   } else if (sequence != kXyz) {
-    // The registry's implementations take 'xyz' poses; ominus::inverse takes every sequence.
-    if (options.implementation != "analytic" || compose_op) {
-      errors << "ominus eval: in sequence '" << name_of(sequence) << "' only `analytic` (--op inverse) and `oracle`"
-             << " are available; `" << options.implementation << "` takes 'xyz' poses\n";
+    // The registry's implementations take 'xyz' poses; ominus::inverse and
+    // ominus::compose (analytic's) take every sequence.
+    if (options.implementation != "analytic") {
+      errors << "ominus eval: in sequence '" << name_of(sequence) << "' only `analytic` and `oracle` are available; `"
+             << options.implementation << "` takes 'xyz' poses\n";
       return 2;
     }
     inverse_fn = [sequence](const Pose& t, Jacobian* J) { return inverse(t, sequence, J); };
+    compose_fn = [sequence](const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
+      return compose(t1, t2, sequence, J1, J2);
+    };
   } else if (const Implementation* impl = find_implementation(options.implementation)) {
     inverse_fn = impl->inverse;
     if (impl->compose != nullptr) compose_fn = impl->compose;

@@ -16,7 +16,7 @@ struct EvalOptions {
   bool jacobian = false;  // inverse only: add J11..J66 (compose always has J1, J2)
   // The poses' Euler-angle sequence (docs/design.md §12): its angle columns are
   // a1, a2, a3 (psi, theta, phi for the default 'xyz').  Other than 'xyz',
-  // `analytic` (the recommended (-)) and `oracle` take every sequence.
+  // `analytic` (ominus::inverse and ominus::compose) and `oracle` take it.
   Sequence sequence = kXyz;
 };
 
