@@ -49,6 +49,7 @@ namespace rotation_detail {
 // pi = kPi[0] + ... + kPi[4] to 149 bits (Cody-Waite).  The first four have 23
 // significant bits, so k * kPi[i] is exact for |k| < 2^30 without an fma.
 inline constexpr double kPi[5] = {0x1.921fb4p+1, 0x1.4442dp-23, 0x1.846988p-47, 0x1.8cc518p-71, -0x1.fc8f8cbb5bf6cp-96};
+inline constexpr double kInversePi = 0x1.45f306dc9c883p-2;  // 1 / pi rounded
 
 template <class S>
 struct Sum {
@@ -62,7 +63,8 @@ Sum<S> two_sum(const S& a, const S& b) {
 
 // sin and cos of x + y, accurate relative to the result even where it
 // vanishes (x + y next to a multiple of pi, which is where gimbal lock is).
-// x + y = s + e exactly; s = k pi + r with s - k kPi[0] exact (Sterbenz), the
+// x + y = s + e exactly; s = k pi + r, k the integer nearest s / pi (so
+// |r| <= pi/2 + a few ulps), with s - k kPi[0] exact (Sterbenz), the
 // other products exact but the last, and the small rest summed with
 // compensation, so r carries an error ~u |r| + u^2 |k| 1e-28 at most.  For
 // |x + y| >= 2^30 the sum's rounding e enters as sin(s) cos(e) + cos(s) sin(e),
@@ -74,7 +76,9 @@ SinCosOf<S> sincos_of_exact_sum(const S& x, const S& y) {
   using std::abs;
   const Sum<S> sum = two_sum(x, y);
   const auto reducible = abs(sum.value) < 0x1p30;
-  const S k = round_to_integer(sum.value * (1 / kPi[0]));
+  // 1 / pi, not 1 / kPi[0]: the two differ by 5e-8 relative, which for
+  // |s| > 2^25 would pick a k off by one or more and leave |r| ~ |k| 1.5e-7.
+  const S k = round_to_integer(sum.value * kInversePi);
   S r = sum.value - k * kPi[0], compensation = 0;
   for (const S term : {-k * kPi[1], -k * kPi[2], -k * kPi[3], -k * kPi[4], sum.error}) {
     const Sum<S> step = two_sum(r, term);

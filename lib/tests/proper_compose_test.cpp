@@ -239,10 +239,8 @@ RC_GTEST_PROP(ProperCompose, NearLockPairsMatchTheDefinition, ()) {
   check(errors_of(p));
 }
 
-// Angles of any size: the output is canonical.  Up to 2^26 rad the rotation
-// is within the claim; beyond, sincos_of_exact_sum's reduction (its k from
-// the 23-bit leading part of pi) leaves |r| ~ |k| 1.5e-7 and the error grows
-// as u |angle| 5e-8, measured and printed, not judged (docs/design.md §13.5).
+// Angles of any size: the output is canonical, and up to 2^50 rad (beyond,
+// no accuracy is claimed: docs/design.md §3.1) the rotation within the claim.
 RC_GTEST_PROP(ProperCompose, HugeAnglesGiveCanonicalOutput, ()) {
   std::mt19937_64 random(*rc::gen::arbitrary<std::uint64_t>());
   const int exponent = *rc::gen::oneOf(rc::gen::inRange(10, 27), rc::gen::inRange(27, 1024));
@@ -255,7 +253,7 @@ RC_GTEST_PROP(ProperCompose, HugeAnglesGiveCanonicalOutput, ()) {
   const PoseResult r = proper_core_compose(p.t1, p.t2, &J1, &J2);
   RC_ASSERT(canonical(r.pose));
   RC_ASSERT(r.pose.allFinite());
-  if (exponent <= 26) RC_ASSERT(rotation_error(r.pose, reference(p.t1, p.t2)) / u <= kRotationUlps);
+  if (exponent <= 50) RC_ASSERT(rotation_error(r.pose, reference(p.t1, p.t2)) / u <= kRotationUlps);
 }
 
 TEST(ProperCompose, HugeAngleRotationErrorByMagnitude) {
@@ -271,9 +269,7 @@ TEST(ProperCompose, HugeAngleRotationErrorByMagnitude) {
       worst = std::max(worst, rotation_error(r.pose, reference(p.t1, p.t2)) / u);
     }
     std::printf("2^%-2d            %.1f\n", exponent, worst);
-    if (exponent <= 26) {
-      EXPECT_LE(worst, kRotationUlps);
-    }
+    EXPECT_LE(worst, kRotationUlps);
   }
 }
 

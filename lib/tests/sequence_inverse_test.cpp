@@ -84,6 +84,23 @@ TEST(SequenceInverse, EverySequenceMatchesTheOracleAtEveryDistanceToLock) {
   }
 }
 
+// Angles up to 2^50 rad (beyond, no accuracy is claimed: docs/design.md §3.1)
+// with a2 next to lock, where 'xyz' reduces psi +- phi modulo pi (§5.3).
+TEST(SequenceInverse, HugeAnglesNextToLockStayWithinTheClaim) {
+  std::mt19937_64 rng(7);
+  for (const Sequence s : kAllSequences) {
+    Worst worst;
+    for (const int exponent : {20, 26, 28, 30, 40, 50}) {
+      std::uniform_real_distribution<double> huge(-std::ldexp(1.0, exponent), std::ldexp(1.0, exponent));
+      for (int n = 0; n < 8; ++n) {
+        Pose t;
+        t << 1, -2, 3, huge(rng), s.proper() ? 1e-9 : pi / 2 - 1e-9, huge(rng);
+        check(s, t, worst);
+      }
+    }
+  }
+}
+
 // The one input at lock that doubles hold exactly: proper Euler a2 = 0.
 TEST(SequenceInverse, ProperEulerAtExactLockIsSingularWithTheRule) {
   for (const Sequence s : kAllSequences) {
