@@ -6,6 +6,7 @@
 
 #include "ominus/euler.hpp"
 #include "ominus/nonfinite.hpp"
+#include "ominus/proper_euler.hpp"
 
 namespace ominus::detail {
 
@@ -15,10 +16,7 @@ PoseResult proper_core_inverse(const Pose& t, Jacobian* J_inv_t) {
   const double s1 = std::sin(t[3]), c1 = std::cos(t[3]);
   const double s2 = std::sin(t[4]), c2 = std::cos(t[4]);
   const double s3 = std::sin(t[5]), c3 = std::cos(t[5]);
-  // R = Rz(a3) Ry(a2) Rz(a1), row by row.
-  const double R[3][3] = {{c3 * c2 * c1 - s3 * s1, -(c3 * c2 * s1) - s3 * c1, c3 * s2},
-                          {s3 * c2 * c1 + c3 * s1, c3 * c1 - s3 * c2 * s1, s3 * s2},
-                          {-s2 * c1, s2 * s1, c2}};
+  const Matrix3<double> R = proper_rotation_from_sines_cosines(s1, c1, s2, c2, s3, c3);
   PoseResult r;
   for (int j = 0; j < 3; ++j) r.pose[j] = -(R[0][j] * x + R[1][j] * y + R[2][j] * z);
 
@@ -47,7 +45,7 @@ PoseResult proper_core_inverse(const Pose& t, Jacobian* J_inv_t) {
       for (int i = 0; i < 3; ++i) J(j, i) = -R[i][j];
       J(j, 5) = R[1][j] * x - R[0][j] * y;  // R^T (e_z x p)
     }
-    J(0, 3) = py, J(1, 3) = -px, J(2, 3) = 0;  // p' x e_z
+    J(0, 3) = py, J(1, 3) = -px, J(2, 3) = 0;              // p' x e_z
     J(0, 4) = c1 * wz, J(1, 4) = -s1 * wz, J(2, 4) = -wx;  // Rz(a1)^T (e_y x w)
     J.block<3, 3>(3, 0).setZero();
     const double nan = std::numeric_limits<double>::quiet_NaN();

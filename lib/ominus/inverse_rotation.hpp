@@ -61,6 +61,20 @@ Sum<S> two_sum(const S& a, const S& b) {
   return {s, (a - (s - b_virtual)) + (b - b_virtual)};
 }
 
+// (1 + c) / 2 and (1 - c) / 2 of an angle's cosine c and sine s, each
+// accurate relative to itself: the smaller one as s^2 / (2 (1 +- c)), which
+// does not cancel (P and M below; cos^2 and sin^2 of a half angle).
+template <class S>
+struct HalvesOf {
+  S plus, minus;  // (1 + c) / 2, (1 - c) / 2
+};
+template <class S>
+HalvesOf<S> halves_of(const S& c, const S& s) {
+  const S s2 = s * s;
+  const auto positive = c >= 0;
+  return {select(positive, (1 + c) / 2, s2 / (2 * (1 - c))), select(positive, s2 / (2 * (1 + c)), (1 - c) / 2)};
+}
+
 // sin and cos of x + y, accurate relative to the result even where it
 // vanishes (x + y next to a multiple of pi, which is where gimbal lock is).
 // x + y = s + e exactly; s = k pi + r, k the integer nearest s / pi (so
@@ -94,7 +108,8 @@ SinCosOf<S> sincos_of_exact_sum(const S& x, const S& y) {
   const auto finite_sum = abs(sum.value) <= std::numeric_limits<double>::max();
   const SinCosOf<S> of_value = Math::sin_cos_of(select(finite_sum, sum.value, S(0.0)));
   const SinCosOf<S> of_error = Math::sin_cos_of(select(finite_sum, sum.error, S(0.0)));
-  SinCosOf<S> large{of_value.s * of_error.c + of_value.c * of_error.s, of_value.c * of_error.c - of_value.s * of_error.s};
+  SinCosOf<S> large{of_value.s * of_error.c + of_value.c * of_error.s,
+                    of_value.c * of_error.c - of_value.s * of_error.s};
   if (!all_lanes(finite_sum)) {  // x + y overflows (both near the largest double): angle addition
     const SinCosOf<S> of_x = Math::sin_cos_of(x), of_y = Math::sin_cos_of(y);
     large.s = select(finite_sum, large.s, of_x.s * of_y.c + of_x.c * of_y.s);
@@ -125,10 +140,7 @@ RotationEntriesOf<S> rotation_entries(const S& roll, const S& yaw, SinCosOf<S> r
   if (all_lanes(plain)) return e;
   const SinCosOf<S> plus = rotation_detail::sincos_of_exact_sum<Math>(roll, yaw);
   const SinCosOf<S> minus = rotation_detail::sincos_of_exact_sum<Math>(roll, -yaw);
-  const S c2 = p.c * p.c;
-  const auto north = p.s >= 0;
-  const S P = select(north, (1 + p.s) / 2, c2 / (2 * (1 - p.s)));
-  const S M = select(north, c2 / (2 * (1 + p.s)), (1 - p.s) / 2);
+  const auto [P, M] = rotation_detail::halves_of(p.s, p.c);
   e.ox = select(plain, e.ox, P * minus.s - M * plus.s);
   e.oy = select(plain, e.oy, P * minus.c + M * plus.c);
   e.ax = select(plain, e.ax, P * minus.c - M * plus.c);

@@ -21,7 +21,7 @@
 #include "ominus/lanes.hpp"
 #include "ominus/nonfinite.hpp"
 #include "ominus/pose.hpp"
-#include "ominus/sequence_rotation.hpp"
+#include "ominus/proper_euler.hpp"
 #include "ominus/transcendentals.hpp"
 
 namespace ominus::detail {
@@ -40,18 +40,15 @@ struct ProperLockEntriesOf {
 // Both terms of M_xz are (M_xz -+ M_zx) / 2, so each is at most c': the sums
 // do not cancel beyond c'.  d = a1 + g2 and b1 +- b2 are formed exactly and
 // reduced modulo pi (sincos_of_exact_sum), so their sines are accurate
-// relative to themselves next to a multiple of pi, where lock is; the smaller
-// of C^2, S^2 is sin^2 d / (4 * the larger), as P and M of rotation_entries.
+// relative to themselves next to a multiple of pi, where lock is; C^2 and
+// S^2 are halves_of(cos d, sin d), as P and M of rotation_entries.
 template <class Math = OneAtATime, class S>
 ProperLockEntriesOf<S> proper_lock_entries(const S& a1, const S& b1, const S& g2, const S& b2) {
   const SinCosOf<S> d = rotation_detail::sincos_of_exact_sum<Math>(a1, g2);
   const SinCosOf<S> sum = rotation_detail::sincos_of_exact_sum<Math>(b1, b2);
   const SinCosOf<S> difference = rotation_detail::sincos_of_exact_sum<Math>(b1, -b2);
   const SinCosOf<S> sb1 = Math::sin_cos_of(b1), sb2 = Math::sin_cos_of(b2);
-  const S sin2 = d.s * d.s;
-  const auto near_zero = d.c >= 0;
-  const S C2 = select(near_zero, (1 + d.c) / 2, sin2 / (2 * (1 - d.c)));
-  const S S2 = select(near_zero, sin2 / (2 * (1 + d.c)), (1 - d.c) / 2);
+  const auto [C2, S2] = rotation_detail::halves_of(d.c, d.s);
   return {C2 * sum.s + S2 * difference.s,
           d.s * sb2.s,
           -(C2 * sum.s - S2 * difference.s),
@@ -101,7 +98,8 @@ inline PoseResult proper_core_compose(const Pose& t1, const Pose& t2, Jacobian* 
   const double c_column = std::hypot(e.xz, e.yz), c_row = std::hypot(e.zx, e.zy);  // no underflow of squares
   const bool at_lock = !(c_column > 0);
 
-  const Matrix3<double> R1 = rotation_of(kZyz, t1[3], t1[4], t1[5]);
+  const SinCos a1 = sin_cos(t1[3]);  // b1's and g1's are e.b1 and g1
+  const Matrix3<double> R1 = proper_rotation_from_sines_cosines(a1.s, a1.c, e.b1.s, e.b1.c, g1.s, g1.c);
   const Vector3<double> v = multiply(R1, Vector3<double>{t2[0], t2[1], t2[2]});
   PoseResult r;
   r.pose << v[0] + t1[0], v[1] + t1[1], v[2] + t1[2], 0.0, std::atan2(c_column, e.zz), 0.0;

@@ -12,6 +12,16 @@
 
 namespace ominus::detail {
 
+// R = Rz(a3) Ry(a2) Rz(a1) from the sines and cosines of a1, a2, a3, for code
+// that has them already (rotation_from_sines_cosines is 'xyz''s).
+template <class S>
+Matrix3<S> proper_rotation_from_sines_cosines(const S& s1, const S& c1, const S& s2, const S& c2, const S& s3,
+                                              const S& c3) {
+  return {{{c3 * c2 * c1 - s3 * s1, -(c3 * c2 * s1) - s3 * c1, c3 * s2},
+           {s3 * c2 * c1 + c3 * s1, c3 * c1 - s3 * c2 * s1, s3 * s2},
+           {-s2 * c1, s2 * s1, c2}}};
+}
+
 // sin(a2) of R = Rz(a3) Ry(a2) Rz(a1), a2 in [0, pi]: the distance to the
 // core's lock, |(R e_z)_x, (R e_z)_y|.  Zero exactly at lock.
 template <class S>
