@@ -20,8 +20,10 @@
 #include "ominus/dual.hpp"
 #include "ominus/euler.hpp"
 #include "ominus/proper_compose.hpp"
+#include "ominus/proper_euler.hpp"
 #include "ominus/sequence_reduction.hpp"
 #include "ominus/sequence_rotation.hpp"
+#include "sequence_accuracy.hpp"
 
 using namespace ominus::detail;  // lib's internals (lib/ominus/)
 
@@ -44,15 +46,6 @@ const Wide& wide_pi() {
   return value;
 }
 
-// The zyz angles of R by the definition (a1 from the third row, a3 from the third column).
-template <class S>
-std::array<S, 3> zyz_angles(const Matrix3<S>& R) {
-  using std::atan2;
-  using std::sqrt;
-  return {atan2(R[2][1], -R[2][0]), atan2(sqrt(R[0][2] * R[0][2] + R[1][2] * R[1][2]), R[2][2]),
-          atan2(R[1][2], R[0][2])};
-}
-
 struct Reference {
   Matrix3<Wide> R3;
   std::array<Wide, 3> p3;
@@ -69,11 +62,11 @@ Reference reference(const Pose& t1, const Pose& t2) {
   const Matrix3<WideDual> R1 = rotation_of(kZyz, x[3], x[4], x[5]), R2 = rotation_of(kZyz, x[9], x[10], x[11]);
   const Matrix3<WideDual> R3 = multiply(R1, R2);
   const Vector3<WideDual> v = multiply(R1, Vector3<WideDual>{x[6], x[7], x[8]});
-  const std::array<WideDual, 3> angles = zyz_angles(R3);
+  const EulerAngles<WideDual> angles = proper_angles_from_rotation(R3);  // a1, a2, a3
   Reference r;
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) r.R3[i][j] = R3[i][j].value;
-  const std::array<WideDual, 6> out{v[0] + x[0], v[1] + x[1], v[2] + x[2], angles[0], angles[1], angles[2]};
+  const std::array<WideDual, 6> out{v[0] + x[0], v[1] + x[1], v[2] + x[2], angles.roll, angles.pitch, angles.yaw};
   for (std::size_t i = 0; i < 3; ++i) r.p3[i] = out[i].value;
   for (std::size_t i = 0; i < 6; ++i) r.J[i] = out[i].d;
   r.c = sqrt(r.R3[0][2] * r.R3[0][2] + r.R3[1][2] * r.R3[1][2]);
@@ -117,10 +110,6 @@ double jacobian_error(const Jacobian& J, const Reference& ref, int offset) {
     if (!std::isfinite(worst) || std::isnan(worst)) return std::numeric_limits<double>::infinity();
   }
   return worst;
-}
-
-bool canonical(const Pose& t) {
-  return t[3] > -pi && t[3] <= pi && t[4] >= 0 && t[4] <= pi && t[5] > -pi && t[5] <= pi;
 }
 
 // --- Generators ------------------------------------------------------------
@@ -207,7 +196,7 @@ Errors errors_of(const Pair& p) {
   e.translation = translation_error(r.pose, ref);
   e.J1 = jacobian_error(J1, ref, 0);
   e.J2 = jacobian_error(J2, ref, 6);
-  e.canonical = canonical(r.pose);
+  e.canonical = canonical(kZyz, r.pose);
   e.status_ok = r.status == (ref.c > 0 ? Status::ok : Status::singular) &&
                 std::abs(r.cos_pitch - e.c) <= 8 * u * std::max(e.c, std::numeric_limits<double>::min());
   return e;
@@ -251,7 +240,7 @@ RC_GTEST_PROP(ProperCompose, HugeAnglesGiveCanonicalOutput, ()) {
   RC_LOG() << p.t1.transpose() << " | " << p.t2.transpose() << "\n";
   Jacobian J1, J2;
   const PoseResult r = proper_core_compose(p.t1, p.t2, &J1, &J2);
-  RC_ASSERT(canonical(r.pose));
+  RC_ASSERT(canonical(kZyz, r.pose));
   RC_ASSERT(r.pose.allFinite());
   if (exponent <= 50) RC_ASSERT(rotation_error(r.pose, reference(p.t1, p.t2)) / u <= kRotationUlps);
 }
@@ -280,7 +269,7 @@ TEST(ProperCompose, LargestAnglesGiveFiniteCanonicalOutput) {
   t2 << 1, 2, 3, big, big, -big;
   const PoseResult r = proper_core_compose(t1, t2, nullptr, nullptr);
   EXPECT_TRUE(r.pose.allFinite());
-  EXPECT_TRUE(canonical(r.pose)) << r.pose.transpose();
+  EXPECT_TRUE(canonical(kZyz, r.pose)) << r.pose.transpose();
 }
 
 // At exact lock: singular, J's angle rows NaN, a3' = 0 and a1' the whole
@@ -305,7 +294,7 @@ TEST(ProperCompose, ExactLockIsSingularWithTheRule) {
     EXPECT_EQ(r.status, Status::singular);
     EXPECT_EQ(r.cos_pitch, 0.0);
     EXPECT_EQ(r.pose[5], 0.0);
-    EXPECT_TRUE(canonical(r.pose)) << r.pose.transpose();
+    EXPECT_TRUE(canonical(kZyz, r.pose)) << r.pose.transpose();
     EXPECT_LE(rotation_error(r.pose, ref) / u, kRotationUlps) << t1.transpose() << " | " << t2.transpose();
     EXPECT_LE(translation_error(r.pose, ref), 16 * u);
     for (int j = 0; j < 6; ++j)
