@@ -6,50 +6,28 @@ find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)  # Debian: targets rapidcheck, rapidcheck_gtest (no namespace)
 include(GoogleTest)
 
-add_executable(ominus_oracle_test oracle_test.cpp)
-target_link_libraries(ominus_oracle_test PRIVATE ominus_oracle ominus_internal Boost::headers quadmath GTest::gtest
-                                                 GTest::gtest_main ominus_warnings)
-gtest_discover_tests(ominus_oracle_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
+# ominus_lib_test(NAME LABEL LIBRARY...): NAME.cpp as a GoogleTest program
+# linked with LIBRARY..., its tests registered under LABEL.
+function(ominus_lib_test name label)
+  add_executable(ominus_${name} ${name}.cpp)
+  target_link_libraries(ominus_${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main ominus_warnings)
+  gtest_discover_tests(ominus_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+endfunction()
 
+ominus_lib_test(oracle_test oracle ominus_oracle ominus_internal Boost::headers quadmath)
 # The double-double primitives of analytic's (+) next to lock, against libquadmath.
-add_executable(ominus_double_double_test double_double_test.cpp)
-target_link_libraries(ominus_double_double_test PRIVATE ominus_core ominus_internal_objects rapidcheck_gtest GTest::gtest
-                                                        GTest::gtest_main quadmath ominus_warnings)
-gtest_discover_tests(ominus_double_double_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS oracle)
+ominus_lib_test(double_double_test oracle ominus_core ominus_internal_objects rapidcheck_gtest quadmath)
+ominus_lib_test(conventions_test conventions ominus_core ominus_internal_objects)
 
-add_executable(ominus_conventions_test conventions_test.cpp)
-target_link_libraries(ominus_conventions_test PRIVATE ominus_core ominus_internal_objects GTest::gtest GTest::gtest_main
-                                                      ominus_warnings)
-gtest_discover_tests(ominus_conventions_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conventions)
-
-# The Euler-angle sequences: names, definitions, the exact reduction to the two cores.
-add_executable(ominus_sequence_test sequence_test.cpp)
-target_link_libraries(ominus_sequence_test PRIVATE ominus_core ominus_internal Boost::headers rapidcheck_gtest
-                                                   GTest::gtest GTest::gtest_main ominus_warnings)
-gtest_discover_tests(ominus_sequence_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sequence)
-
-# ominus::inverse in every sequence against the oracle in that sequence.
-add_executable(ominus_sequence_inverse_test sequence_inverse_test.cpp)
-target_link_libraries(ominus_sequence_inverse_test PRIVATE ominus_oracle ominus_internal Boost::headers quadmath
-                                                           GTest::gtest GTest::gtest_main ominus_warnings)
-gtest_discover_tests(ominus_sequence_inverse_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sequence)
-
-# (+) of the proper-Euler core 'zyz' against its definition in 100 digits, by decade of c'.
-add_executable(ominus_proper_compose_test proper_compose_test.cpp)
-target_link_libraries(ominus_proper_compose_test PRIVATE ominus_core ominus_internal Boost::headers rapidcheck_gtest
-                                                         GTest::gtest GTest::gtest_main ominus_warnings)
-gtest_discover_tests(ominus_proper_compose_test DISCOVERY_TIMEOUT 120 PROPERTIES LABELS sequence)
-
-# ominus::compose in every sequence against the oracle in that sequence.
-add_executable(ominus_sequence_compose_test sequence_compose_test.cpp)
-target_link_libraries(ominus_sequence_compose_test PRIVATE ominus_oracle ominus_internal Boost::headers quadmath
-                                                           GTest::gtest GTest::gtest_main ominus_warnings)
-gtest_discover_tests(ominus_sequence_compose_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sequence)
+# The Euler-angle sequences: names, definitions, the exact reduction to the two cores;
+# (-) and (+) in every sequence against the oracle in that sequence; (+) of the
+# proper-Euler core 'zyz' against its definition in 100 digits, by decade of c'.
+ominus_lib_test(sequence_test sequence ominus_core ominus_internal Boost::headers rapidcheck_gtest)
+ominus_lib_test(sequence_inverse_test sequence ominus_oracle ominus_internal Boost::headers quadmath)
+ominus_lib_test(sequence_compose_test sequence ominus_oracle ominus_internal Boost::headers quadmath)
+ominus_lib_test(proper_compose_test sequence ominus_core ominus_internal Boost::headers rapidcheck_gtest)
 
 # Every implementation from two threads at once (also under ThreadSanitizer:
 # preset tsan, which builds only this and the benchmarks).
 find_package(Threads REQUIRED)
-add_executable(ominus_threads_test threads_test.cpp)
-target_link_libraries(ominus_threads_test PRIVATE ominus_core Threads::Threads GTest::gtest GTest::gtest_main
-                      ominus_warnings)
-gtest_discover_tests(ominus_threads_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
+ominus_lib_test(threads_test threads ominus_core Threads::Threads)
