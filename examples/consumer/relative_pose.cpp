@@ -54,8 +54,9 @@ int main() {
   const ominus::PoseResult back = ominus::inverse(wrist, zyz, &J_wrist);
   const ominus::PoseResult identity = ominus::compose(wrist, back.pose, zyz);
   // [sequence]
-  const bool zyz_ok = back.status == ominus::Status::ok && identity.pose.head<3>().norm() < 1e-15 && J_wrist.allFinite();
-  std::cout << "ZYZ wrist: distance to lock of (-)wrist " << back.cos_pitch << ", wrist (+) (-)wrist = "
-            << identity.pose.transpose() << "\n";
+  const bool zyz_ok =
+      back.status == ominus::Status::ok && identity.pose.head<3>().norm() < 1e-15 && J_wrist.allFinite();
+  std::cout << "ZYZ wrist: distance to lock of (-)wrist " << back.cos_pitch
+            << ", wrist (+) (-)wrist = " << identity.pose.transpose() << "\n";
   return relative.pose.allFinite() && J_relative.allFinite() && batch_agrees && rows_agree && zyz_ok ? 0 : 1;
 }

@@ -82,8 +82,10 @@ ComposeJet<R> compose_jet(const PoseOf<R>& t1, const PoseOf<R>& t2, bool proper 
     }
   }
   jet.cos_pitch =
-      proper ? proper_lock_distance_of(multiply(rotation_of(kZyz, t1[3], t1[4], t1[5]), rotation_of(kZyz, t2[3], t2[4], t2[5])))
-             : cos_pitch_of(multiply(rotation_from_euler(t1[3], t1[4], t1[5]), rotation_from_euler(t2[3], t2[4], t2[5])));
+      proper
+          ? proper_lock_distance_of(
+                multiply(rotation_of(kZyz, t1[3], t1[4], t1[5]), rotation_of(kZyz, t2[3], t2[4], t2[5])))
+          : cos_pitch_of(multiply(rotation_from_euler(t1[3], t1[4], t1[5]), rotation_from_euler(t2[3], t2[4], t2[5])));
   return jet;
 }
 

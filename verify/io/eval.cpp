@@ -133,7 +133,8 @@ int eval(std::istream& in, std::ostream& out, std::ostream& errors, const EvalOp
   if (!reader.read_header(problem)) {
     if (problem.line_number == 0)
       errors << "ominus eval: empty input: expected a header line naming the columns "
-             << (compose_op ? "x1.." + wanted[5] + ",x2.." + wanted[11] : "x,y,z," + wanted[3] + "," + wanted[4] + "," + wanted[5])
+             << (compose_op ? "x1.." + wanted[5] + ",x2.." + wanted[11]
+                            : "x,y,z," + wanted[3] + "," + wanted[4] + "," + wanted[5])
              << "\n";
     else
       errors << "ominus eval: line " << problem.line_number << ": " << problem.reason << "\n";
