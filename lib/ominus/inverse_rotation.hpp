@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 #include "ominus/angular_rates.hpp"
@@ -75,14 +76,39 @@ HalvesOf<S> halves_of(const S& c, const S& s) {
   return {select(positive, (1 + c) / 2, s2 / (2 * (1 - c))), select(positive, s2 / (2 * (1 + c)), (1 - c) / 2)};
 }
 
+// a b = value + error exactly (Dekker's product: no fma, so any lane type).
+template <class S>
+Sum<S> two_product(const S& a, const S& b) {
+  constexpr double kSplit = 0x1p27 + 1;
+  const S ca = a * kSplit, cb = b * kSplit;
+  const S a_high = ca - (ca - a), b_high = cb - (cb - b);
+  const S a_low = a - a_high, b_low = b - b_high;
+  const S p = a * b;
+  return {p, ((a_high * b_high - p) + a_high * b_low + a_low * b_high) + a_low * b_low};
+}
+
+// The small rest r = s - k pi + e of x + y = s + e, summed with compensation.
+template <class S>
+S compensated_rest(S r, std::initializer_list<S> terms) {
+  S compensation = 0;
+  for (const S term : terms) {
+    const Sum<S> step = two_sum(r, term);
+    r = step.value;
+    compensation += step.error;
+  }
+  return r + compensation;
+}
+
 // sin and cos of x + y, accurate relative to the result even where it
 // vanishes (x + y next to a multiple of pi, which is where gimbal lock is).
 // x + y = s + e exactly; s = k pi + r, k the integer nearest s / pi (so
 // |r| <= pi/2 + a few ulps), with s - k kPi[0] exact (Sterbenz), the
 // other products exact but the last, and the small rest summed with
 // compensation, so r carries an error ~u |r| + u^2 |k| 1e-28 at most.  For
-// |x + y| >= 2^30 the sum's rounding e enters as sin(s) cos(e) + cos(s) sin(e),
-// whose cancellation costs u^2 |x + y| absolute.  Where x + y overflows, the
+// 2^30 <= |x + y| < 2^52 the products k kPi[i] are no longer exact: each is
+// split into two doubles (two_product), the same rest with twice the terms.
+// Beyond, the sum's rounding e enters as sin(s) cos(e) + cos(s) sin(e),
+// whose cancellation costs u^2 |x + y| absolute; where x + y overflows, the
 // angle-addition formula: absolute errors of a few u (no accuracy is claimed
 // for angles beyond 2^50 rad anyway).
 template <class Math, class S>
@@ -93,27 +119,37 @@ SinCosOf<S> sincos_of_exact_sum(const S& x, const S& y) {
   // 1 / pi, not 1 / kPi[0]: the two differ by 5e-8 relative, which for
   // |s| > 2^25 would pick a k off by one or more and leave |r| ~ |k| 1.5e-7.
   const S k = round_to_integer(sum.value * kInversePi);
-  S r = sum.value - k * kPi[0], compensation = 0;
-  for (const S term : {-k * kPi[1], -k * kPi[2], -k * kPi[3], -k * kPi[4], sum.error}) {
-    const Sum<S> step = two_sum(r, term);
-    r = step.value;
-    compensation += step.error;
-  }
-  r += compensation;
+  const S r = compensated_rest(sum.value - k * kPi[0], {-k * kPi[1], -k * kPi[2], -k * kPi[3], -k * kPi[4], sum.error});
   const auto k_odd = round_to_integer(k * 0.5) != k * 0.5;
   // (r of a lane that is not reducible is not used: 0 spares a vector sine the work.)
   const SinCosOf<S> reduced = Math::sin_cos_of(select(reducible, r, S(0.0)));
   SinCosOf<S> result{select(k_odd, -reduced.s, reduced.s), select(k_odd, -reduced.c, reduced.c)};
   if (all_lanes(reducible)) return result;
-  const auto finite_sum = abs(sum.value) <= std::numeric_limits<double>::max();
-  const SinCosOf<S> of_value = Math::sin_cos_of(select(finite_sum, sum.value, S(0.0)));
-  const SinCosOf<S> of_error = Math::sin_cos_of(select(finite_sum, sum.error, S(0.0)));
-  SinCosOf<S> large{of_value.s * of_error.c + of_value.c * of_error.s,
-                    of_value.c * of_error.c - of_value.s * of_error.s};
-  if (!all_lanes(finite_sum)) {  // x + y overflows (both near the largest double): angle addition
-    const SinCosOf<S> of_x = Math::sin_cos_of(x), of_y = Math::sin_cos_of(y);
-    large.s = select(finite_sum, large.s, of_x.s * of_y.c + of_x.c * of_y.s);
-    large.c = select(finite_sum, large.c, of_x.c * of_y.c - of_x.s * of_y.s);
+  // |s| < 2^52, where round_to_integer still rounds s / pi (0 in the other lanes).
+  const auto wide = abs(sum.value) < 0x1p52;
+  const S s_wide = select(wide, sum.value, S(0.0));
+  const S k_wide = round_to_integer(s_wide * kInversePi);
+  const Sum<S> p0 = two_product(k_wide, S(kPi[0])), p1 = two_product(k_wide, S(kPi[1]));
+  const Sum<S> p2 = two_product(k_wide, S(kPi[2])), p3 = two_product(k_wide, S(kPi[3]));
+  const S r_wide = compensated_rest(s_wide - p0.value, {-p0.error, -p1.value, -p1.error, -p2.value, -p2.error,
+                                                        -p3.value, -p3.error, -k_wide * kPi[4],
+                                                        select(wide, sum.error, S(0.0))});
+  const auto k_wide_odd = round_to_integer(k_wide * 0.5) != k_wide * 0.5;
+  const SinCosOf<S> reduced_wide = Math::sin_cos_of(r_wide);
+  SinCosOf<S> large{select(k_wide_odd, -reduced_wide.s, reduced_wide.s),
+                    select(k_wide_odd, -reduced_wide.c, reduced_wide.c)};
+  if (!all_lanes(wide)) {
+    const auto finite_sum = abs(sum.value) <= std::numeric_limits<double>::max();
+    const SinCosOf<S> of_value = Math::sin_cos_of(select(finite_sum, sum.value, S(0.0)));
+    const SinCosOf<S> of_error = Math::sin_cos_of(select(finite_sum, sum.error, S(0.0)));
+    SinCosOf<S> huge{of_value.s * of_error.c + of_value.c * of_error.s, of_value.c * of_error.c - of_value.s * of_error.s};
+    if (!all_lanes(finite_sum)) {  // x + y overflows (both near the largest double): angle addition
+      const SinCosOf<S> of_x = Math::sin_cos_of(x), of_y = Math::sin_cos_of(y);
+      huge.s = select(finite_sum, huge.s, of_x.s * of_y.c + of_x.c * of_y.s);
+      huge.c = select(finite_sum, huge.c, of_x.c * of_y.c - of_x.s * of_y.s);
+    }
+    large.s = select(wide, large.s, huge.s);
+    large.c = select(wide, large.c, huge.c);
   }
   result.s = select(reducible, result.s, large.s);
   result.c = select(reducible, result.c, large.c);
