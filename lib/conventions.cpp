@@ -7,7 +7,10 @@
 
 #include "ominus/euler.hpp"
 #include "ominus/nonfinite.hpp"
+#include "ominus/proper_euler.hpp"
 #include "ominus/quaternion_math.hpp"
+#include "ominus/sequence_reduction.hpp"
+#include "ominus/sequence_rotation.hpp"
 
 using namespace ominus::detail;  // lib's internals (lib/ominus/)
 
@@ -41,8 +44,13 @@ double scale_of(int component, AngleUnit unit) {
   return is_angle(component) && unit == AngleUnit::degrees ? kDegreesPerRadian : 1.0;
 }
 
-PoseResult result_of(const Pose& pose) {
-  const double cos_pitch = cos_pitch_of(rotation_from_euler(pose[kRoll], pose[kPitch], pose[kYaw]));
+// c' from the rotation (so that angles outside the canonical ranges are not
+// penalised), through the exact reduction to the sequence's core.
+PoseResult result_of(const Pose& pose, Sequence sequence = kXyz) {
+  const SequenceReduction reduction = reduction_of(sequence);
+  const Pose core = to_core(reduction, pose);
+  const double cos_pitch = reduction.proper ? proper_lock_distance_of(rotation_of(kZyz, core[3], core[4], core[5]))
+                                            : cos_pitch_of(rotation_from_euler(core[3], core[4], core[5]));
   return {pose, cos_pitch, cos_pitch > 0 ? Status::ok : Status::singular};
 }
 
@@ -69,7 +77,8 @@ Pose from_convention(const Pose& theirs, const Convention& convention) {
 }
 
 Jacobian jacobian_from_convention(const Jacobian& theirs, const Convention& convention) {
-  const Jacobian J_theirs = convention.layout == JacobianLayout::rows_are_inputs ? Jacobian(theirs.transpose()) : theirs;
+  const Jacobian J_theirs =
+      convention.layout == JacobianLayout::rows_are_inputs ? Jacobian(theirs.transpose()) : theirs;
   Jacobian ours;
   for (int a = 0; a < 6; ++a) {
     const int output = convention.jacobian.slot[static_cast<std::size_t>(a)];
@@ -90,7 +99,7 @@ PoseResult adapted_inverse(ForeignInverse inverse, const Convention& convention,
   const Pose theirs = inverse(to_convention(t, convention), with_jacobian ? &J_theirs : nullptr);
   if (with_jacobian) *J_inv_t = jacobian_from_convention(J_theirs, convention);
   if (J_inv_t != nullptr && !has_jacobian) J_inv_t->setConstant(std::numeric_limits<double>::quiet_NaN());
-  return result_of(from_convention(theirs, convention));
+  return result_of(from_convention(theirs, convention), convention.sequence);
 }
 
 namespace {
@@ -103,7 +112,8 @@ Quaternion unpack(const QuaternionPose& t, QuaternionOrder order) {
 
 QuaternionPose to_quaternion_pose(const Pose& ours, QuaternionOrder order) {
   using namespace quaternion_math;
-  const Quaternion q = normalized(from_euler(half_angle(ours[kRoll]), half_angle(ours[kPitch]), half_angle(ours[kYaw])));
+  const Quaternion q =
+      normalized(from_euler(half_angle(ours[kRoll]), half_angle(ours[kPitch]), half_angle(ours[kYaw])));
   QuaternionPose theirs;
   theirs.head<3>() = ours.head<3>();
   if (order == QuaternionOrder::wxyz)

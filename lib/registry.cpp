@@ -12,8 +12,8 @@
 
 namespace ominus::impl {
 #define OMINUS_IMPLEMENTATION(name) extern const Implementation name;
-#include "implementations.list"
 #include "extra_implementations.list"
+#include "implementations.list"
 #undef OMINUS_IMPLEMENTATION
 }  // namespace ominus::impl
 
@@ -21,8 +21,8 @@ namespace ominus {
 namespace {
 constexpr std::array kRegistry = {
 #define OMINUS_IMPLEMENTATION(name) &impl::name,
-#include "implementations.list"
 #include "extra_implementations.list"
+#include "implementations.list"
 #undef OMINUS_IMPLEMENTATION
 };
 // The in-tree ones come first.
@@ -41,6 +41,14 @@ std::vector<const Implementation*>& all() {
 
 std::span<const Implementation* const> registry() { return all(); }
 std::span<const Implementation* const> in_tree_registry() { return std::span(kRegistry).first(kInTree); }
+
+std::vector<Sequence> sequences_of(const Implementation& implementation) {
+  if (implementation.inverse_in_sequence == nullptr) return {implementation.sequence};
+  std::vector<Sequence> sequences{implementation.sequence};
+  for (const Sequence& sequence : kAllSequences)
+    if (sequence != implementation.sequence) sequences.push_back(sequence);
+  return sequences;
+}
 
 const Implementation* find_implementation(std::string_view name) {
   const auto it = std::find_if(all().begin(), all().end(), [&](const Implementation* i) { return i->name == name; });

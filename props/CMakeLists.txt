@@ -4,8 +4,10 @@ find_package(rapidcheck REQUIRED)  # Debian: targets rapidcheck, rapidcheck_gtes
 # mutants, catalogue (linked through ominus::verify; its headers are not installed).
 add_library(ominus_props STATIC
   generators.cpp
+  proper_generators.cpp
   error_model.cpp
   mutants.cpp
+  sequence_subjects.cpp
   properties.cpp
   extreme_inputs.cpp
   check.cpp

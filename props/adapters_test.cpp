@@ -57,6 +57,23 @@ Pose analytic_rotation_first_transposed(const Pose& s, Jacobian* J_theirs) {
   return out;
 }
 
+// analytic's proper-Euler core (extrinsic 'zyz') as intrinsic 'ZYZ', whose
+// (a1, a2, a3) are the core's (a3, a2, a1): the angles and J's angle rows
+// and columns reversed.
+Pose analytic_intrinsic_zyz(const Pose& s, Jacobian* J_theirs) {
+  constexpr Layout<6> from{kX, kY, kZ, kYaw, kPitch, kRoll};
+  Pose t;
+  for (int i = 0; i < 6; ++i) t[from[i]] = s[i];
+  Jacobian J;
+  const Pose r = inverse(t, kZyz, J_theirs != nullptr ? &J : nullptr).pose;
+  if (J_theirs != nullptr)
+    for (int a = 0; a < 6; ++a)
+      for (int b = 0; b < 6; ++b) (*J_theirs)(a, b) = J(from[a], from[b]);
+  Pose out;
+  for (int i = 0; i < 6; ++i) out[i] = r[from[i]];
+  return out;
+}
+
 // (-) in [x y z qx qy qz qw] with Eigen's quaternions: q' = q*, p' = -(q* p).
 QuaternionPose eigen_quaternion_xyzw(const QuaternionPose& s) {
   const Eigen::Quaterniond q(s[6], s[3], s[4], s[5]);
@@ -102,6 +119,18 @@ const Implementation rotation_first_declared_translation_first_J =
     adapt<analytic_rotation_first_transposed,
           Convention{.pose = kRotationFirst, .jacobian = kRollPitchYaw, .layout = JacobianLayout::rows_are_inputs}>(
         "rotation_first_declared_translation_first_J", "J order mis-declared", kAdaptedClaim);
+// [x y z yaw pitch roll] in degrees is also intrinsic 'ZYX' in the order of its name.
+const Implementation ypr_as_intrinsic_zyx =
+    adapt<analytic_ypr_degrees, Convention{.unit = AngleUnit::degrees, .sequence = kIntrinsicZyx}>(
+        "ypr_as_intrinsic_zyx", "yaw-pitch-roll degrees declared as intrinsic ZYX", kDegreesClaim);
+const Implementation intrinsic_zyz = adapt<analytic_intrinsic_zyz, Convention{.sequence = kIntrinsicZyz}>(
+    "intrinsic_zyz", "analytic's zyz core as intrinsic ZYZ", kAdaptedClaim);
+const Implementation intrinsic_zyz_declared_extrinsic = adapt<analytic_intrinsic_zyz, Convention{.sequence = kZyz}>(
+    "intrinsic_zyz_declared_extrinsic", "sequence mis-declared: intrinsic read as extrinsic", kAdaptedClaim);
+const Implementation ypr_declared_intrinsic_xyz =
+    adapt<analytic_ypr_degrees,
+          Convention{.unit = AngleUnit::degrees, .sequence = Sequence{{Axis::x, Axis::y, Axis::z}, true}}>(
+        "ypr_declared_intrinsic_xyz", "sequence mis-declared: ZYX as XYZ", kDegreesClaim);
 const Implementation quaternion_declared_wxyz = adapt_quaternion<eigen_quaternion_xyzw, QuaternionOrder::wxyz>(
     "quaternion_declared_wxyz", "quaternion order mis-declared", kAdaptedClaim);
 
@@ -113,8 +142,8 @@ std::string failing_properties(const Implementation& implementation, bool failur
   for (const Property& p : properties()) {
     if (!applies(p, subject)) continue;
     ++ran;
-    const CheckOutcome outcome =
-        run_property(p, subject, {.seed = 1, .failure_is_expected = failure_is_expected, .shrink = !failure_is_expected});
+    const CheckOutcome outcome = run_property(
+        p, subject, {.seed = 1, .failure_is_expected = failure_is_expected, .shrink = !failure_is_expected});
     if (!outcome.passed) failing += std::string(p.name) + (failure_is_expected ? " " : ":\n" + outcome.message + "\n");
   }
   EXPECT_GE(ran, 6) << implementation.name;
@@ -135,6 +164,11 @@ TEST(Adapters, YawPitchRollDegreesPassesEveryProperty) { passes_everything(ypr_d
 TEST(Adapters, ValueOnlyPassesEveryPropertyThatApplies) { passes_everything(ypr_degrees_value_only); }
 TEST(Adapters, RotationFirstTransposedJacobianPassesEveryProperty) { passes_everything(rotation_first); }
 TEST(Adapters, QuaternionXyzwPassesEveryPropertyThatApplies) { passes_everything(quaternion_xyzw); }
+
+TEST(Adapters, IntrinsicZyxDegreesPassesEveryProperty) { passes_everything(ypr_as_intrinsic_zyx); }
+TEST(Adapters, IntrinsicZyzPassesEveryProperty) { passes_everything(intrinsic_zyz); }
+TEST(Adapters, MisdeclaredIntrinsicAsExtrinsicFails) { fails_something(intrinsic_zyz_declared_extrinsic); }
+TEST(Adapters, MisdeclaredSequenceFails) { fails_something(ypr_declared_intrinsic_xyz); }
 
 TEST(Adapters, MisdeclaredAngleOrderFails) { fails_something(ypr_declared_rpy); }
 TEST(Adapters, MisdeclaredUnitFails) { fails_something(ypr_declared_radians); }

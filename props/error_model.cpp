@@ -5,13 +5,17 @@
 #include <limits>
 
 #include "ominus/rotation.hpp"
+#include "sequence_terms.hpp"
 
 using ominus::detail::rotation_distance;
 using ominus::detail::rotation_of;
 
 namespace ominus::props {
 
-double rotation_error(const Pose& a, const Pose& b) { return rotation_distance(rotation_of(a), rotation_of(b)); }
+double rotation_error(const Pose& a, const Pose& b, Sequence sequence) {
+  if (sequence == kXyz) return rotation_distance(rotation_of(a), rotation_of(b));
+  return rotation_distance(rotation_in(a, sequence), rotation_in(b, sequence));
+}
 
 double translation_error(const Pose& a, const Pose& b, double scale) {
   return (a.head<3>() - b.head<3>()).norm() / std::max(scale, std::numeric_limits<double>::min());

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "ominus/pose.hpp"
+#include "ominus/sequence.hpp"
 
 namespace ominus::props {
 
@@ -25,8 +26,8 @@ inline constexpr double kTranslationUlps = 16;
 // The compose properties hold (+) to its implementation's own claim instead.
 inline constexpr double kComposeUlps = 32;
 
-// Geodesic angle between the rotations of two poses' angles.
-double rotation_error(const Pose& a, const Pose& b);
+// Geodesic angle between the rotations of two poses' angles in a sequence.
+double rotation_error(const Pose& a, const Pose& b, Sequence sequence = kXyz);
 
 // |p_a - p_b| / max(scale, smallest normal).
 double translation_error(const Pose& a, const Pose& b, double scale);

@@ -95,11 +95,13 @@ void assert_contract(const Subject& s, const std::string& kind, const PoseResult
   RC_ASSERT(r.status == Status::ok || r.status == Status::singular);
   // The output rotation exists for every finite input, whatever its size.
   RC_ASSERT(r.pose.tail<3>().allFinite());
-  RC_ASSERT(has_canonical_angles(r.pose));
+  RC_ASSERT(has_canonical_angles(r.pose, s.sequence));
   RC_ASSERT(std::isfinite(r.cos_pitch) && r.cos_pitch >= 0 && r.cos_pitch <= 1);
   // (A value-only subject has no J to judge: Subject::has_jacobian.)
   const bool judge_jacobians = r.status == Status::ok && s.has_jacobian;
-  if (judge_jacobians)
+  // J's angle rows grow as 1/c': representable where c' is a normal double
+  // (a proper-Euler a2 can be subnormal; an 'xyz' c' from doubles never is).
+  if (judge_jacobians && r.cos_pitch >= std::numeric_limits<double>::min())
     for (const Jacobian* J : jacobians) RC_ASSERT(J->bottomRows<3>().allFinite());
   if (kind == "finite") {
     RC_ASSERT(r.pose.head<3>().allFinite());

@@ -8,6 +8,8 @@
 
 #include "ominus/euler.hpp"
 #include "ominus/rotation.hpp"
+#include "ominus/sequence_reduction.hpp"
+#include "proper_generators.hpp"
 
 using ominus::detail::euler_from_rotation;
 using ominus::detail::EulerAngles;
@@ -31,29 +33,6 @@ double zigzag(std::int64_t k) { return (k % 2 == 0) ? static_cast<double>(k / 2)
 // Full range whatever RapidCheck's size (inRange narrows with size otherwise).
 rc::Gen<std::int64_t> step() { return rc::gen::resize(100, rc::gen::inRange<std::int64_t>(0, kSteps)); }
 
-// +1 or -1, shrinking toward +1.
-rc::Gen<double> sign() {
-  return rc::gen::map(rc::gen::resize(100, rc::gen::inRange(0, 2)), [](int k) { return k == 0 ? 1.0 : -1.0; });
-}
-
-Pose make_pose(const Eigen::Vector3d& p, double roll, double pitch, double yaw) {
-  Pose t;
-  t << p, roll, pitch, yaw;
-  return t;
-}
-
-rc::Gen<Eigen::Vector3d> translation(double half_width) {
-  return rc::gen::apply([](double x, double y, double z) { return Eigen::Vector3d(x, y, z); },
-                        symmetric_real(half_width), symmetric_real(half_width), symmetric_real(half_width));
-}
-
-// A small offset: 0 (weight 1) or +-10^-e, e in [1, 17] (weight 3).
-rc::Gen<double> offset() {
-  return rc::gen::weightedOneOf<double>(
-      {{1, rc::gen::just(0.0)},
-       {3, rc::gen::apply([](double s, double m) { return s * m; }, sign(), log_uniform_small(1, 17))}});
-}
-
 // Translations of every scale; shrinks toward the ordinary one.
 rc::Gen<Eigen::Vector3d> any_translation() {
   return rc::gen::weightedOneOf<Eigen::Vector3d>({{6, translation(10)},
@@ -71,6 +50,27 @@ rc::Gen<double> wrap_amount() {
        {1, rc::gen::map(rc::gen::inRange(-1000000, 1000001), [](int k) { return 2 * pi * k; })}});
 }
 }  // namespace
+
+rc::Gen<double> sign() {
+  return rc::gen::map(rc::gen::resize(100, rc::gen::inRange(0, 2)), [](int k) { return k == 0 ? 1.0 : -1.0; });
+}
+
+Pose make_pose(const Eigen::Vector3d& p, double roll, double pitch, double yaw) {
+  Pose t;
+  t << p, roll, pitch, yaw;
+  return t;
+}
+
+rc::Gen<Eigen::Vector3d> translation(double half_width) {
+  return rc::gen::apply([](double x, double y, double z) { return Eigen::Vector3d(x, y, z); },
+                        symmetric_real(half_width), symmetric_real(half_width), symmetric_real(half_width));
+}
+
+rc::Gen<double> offset() {
+  return rc::gen::weightedOneOf<double>(
+      {{1, rc::gen::just(0.0)},
+       {3, rc::gen::apply([](double s, double m) { return s * m; }, sign(), log_uniform_small(1, 17))}});
+}
 
 rc::Gen<double> symmetric_real(double half_width) {
   return rc::gen::map(
@@ -132,11 +132,16 @@ rc::Gen<Pose> tiny_angle_pose() {
 }
 
 rc::Gen<Pose> any_pose() {
-  const auto shape = rc::gen::weightedOneOf<Pose>({{2, output_lock_family_pose()},
-                                                   {4, output_near_lock_pose()},
-                                                   {3, generic_pose()},
-                                                   {1, input_lock_pose()},
-                                                   {1, tiny_angle_pose()}});
+  return mixed_poses(
+      {output_lock_family_pose(), output_near_lock_pose(), generic_pose(), input_lock_pose(), tiny_angle_pose()});
+}
+
+rc::Gen<Pose> mixed_poses(const PoseShapes& shapes) {
+  const auto shape = rc::gen::weightedOneOf<Pose>({{2, shapes.output_lock_family},
+                                                   {4, shapes.output_near_lock},
+                                                   {3, shapes.generic},
+                                                   {1, shapes.input_lock},
+                                                   {1, shapes.tiny_angle}});
   return rc::gen::apply(
       [](Pose t, const Eigen::Vector3d& p, double wrap_roll, double wrap_pitch, double wrap_yaw) {
         t.head<3>() = p;  // the shape's rotation, a translation of any scale
@@ -148,8 +153,19 @@ rc::Gen<Pose> any_pose() {
       shape, any_translation(), wrap_amount(), wrap_amount(), wrap_amount());
 }
 
+rc::Gen<PosePair> input_lock_pair(const rc::Gen<Pose>& at_lock, const rc::Gen<Pose>& generic) {
+  return rc::gen::apply(
+      [](const Pose& locked, const Pose& other, bool first) {
+        return first ? PosePair{locked, other} : PosePair{other, locked};
+      },
+      at_lock, rc::gen::oneOf(at_lock, generic, tiny_angle_pose()), rc::gen::arbitrary<bool>());
+}
+
+rc::Gen<PosePair> pair_of(const rc::Gen<Pose>& gen) {
+  return rc::gen::apply([](const Pose& t1, const Pose& t2) { return PosePair{t1, t2}; }, gen, gen);
+}
+
 namespace {
-using PosePair = std::pair<Pose, Pose>;
 
 rc::Gen<PosePair> output_near_lock_pair() {
   return rc::gen::apply(
@@ -162,16 +178,6 @@ rc::Gen<PosePair> output_near_lock_pair() {
       },
       sign(), log_uniform_small(0.5, 17), symmetric_real(pi), symmetric_real(pi), symmetric_real(pi),
       symmetric_real(half_pi), symmetric_real(pi));
-}
-
-// One input at its own lock, the other at lock, generic or tiny, either way
-// round (a tiny other one puts the output next to lock, J's angle rows O(1)).
-rc::Gen<PosePair> input_lock_pair() {
-  return rc::gen::apply(
-      [](const Pose& at_lock, const Pose& other, bool first) {
-        return first ? PosePair{at_lock, other} : PosePair{other, at_lock};
-      },
-      input_lock_pose(), rc::gen::oneOf(input_lock_pose(), generic_pose(), tiny_angle_pose()), rc::gen::arbitrary<bool>());
 }
 
 // t (+) ((-)t + small): next to the identity, with t anywhere.
@@ -224,10 +230,6 @@ rc::Gen<double> compose_wrap_amount() {
                         [](std::int64_t k) { return 2 * pi * static_cast<double>(k); })}});
 }
 
-rc::Gen<PosePair> pair_of(const rc::Gen<Pose>& gen) {
-  return rc::gen::apply([](const Pose& t1, const Pose& t2) { return PosePair{t1, t2}; }, gen, gen);
-}
-
 // A translation of any scale and angles wrapped by turns, on one pose of a pair.
 Pose rescaled(Pose t, const Eigen::Vector3d& p, double wrap_roll, double wrap_pitch, double wrap_yaw) {
   t.head<3>() = p;
@@ -239,26 +241,65 @@ Pose rescaled(Pose t, const Eigen::Vector3d& p, double wrap_roll, double wrap_pi
 }  // namespace
 
 rc::Gen<PosePair> compose_pair() {
-  const auto shape = rc::gen::weightedOneOf<PosePair>({{6, output_near_lock_pair()},
-                                                       {2, pitch_sum_lock_pair()},
-                                                       {2, input_lock_pair()},
-                                                       {2, pair_of(generic_pose())},
-                                                       {1, pair_of(tiny_angle_pose())}});
+  return mixed_pairs({output_near_lock_pair(), pitch_sum_lock_pair(),
+                      input_lock_pair(input_lock_pose(), generic_pose()), pair_of(generic_pose()),
+                      pair_of(tiny_angle_pose()), near_inverse_pair()});
+}
+
+rc::Gen<PosePair> mixed_pairs(const PairShapes& shapes) {
+  const auto shape = rc::gen::weightedOneOf<PosePair>({{6, shapes.output_near_lock},
+                                                       {2, shapes.sum_at_lock},
+                                                       {2, shapes.input_lock},
+                                                       {2, shapes.generic},
+                                                       {1, shapes.tiny_angle}});
   const auto six_wraps = rc::gen::apply(
       [](double a, double b, double c, double d, double e, double f) {
         Pose w;
         w << a, b, c, d, e, f;
         return w;
       },
-      compose_wrap_amount(), compose_wrap_amount(), compose_wrap_amount(), compose_wrap_amount(),
-      compose_wrap_amount(), compose_wrap_amount());
+      compose_wrap_amount(), compose_wrap_amount(), compose_wrap_amount(), compose_wrap_amount(), compose_wrap_amount(),
+      compose_wrap_amount());
   const auto rescaled_shape = rc::gen::apply(
       [](const PosePair& pair, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Pose& w) {
         return PosePair{rescaled(pair.first, p1, w[0], w[1], w[2]), rescaled(pair.second, p2, w[3], w[4], w[5])};
       },
       shape, compose_translation(), compose_translation(), six_wraps);
   // Near-inverse pairs keep their translations (t2's is -R1^T p1).
-  return rc::gen::weightedOneOf<PosePair>({{10, rescaled_shape}, {1, near_inverse_pair()}});
+  return rc::gen::weightedOneOf<PosePair>({{10, rescaled_shape}, {1, shapes.near_inverse}});
+}
+
+namespace {
+// The core's poses as poses of the sequence (D^-1, exact).
+rc::Gen<Pose> in_sequence(Sequence sequence, const rc::Gen<Pose>& core) {
+  const detail::SequenceReduction r = detail::reduction_of(sequence);
+  return rc::gen::map(core, [r](const Pose& t) { return detail::from_core(r, t); });
+}
+bool is_proper(Sequence sequence) { return sequence.proper(); }
+}  // namespace
+
+rc::Gen<Pose> any_pose(Sequence sequence) {
+  if (sequence == kXyz) return any_pose();
+  return in_sequence(sequence, is_proper(sequence) ? mixed_poses(proper::pose_shapes()) : any_pose());
+}
+
+rc::Gen<Pose> generic_pose(Sequence sequence) {
+  if (sequence == kXyz) return generic_pose();
+  return in_sequence(sequence, is_proper(sequence) ? proper::generic_pose() : generic_pose());
+}
+
+rc::Gen<Pose> input_lock_pose(Sequence sequence) {
+  if (sequence == kXyz) return input_lock_pose();
+  return in_sequence(sequence, is_proper(sequence) ? proper::input_lock_pose() : input_lock_pose());
+}
+
+rc::Gen<PosePair> compose_pair(Sequence sequence) {
+  if (sequence == kXyz) return compose_pair();
+  const detail::SequenceReduction r = detail::reduction_of(sequence);
+  return rc::gen::map(is_proper(sequence) ? mixed_pairs(proper::pair_shapes()) : compose_pair(),
+                      [r](const PosePair& pair) {
+                        return PosePair{detail::from_core(r, pair.first), detail::from_core(r, pair.second)};
+                      });
 }
 
 double lock_distance(double cos_pitch) {

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "ominus/pose.hpp"
+#include "ominus/sequence.hpp"
 #include "show.hpp"
 
 namespace ominus::props {
@@ -18,6 +19,14 @@ rc::Gen<double> symmetric_real(double half_width);
 
 // 10^-e with e uniform in [lo, hi], shrinking toward 10^-hi (the smallest).
 rc::Gen<double> log_uniform_small(double lo, double hi);
+
+// The parts the pose shapes are made of: +1 or -1 (shrinking toward +1); a
+// small offset, 0 or +-10^-e with e in [1, 17]; three symmetric_real
+// components; a pose from its parts.
+rc::Gen<double> sign();
+rc::Gen<double> offset();
+rc::Gen<Eigen::Vector3d> translation(double half_width);
+Pose make_pose(const Eigen::Vector3d& p, double a1, double a2, double a3);
 
 // The largest |pitch| of a generic pose, input and output.
 inline constexpr double kGenericMaxPitch = 1.3;
@@ -58,6 +67,32 @@ rc::Gen<Pose> any_pose();
 // t (+) ((-)t + small); generic and tiny pairs; translations of every scale
 // (0, 1e-300 to 1e150) and angles wrapped by multiples of 2 pi (up to 6e12 rad).
 rc::Gen<std::pair<Pose, Pose>> compose_pair();
+
+// The shapes a core's poses are drawn from, and the mix of them (the weights
+// and rescaling of any_pose(), for the proper-Euler core's shapes too).
+struct PoseShapes {
+  rc::Gen<Pose> output_lock_family, output_near_lock, generic, input_lock, tiny_angle;
+};
+rc::Gen<Pose> mixed_poses(const PoseShapes& shapes);
+
+using PosePair = std::pair<Pose, Pose>;
+struct PairShapes {
+  rc::Gen<PosePair> output_near_lock, sum_at_lock, input_lock, generic, tiny_angle, near_inverse;
+};
+// The weights and rescaling of compose_pair() (near-inverse pairs keep their translations).
+rc::Gen<PosePair> mixed_pairs(const PairShapes& shapes);
+// One pose at its own lock, the other at lock, generic or tiny, either way round.
+rc::Gen<PosePair> input_lock_pair(const rc::Gen<Pose>& at_lock, const rc::Gen<Pose>& generic);
+rc::Gen<PosePair> pair_of(const rc::Gen<Pose>& gen);
+
+// The same in any sequence (docs/design.md §12): the shapes of its core
+// ('xyz' above, or 'zyz': proper_generators.hpp), through the exact
+// reduction D, so that each family of the core's lock is one of the
+// sequence's.  For kXyz, the generators above.
+rc::Gen<Pose> any_pose(Sequence sequence);
+rc::Gen<PosePair> compose_pair(Sequence sequence);
+rc::Gen<Pose> generic_pose(Sequence sequence);
+rc::Gen<Pose> input_lock_pose(Sequence sequence);
 
 // 1 - |a_x| of the output, its distance to gimbal lock, from c' = cos(theta'):
 // 1 - |sin| = c'^2 / (1 + |sin|), without cancellation.

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <span>
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 
@@ -30,8 +31,13 @@ using ominus::detail::to_array;
 namespace ominus::props {
 namespace {
 
-PoseResult library_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
-  return compose(t1, t2, J1, J2);
+// The recommended (+) in the sequence, for subjects without their own.
+ComposeFn library_compose(Sequence sequence) {
+  if (sequence == kXyz)
+    return [](const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) { return compose(t1, t2, J1, J2); };
+  return [sequence](const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
+    return compose(t1, t2, sequence, J1, J2);
+  };
 }
 
 // A defect applied to a correct result.
@@ -66,8 +72,9 @@ Subject mutate_batch(const Subject& base, std::string name, BatchDefect defect) 
 }
 
 // A defect applied to correct results of the batch (+) entry.
-using ComposeBatchDefect = std::function<void(std::span<const Pose> t1, std::span<const Pose> t2,
-                                              std::span<PoseResult> out, std::span<Jacobian> J1, std::span<Jacobian> J2)>;
+using ComposeBatchDefect =
+    std::function<void(std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
+                       std::span<Jacobian> J1, std::span<Jacobian> J2)>;
 
 Subject mutate_compose_batch(const Subject& base, std::string name, ComposeBatchDefect defect) {
   Subject m = base;
@@ -98,11 +105,11 @@ Subject mutate_compose(const Subject& base, std::string name, ComposeDefect defe
 }
 
 Subject flip_compose_entry(const Subject& base, std::string name, int which, int row, int column) {
-  return mutate_compose(base, std::move(name), [which, row, column](const Pose&, const Pose&, PoseResult&,
-                                                                    Jacobian* J1, Jacobian* J2) {
-    Jacobian* J = which == 1 ? J1 : J2;
-    if (J != nullptr) (*J)(row, column) = -(*J)(row, column);
-  });
+  return mutate_compose(base, std::move(name),
+                        [which, row, column](const Pose&, const Pose&, PoseResult&, Jacobian* J1, Jacobian* J2) {
+                          Jacobian* J = which == 1 ? J1 : J2;
+                          if (J != nullptr) (*J)(row, column) = -(*J)(row, column);
+                        });
 }
 
 }  // namespace
@@ -116,9 +123,39 @@ Subject subject_of(const Implementation& impl) {
   const ComposeBatchFn compose_batch = [impl](std::span<const Pose> t1, std::span<const Pose> t2,
                                               std::span<PoseResult> out, std::span<Jacobian> J1,
                                               std::span<Jacobian> J2) { impl.compose_many(t1, t2, out, J1, J2); };
-  return {std::string(impl.name), impl.inverse, impl.accuracy,
-          own ? ComposeFn(impl.compose) : ComposeFn(library_compose), impl.has_jacobian, own, impl.compose_accuracy,
-          batch, own ? compose_batch : ComposeBatchFn()};
+  return {std::string(impl.name),
+          impl.inverse,
+          impl.accuracy,
+          own ? ComposeFn(impl.compose) : library_compose(impl.sequence),
+          impl.has_jacobian,
+          own,
+          impl.compose_accuracy,
+          batch,
+          own ? compose_batch : ComposeBatchFn(),
+          impl.sequence};
+}
+
+std::string name_in_sequence(std::string_view implementation, Sequence sequence) {
+  return std::string(implementation) + "_in_" + name_of(sequence);
+}
+
+Subject subject_of(const Implementation& impl, Sequence sequence) {
+  if (sequence == impl.sequence) return subject_of(impl);
+  if (impl.inverse_in_sequence == nullptr)
+    throw std::invalid_argument(std::string(impl.name) + " does not declare the sequence " + name_of(sequence));
+  const bool own = impl.compose_in_sequence != nullptr;
+  Subject s = subject_of(impl);
+  s.name = name_in_sequence(impl.name, sequence);
+  s.inverse = [f = impl.inverse_in_sequence, sequence](const Pose& t, Jacobian* J) { return f(t, sequence, J); };
+  s.compose =
+      own ? ComposeFn([f = impl.compose_in_sequence, sequence](const Pose& t1, const Pose& t2, Jacobian* J1,
+                                                               Jacobian* J2) { return f(t1, t2, sequence, J1, J2); })
+          : library_compose(sequence);
+  s.provides_compose = own;
+  s.inverse_many = nullptr;  // the scalar entry pose by pose
+  s.compose_many = nullptr;
+  s.sequence = sequence;
+  return s;
 }
 
 void compose_many(const Subject& s, std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
@@ -187,10 +224,10 @@ std::vector<Subject> make_reference_mutants() {
              [](const Pose& t, PoseResult& r, Jacobian*) {
                if (t.tail<3>().cwiseAbs().maxCoeff() > 1e6) r.pose.tail<3>() = -t.tail<3>();
              }),
-      flip_compose_entry(reference, "compose_J1_entry_flipped", 1, kX, kPitch),  // d x3 / d theta1
-      flip_compose_entry(reference, "compose_J2_entry_flipped", 2, kYaw, kYaw),  // d phi3 / d phi2
+      flip_compose_entry(reference, "compose_J1_entry_flipped", 1, kX, kPitch),          // d x3 / d theta1
+      flip_compose_entry(reference, "compose_J2_entry_flipped", 2, kYaw, kYaw),          // d phi3 / d phi2
       flip_compose_entry(reference, "compose_J1_angle_entry_flipped", 1, kRoll, kRoll),  // d psi3 / d psi1
-      mutate_compose(reference, "compose_dropped_p1",  // p3 = R1 p2, without + p1
+      mutate_compose(reference, "compose_dropped_p1",                                    // p3 = R1 p2, without + p1
                      [](const Pose& t1, const Pose&, PoseResult& r, Jacobian*, Jacobian*) {
                        if (r.status != Status::invalid_input) r.pose.head<3>() -= t1.head<3>();
                      }),
@@ -320,10 +357,10 @@ std::vector<Subject> make_analytic_compose_mutants() {
   for (int which = 1; which <= 2; ++which)
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j)
-        m.push_back(flip_compose_entry(analytic,
-                                       "analytic_compose_sign_J" + std::to_string(which) + "_" + std::to_string(i + 1) +
-                                           std::to_string(j + 1),
-                                       which, i, j));
+        m.push_back(flip_compose_entry(
+            analytic,
+            "analytic_compose_sign_J" + std::to_string(which) + "_" + std::to_string(i + 1) + std::to_string(j + 1),
+            which, i, j));
   // d yaw3 / d roll1 = (s3 c1 C1 - c3 s1) / c3 without - c3 s1.
   m.push_back(mutate_compose(analytic, "analytic_compose_dropped_s1_term_J1_64",
                              [](const Pose& t1, const Pose&, PoseResult&, Jacobian* J1, Jacobian*) {
@@ -338,8 +375,9 @@ std::vector<Subject> make_analytic_compose_mutants() {
   m.push_back(mutate_compose(analytic, "analytic_compose_dropped_R1_in_J1_translation",
                              [](const Pose& t1, const Pose& t2, PoseResult&, Jacobian* J1, Jacobian*) {
                                if (J1 == nullptr) return;
-                               J1->block<3, 3>(0, 3) = -skew(t2.head<3>()) * euler_rates_to_space_velocity(
-                                                                                 sin_cos(t1[kPitch]), sin_cos(t1[kYaw]));
+                               J1->block<3, 3>(0, 3) =
+                                   -skew(t2.head<3>()) *
+                                   euler_rates_to_space_velocity(sin_cos(t1[kPitch]), sin_cos(t1[kYaw]));
                              }));
   m.push_back(mutate_compose(analytic, "analytic_compose_dropped_p1",  // p3 = R1 p2
                              [](const Pose& t1, const Pose&, PoseResult& r, Jacobian*, Jacobian*) {
@@ -349,23 +387,25 @@ std::vector<Subject> make_analytic_compose_mutants() {
                                           {"analytic_compose_perturbed_1e-6_J1_44", 1, 3, 3},
                                           {"analytic_compose_perturbed_1e-6_J2_12", 2, 0, 1},
                                           {"analytic_compose_perturbed_1e-6_J2_66", 2, 5, 5}})
-    m.push_back(mutate_compose(analytic, name,
-                               [which = which, i = i, j = j](const Pose&, const Pose&, PoseResult&, Jacobian* J1,
-                                                             Jacobian* J2) {
-                                 Jacobian* J = which == 1 ? J1 : J2;
-                                 if (J != nullptr) (*J)(i, j) *= 1 + 1e-6;
-                               }));
+    m.push_back(mutate_compose(
+        analytic, name,
+        [which = which, i = i, j = j](const Pose&, const Pose&, PoseResult&, Jacobian* J1, Jacobian* J2) {
+          Jacobian* J = which == 1 ? J1 : J2;
+          if (J != nullptr) (*J)(i, j) *= 1 + 1e-6;
+        }));
   // Claims J does not exist where it does.
   m.push_back(mutate_compose(analytic, "analytic_compose_singular_next_to_lock",
                              [](const Pose&, const Pose&, PoseResult& r, Jacobian* J1, Jacobian* J2) {
                                if (r.cos_pitch >= 1e-9 || r.status != Status::ok) return;
                                r.status = Status::singular;
                                for (Jacobian* J : {J1, J2})
-                                 if (J != nullptr) J->bottomRows<3>().setConstant(std::numeric_limits<double>::quiet_NaN());
+                                 if (J != nullptr)
+                                   J->bottomRows<3>().setConstant(std::numeric_limits<double>::quiet_NaN());
                              }));
   m.push_back(mutate_compose(analytic, "analytic_compose_ok_status_with_nan_jacobian",
                              [](const Pose&, const Pose&, PoseResult& r, Jacobian* J1, Jacobian*) {
-                               if (r.cos_pitch < 1e-9 && J1 != nullptr) (*J1)(kRoll, kRoll) = std::numeric_limits<double>::quiet_NaN();
+                               if (r.cos_pitch < 1e-9 && J1 != nullptr)
+                                 (*J1)(kRoll, kRoll) = std::numeric_limits<double>::quiet_NaN();
                              }));
   m.push_back(mutate_compose(analytic, "analytic_compose_nonfinite_reported_ok",
                              [](const Pose&, const Pose&, PoseResult& r, Jacobian*, Jacobian*) {
@@ -414,7 +454,7 @@ const std::vector<Subject>& analytic_compose_mutants() {
 }
 
 const Subject* find_mutant(std::string_view name) {
-  for (const auto* set : {&reference_mutants(), &analytic_mutants(), &analytic_compose_mutants()})
+  for (const auto* set : {&reference_mutants(), &analytic_mutants(), &analytic_compose_mutants(), &sequence_mutants()})
     for (const Subject& s : *set)
       if (s.name == name) return &s;
   return nullptr;

@@ -13,15 +13,16 @@
 #include "generators.hpp"
 #include "ominus/oracle.hpp"
 #include "ominus/rotation.hpp"
-
-using ominus::detail::rotation_of;
+#include "sequence_terms.hpp"
 
 namespace ominus::props {
 namespace {
 
 constexpr double u = kUnitRoundoff;
 
-bool in_domain(const Subject& s, double cos_pitch) { return cos_pitch >= s.accuracy.min_cos_pitch; }
+// Inside the claimed domain, and off the exact lock, where J does not exist
+// (reached exactly in proper-Euler sequences: a2 = 0).
+bool in_domain(const Subject& s, double cos_pitch) { return cos_pitch > 0 && cos_pitch >= s.accuracy.min_cos_pitch; }
 
 // The pose, its oracle, and the coverage tag every oracle property records.
 struct Case {
@@ -29,9 +30,9 @@ struct Case {
   oracle::Inverse truth;
 };
 
-Case draw_case() {
-  Case c{*any_pose(), {}};
-  c.truth = oracle::inverse(c.t);
+Case draw_case(const Subject& s) {
+  Case c{*any_pose(s.sequence), {}};
+  c.truth = oracle::inverse(c.t, s.sequence);
   RC_TAG(lock_decade_tag(c.truth.cos_pitch));
   return c;
 }
@@ -40,7 +41,7 @@ Case draw_case() {
 void assert_matches_oracle(const Subject& s, const Pose& t, const oracle::Inverse& truth, const PoseResult& r,
                            const Jacobian* J) {
   const double cp = truth.cos_pitch;
-  const double rotation = rotation_error(r.pose, truth.pose);
+  const double rotation = rotation_error(r.pose, truth.pose, s.sequence);
   const double translation = translation_error(r.pose, truth.pose, t.head<3>().norm());
   const double jacobian = J != nullptr ? relative_jacobian_error(*J, truth.J_inv_t, t.head<3>().norm()) : 0;
   RC_LOG() << "c' = " << cp << ": rotation error " << rotation << " rad (tolerance "
@@ -54,7 +55,7 @@ void assert_matches_oracle(const Subject& s, const Pose& t, const oracle::Invers
 }
 
 void inverse_matches_oracle(const Subject& s) {
-  const Case c = draw_case();
+  const Case c = draw_case(s);
   RC_PRE(in_domain(s, c.truth.cos_pitch));
   Jacobian J;
   const PoseResult r = s.inverse(c.t, &J);
@@ -67,13 +68,14 @@ void inverse_matches_oracle(const Subject& s) {
 // (simd's) meets poses next to and at lock in every lane.
 void batch_entry_matches_oracle(const Subject& s) {
   const int length = *rc::gen::inRange(1, 20);
-  const std::vector<Pose> poses = *rc::gen::container<std::vector<Pose>>(static_cast<std::size_t>(length), any_pose());
+  const std::vector<Pose> poses =
+      *rc::gen::container<std::vector<Pose>>(static_cast<std::size_t>(length), any_pose(s.sequence));
   std::vector<PoseResult> out(poses.size()), out_pose_only(poses.size());
   std::vector<Jacobian> J(poses.size());
   inverse_many(s, poses, out, J);
   inverse_many(s, poses, out_pose_only, {});
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    const oracle::Inverse truth = oracle::inverse(poses[i]);
+    const oracle::Inverse truth = oracle::inverse(poses[i], s.sequence);
     if (!in_domain(s, truth.cos_pitch)) continue;
     RC_LOG() << "pose " << i << " of " << poses.size() << "\n";
     assert_matches_oracle(s, poses[i], truth, out[i], &J[i]);
@@ -83,14 +85,14 @@ void batch_entry_matches_oracle(const Subject& s) {
 
 // The contract of docs/design.md §2, everywhere (inside the claimed domain or not).
 void singularity_contract(const Subject& s) {
-  const Case c = draw_case();
+  const Case c = draw_case(s);
   Jacobian J;
   const PoseResult r = s.inverse(c.t, &J);
   RC_LOG() << "status " << to_string(r.status) << ", cos_pitch " << r.cos_pitch << " (oracle " << c.truth.cos_pitch
            << ")\n";
   RC_ASSERT(r.pose.allFinite());
   RC_ASSERT(r.status != Status::invalid_input);
-  RC_ASSERT(has_canonical_angles(r.pose));
+  RC_ASSERT(has_canonical_angles(r.pose, s.sequence));
   RC_ASSERT(std::isfinite(r.cos_pitch) && r.cos_pitch >= 0 && r.cos_pitch <= 1);
   if (r.status == Status::ok && s.has_jacobian) RC_ASSERT(J.allFinite());
   // Singular only where the implementation said its claims end.
@@ -99,7 +101,7 @@ void singularity_contract(const Subject& s) {
 
 // Two compositions of results each within their claims.
 void compose_with_inverse_is_identity(const Subject& s) {
-  const Case c = draw_case();
+  const Case c = draw_case(s);
   RC_PRE(in_domain(s, c.truth.cos_pitch));
   const Pose inverse = s.inverse(c.t, nullptr).pose;
   const double scale = c.t.head<3>().norm();
@@ -107,7 +109,7 @@ void compose_with_inverse_is_identity(const Subject& s) {
   const double rotation_tolerance = 2 * (s.accuracy.rotation_tolerance(c.truth.cos_pitch) + kComposeUlps * u);
   const double translation_tolerance = 2 * kTranslationUlps * u + rotation_tolerance;
   for (const PoseResult& r : {s.compose(c.t, inverse, nullptr, nullptr), s.compose(inverse, c.t, nullptr, nullptr)}) {
-    const double rotation = rotation_error(r.pose, Pose::Zero());
+    const double rotation = rotation_error(r.pose, Pose::Zero(), s.sequence);
     const double translation = translation_error(r.pose, Pose::Zero(), scale);
     RC_LOG() << "distance to identity: rotation " << rotation << " rad (tolerance " << rotation_tolerance
              << "), translation " << translation << " (tolerance " << translation_tolerance << ")\n";
@@ -117,11 +119,11 @@ void compose_with_inverse_is_identity(const Subject& s) {
 }
 
 void inverse_is_an_involution(const Subject& s) {
-  const Case c = draw_case();
-  const double cp = c.truth.cos_pitch, c_input = std::abs(std::cos(c.t[kPitch]));  // (-)(-)t's output lock is t's
+  const Case c = draw_case(s);
+  const double cp = c.truth.cos_pitch, c_input = own_lock_cos(c.t, s.sequence);  // (-)(-)t's output lock is t's
   RC_PRE(in_domain(s, cp) && in_domain(s, c_input));
   const Pose twice = s.inverse(s.inverse(c.t, nullptr).pose, nullptr).pose;
-  const double rotation = rotation_error(twice, c.t);
+  const double rotation = rotation_error(twice, c.t, s.sequence);
   const double translation = translation_error(twice, c.t, c.t.head<3>().norm());
   const double tolerance = s.accuracy.rotation_tolerance(cp) + s.accuracy.rotation_tolerance(c_input);
   RC_LOG() << "(-)(-)t vs t: rotation " << rotation << " rad (tolerance " << tolerance << "), translation "
@@ -138,14 +140,14 @@ void inverse_is_an_involution(const Subject& s) {
 // inherits the error of (-)t's angles, amplified by its sensitivity
 // ~ (1 + |angles|) / c_input.  "Away from lock": both c' and c_input >= 1e-3.
 void jacobian_of_inverse_is_involutive(const Subject& s) {
-  const Case c = draw_case();
-  const double cp = c.truth.cos_pitch, c_input = std::abs(std::cos(c.t[kPitch]));
+  const Case c = draw_case(s);
+  const double cp = c.truth.cos_pitch, c_input = own_lock_cos(c.t, s.sequence);
   RC_PRE(in_domain(s, cp) && in_domain(s, c_input) && cp >= 1e-3 && c_input >= 1e-3);
   Jacobian J_t, J_inverse;
   const Pose inverse = s.inverse(c.t, &J_t).pose;
   s.inverse(inverse, &J_inverse);
   Jacobian expected = Jacobian::Identity();
-  if (std::cos(c.t[kPitch]) < 0) expected(kPitch, kPitch) = -1;
+  if (canonical_negates_a2(c.t, s.sequence)) expected(kPitch, kPitch) = -1;
   const double residual = (J_inverse * J_t - expected).norm();
   const double propagated = s.accuracy.rotation_tolerance(cp) * jacobian_condition(inverse, c_input);
   const double tolerance = 2 * J_inverse.norm() * J_t.norm() *
@@ -156,7 +158,7 @@ void jacobian_of_inverse_is_involutive(const Subject& s) {
 
 // t (+) (-)t = 0 for all t, differentiated: J1(+) + J2(+) J(-) = 0 at (t, (-)t).
 void compose_and_inverse_jacobians_cancel(const Subject& s) {
-  const Case c = draw_case();
+  const Case c = draw_case(s);
   RC_PRE(in_domain(s, c.truth.cos_pitch));
   Jacobian J_inverse, J1, J2;
   const Pose inverse = s.inverse(c.t, &J_inverse).pose;
@@ -186,7 +188,7 @@ Pose draw_direction() {
 // remainder is then ~1e-5 of the first-order term; a wrong entry larger than
 // 1 % of its row shows.  Angle differences are taken modulo 2 pi.
 void first_order_taylor(const Subject& s) {
-  const Case c = draw_case();
+  const Case c = draw_case(s);
   const double cp = c.truth.cos_pitch;
   RC_PRE(in_domain(s, cp) && cp >= 1e-8);
   Pose delta = draw_direction();
@@ -209,16 +211,16 @@ void first_order_taylor(const Subject& s) {
 // subject within the sum of the two claims.  (Implementations from outside the
 // tree and peers are checked against ours, never ours against them.)
 void implementations_agree(const Subject& s) {
-  const Case c = draw_case();
+  const Case c = draw_case(s);
   const double cp = c.truth.cos_pitch;
   RC_PRE(in_domain(s, cp));
   Jacobian J;
   const PoseResult r = s.inverse(c.t, &J);
-  for (const Subject& other : in_tree_subjects()) {
+  for (const Subject& other : in_tree_subjects_in(s.sequence)) {
     if (other.name == s.name || !in_domain(other, cp)) continue;
     Jacobian J_other;
     const PoseResult o = other.inverse(c.t, &J_other);
-    const double rotation = rotation_error(r.pose, o.pose);
+    const double rotation = rotation_error(r.pose, o.pose, s.sequence);
     const double jacobian = relative_jacobian_error(J, J_other, c.t.head<3>().norm());
     RC_LOG() << "vs " << other.name << ": rotation " << rotation << ", Jacobian " << jacobian << "\n";
     RC_ASSERT(rotation <= s.accuracy.rotation_tolerance(cp) + other.accuracy.rotation_tolerance(cp));
@@ -234,21 +236,23 @@ struct ComposeCase {
   double scale;  // |p1| + |p2|: what the translation and J's translation rows are relative to
 };
 
-ComposeCase draw_compose_case() {
-  const auto [t1, t2] = *compose_pair();
-  ComposeCase c{t1, t2, oracle::compose(t1, t2), t1.head<3>().norm() + t2.head<3>().norm()};
+ComposeCase draw_compose_case(const Subject& s) {
+  const auto [t1, t2] = *compose_pair(s.sequence);
+  ComposeCase c{t1, t2, oracle::compose(t1, t2, s.sequence), t1.head<3>().norm() + t2.head<3>().norm()};
   RC_TAG(lock_decade_tag(c.truth.cos_pitch));
   return c;
 }
 
-bool in_compose_domain(const Subject& s, double cos_pitch) { return cos_pitch >= s.compose_accuracy.min_cos_pitch; }
+bool in_compose_domain(const Subject& s, double cos_pitch) {
+  return cos_pitch > 0 && cos_pitch >= s.compose_accuracy.min_cos_pitch;
+}
 
 // r (with J1, J2 unless null) against the oracle under s's claim for (+).
 void assert_compose_matches_oracle(const Subject& s, const ComposeCase& c, const PoseResult& r, const Jacobian* J1,
                                    const Jacobian* J2) {
   const double cp = c.truth.cos_pitch;
   const AccuracyClaim& claim = s.compose_accuracy;
-  const double rotation = rotation_error(r.pose, c.truth.pose);
+  const double rotation = rotation_error(r.pose, c.truth.pose, s.sequence);
   const double translation = translation_error(r.pose, c.truth.pose, c.scale);
   RC_LOG() << "c' = " << cp << ": rotation " << rotation << " rad (tolerance " << claim.rotation_tolerance(cp)
            << "), translation " << translation << " relative\n";
@@ -266,7 +270,7 @@ void assert_compose_matches_oracle(const Subject& s, const ComposeCase& c, const
 }
 
 void compose_matches_oracle(const Subject& s) {
-  const ComposeCase c = draw_compose_case();
+  const ComposeCase c = draw_compose_case(s);
   RC_PRE(in_compose_domain(s, c.truth.cos_pitch));
   Jacobian J1, J2;
   const PoseResult r = s.compose(c.t1, c.t2, &J1, &J2);
@@ -279,7 +283,7 @@ void compose_matches_oracle(const Subject& s) {
 void compose_batch_entry_matches_oracle(const Subject& s) {
   const int length = *rc::gen::inRange(1, 20);
   const auto pairs = *rc::gen::container<std::vector<std::pair<Pose, Pose>>>(static_cast<std::size_t>(length),
-                                                                            compose_pair());
+                                                                             compose_pair(s.sequence));
   std::vector<Pose> t1, t2;
   for (const auto& [a, b] : pairs) t1.push_back(a), t2.push_back(b);
   std::vector<PoseResult> out(pairs.size()), out_pose_only(pairs.size());
@@ -287,7 +291,8 @@ void compose_batch_entry_matches_oracle(const Subject& s) {
   compose_many(s, t1, t2, out, J1, J2);
   compose_many(s, t1, t2, out_pose_only, {}, {});
   for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const ComposeCase c{t1[i], t2[i], oracle::compose(t1[i], t2[i]), t1[i].head<3>().norm() + t2[i].head<3>().norm()};
+    const ComposeCase c{t1[i], t2[i], oracle::compose(t1[i], t2[i], s.sequence),
+                        t1[i].head<3>().norm() + t2[i].head<3>().norm()};
     if (!in_compose_domain(s, c.truth.cos_pitch)) continue;
     RC_LOG() << "pair " << i << " of " << pairs.size() << "\n";
     assert_compose_matches_oracle(s, c, out[i], &J1[i], &J2[i]);
@@ -298,12 +303,12 @@ void compose_batch_entry_matches_oracle(const Subject& s) {
 // The contract of docs/design.md §2 for (+): everywhere on the pair generator, and for
 // non-finite input.
 void compose_singularity_contract(const Subject& s) {
-  auto [t1, t2] = *compose_pair();
+  auto [t1, t2] = *compose_pair(s.sequence);
   const auto nonfinite = *rc::gen::weightedOneOf<int>({{4, rc::gen::just(-1)}, {1, rc::gen::inRange(0, 12)}});
   if (nonfinite >= 0) {
-    const double bad = *rc::gen::element(std::numeric_limits<double>::quiet_NaN(),
-                                          std::numeric_limits<double>::infinity(),
-                                          -std::numeric_limits<double>::infinity());
+    const double bad =
+        *rc::gen::element(std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                          -std::numeric_limits<double>::infinity());
     (nonfinite < 6 ? t1 : t2)[nonfinite % 6] = bad;
   }
   Jacobian J1, J2;
@@ -315,11 +320,11 @@ void compose_singularity_contract(const Subject& s) {
     RC_ASSERT(J1.array().isNaN().all() && J2.array().isNaN().all());
     return;
   }
-  const double cp = oracle::compose(t1, t2).cos_pitch;
+  const double cp = oracle::compose(t1, t2, s.sequence).cos_pitch;
   RC_TAG(lock_decade_tag(cp));
   RC_ASSERT(r.pose.allFinite());
   RC_ASSERT(r.status != Status::invalid_input);
-  RC_ASSERT(has_canonical_angles(r.pose));
+  RC_ASSERT(has_canonical_angles(r.pose, s.sequence));
   RC_ASSERT(std::isfinite(r.cos_pitch) && r.cos_pitch >= 0 && r.cos_pitch <= 1);
   if (r.status == Status::ok && s.has_jacobian) RC_ASSERT(J1.allFinite() && J2.allFinite());
   if (in_compose_domain(s, cp)) RC_ASSERT(r.status == Status::ok);
@@ -330,12 +335,14 @@ void compose_singularity_contract(const Subject& s) {
 // intermediate result carries over unchanged, and moves the translation by as
 // much times the |p| it rotates).
 void compose_is_associative(const Subject& s) {
-  const auto [t1, t2] = *compose_pair();
-  const Pose t3 = *rc::gen::oneOf(generic_pose(), tiny_angle_pose(), input_lock_pose());
+  const auto [t1, t2] = *compose_pair(s.sequence);
+  const Pose t3 = *rc::gen::oneOf(generic_pose(s.sequence), tiny_angle_pose(), input_lock_pose(s.sequence));
   const PoseResult t12 = s.compose(t1, t2, nullptr, nullptr), t23 = s.compose(t2, t3, nullptr, nullptr);
   const PoseResult left = s.compose(t12.pose, t3, nullptr, nullptr), right = s.compose(t1, t23.pose, nullptr, nullptr);
-  const double c12 = oracle::compose(t1, t2).cos_pitch, c23 = oracle::compose(t2, t3).cos_pitch;
-  const double c_left = oracle::compose(t12.pose, t3).cos_pitch, c_right = oracle::compose(t1, t23.pose).cos_pitch;
+  const Sequence q = s.sequence;
+  const double c12 = oracle::compose(t1, t2, q).cos_pitch, c23 = oracle::compose(t2, t3, q).cos_pitch;
+  const double c_left = oracle::compose(t12.pose, t3, q).cos_pitch;
+  const double c_right = oracle::compose(t1, t23.pose, q).cos_pitch;
   RC_TAG(lock_decade_tag(c12));
   RC_PRE(in_compose_domain(s, c12) && in_compose_domain(s, c23) && in_compose_domain(s, c_left) &&
          in_compose_domain(s, c_right));
@@ -343,7 +350,7 @@ void compose_is_associative(const Subject& s) {
   const double rotation_tolerance = claim.rotation_tolerance(c12) + claim.rotation_tolerance(c23) +
                                     claim.rotation_tolerance(c_left) + claim.rotation_tolerance(c_right);
   const double scale = t1.head<3>().norm() + t2.head<3>().norm() + t3.head<3>().norm();
-  const double rotation = rotation_error(left.pose, right.pose);
+  const double rotation = rotation_error(left.pose, right.pose, s.sequence);
   const double translation = translation_error(left.pose, right.pose, scale);
   RC_LOG() << "(t1 (+) t2) (+) t3 vs t1 (+) (t2 (+) t3): rotation " << rotation << " rad (tolerance "
            << rotation_tolerance << "), translation " << translation << "\n";
@@ -351,9 +358,8 @@ void compose_is_associative(const Subject& s) {
   RC_ASSERT(translation <= 4 * kTranslationUlps * u + rotation_tolerance);
 }
 
-// c' of (-)t's output, c' of t's own pitch (what (+) returns for t's rotation).
-double inverse_cos_pitch(const Pose& t) { return oracle::inverse(t).cos_pitch; }
-double own_cos_pitch(const Pose& t) { return std::abs(std::cos(t[kPitch])); }
+// c' of (-)t's output.
+double inverse_cos_pitch(const Pose& t, Sequence sequence) { return oracle::inverse(t, sequence).cos_pitch; }
 
 // The subject's own (+) and (-) undo each other: (t1 (+) t2) (+) (-)t2 = t1,
 // (-)t (+) t = 0 and t (+) (-)t = 0 (compose_with_inverse_is_identity is the
@@ -361,26 +367,26 @@ double own_cos_pitch(const Pose& t) { return std::abs(std::cos(t[kPitch])); }
 // within its claim at its own output's c'; a rotation error carries over, and
 // moves the translation by as much times the |p| it rotates.
 void compose_and_inverse_undo_each_other(const Subject& s) {
-  const ComposeCase c = draw_compose_case();
-  const double c12 = c.truth.cos_pitch, c1 = own_cos_pitch(c.t1);
-  const double c_inverse1 = inverse_cos_pitch(c.t1), c_inverse2 = inverse_cos_pitch(c.t2);
-  RC_PRE(in_compose_domain(s, c12) && in_compose_domain(s, c1) && in_domain(s, c_inverse1) &&
-         in_domain(s, c_inverse2));
+  const ComposeCase c = draw_compose_case(s);
+  const double c12 = c.truth.cos_pitch, c1 = own_lock_cos(c.t1, s.sequence);
+  const double c_inverse1 = inverse_cos_pitch(c.t1, s.sequence), c_inverse2 = inverse_cos_pitch(c.t2, s.sequence);
+  RC_PRE(in_compose_domain(s, c12) && in_compose_domain(s, c1) && in_domain(s, c_inverse1) && in_domain(s, c_inverse2));
   const AccuracyClaim &plus = s.compose_accuracy, &minus = s.accuracy;
   const Pose inverse1 = s.inverse(c.t1, nullptr).pose, inverse2 = s.inverse(c.t2, nullptr).pose;
   const Pose t12 = s.compose(c.t1, c.t2, nullptr, nullptr).pose;
   const Pose back = s.compose(t12, inverse2, nullptr, nullptr).pose;
   const double back_rotation_tolerance =
       plus.rotation_tolerance(c12) + minus.rotation_tolerance(c_inverse2) + plus.rotation_tolerance(c1);
-  const double rotation = rotation_error(back, c.t1), translation = translation_error(back, c.t1, c.scale);
+  const double rotation = rotation_error(back, c.t1, s.sequence), translation = translation_error(back, c.t1, c.scale);
   RC_LOG() << "(t1 (+) t2) (+) (-)t2 vs t1: rotation " << rotation << " rad (tolerance " << back_rotation_tolerance
            << "), translation " << translation << "\n";
   RC_ASSERT(rotation <= back_rotation_tolerance);
   RC_ASSERT(translation <= 4 * kTranslationUlps * u + back_rotation_tolerance);
   for (const auto& [t, inverse, c_inverse] : {std::tuple{c.t1, inverse1, c_inverse1}, {c.t2, inverse2, c_inverse2}}) {
     const double tolerance = minus.rotation_tolerance(c_inverse) + plus.rotation_tolerance(1);
-    for (const Pose& identity : {s.compose(inverse, t, nullptr, nullptr).pose, s.compose(t, inverse, nullptr, nullptr).pose}) {
-      const double r = rotation_error(identity, Pose::Zero());
+    for (const Pose& identity :
+         {s.compose(inverse, t, nullptr, nullptr).pose, s.compose(t, inverse, nullptr, nullptr).pose}) {
+      const double r = rotation_error(identity, Pose::Zero(), s.sequence);
       const double p = translation_error(identity, Pose::Zero(), t.head<3>().norm());
       RC_LOG() << "distance to identity: rotation " << r << " rad (tolerance " << tolerance << "), translation " << p
                << "\n";
@@ -400,11 +406,12 @@ void compose_and_inverse_undo_each_other(const Subject& s) {
 // (no oracle needed: most pairs of the generator are rejected) is accurate
 // to 1e-13.
 void jacobian_of_inverse_across_compose(const Subject& s) {
-  const auto [t1, t2] = *compose_pair();
-  const Rotation R1 = rotation_of(t1), R2 = rotation_of(t2), R12 = R1 * R2;
-  // c' of the output of (+) is |(n3x, n3y)| of R1 R2, that of (-)t |(n_x, o_x)| of R.
-  const double c12 = R12.col(0).head<2>().norm(), c_inverse12 = R12.row(0).head<2>().norm();
-  const double c_inverse1 = R1.row(0).head<2>().norm(), c_inverse2 = R2.row(0).head<2>().norm();
+  const Sequence q = s.sequence;
+  const auto [t1, t2] = *compose_pair(q);
+  const Rotation R1 = core_rotation(t1, q), R2 = core_rotation(t2, q), R12 = R1 * R2;
+  // c' of the output of (+), and of (-)t, from two entries of R in the core's axes.
+  const double c12 = lock_cos_of(R12, q), c_inverse12 = inverse_lock_cos_of(R12, q);
+  const double c_inverse1 = inverse_lock_cos_of(R1, q), c_inverse2 = inverse_lock_cos_of(R2, q);
   RC_TAG(lock_decade_tag(c12));
   const double smallest = std::min({c12, c_inverse12, c_inverse1, c_inverse2});
   RC_PRE(smallest >= 1e-3 && in_compose_domain(s, smallest) && in_domain(s, smallest));
@@ -426,10 +433,9 @@ void jacobian_of_inverse_across_compose(const Subject& s) {
   for (const auto& [which, left, right, J_inverse] :
        {std::tuple{1, &J1, &K2, &J_inverse1}, std::tuple{2, &J2, &K1, &J_inverse2}}) {
     const double residual = (J_inverse12 * *left - *right * *J_inverse).norm();
-    const double tolerance =
-        4 * (e12 * norm(J_inverse12) * norm(*left) + e_inverses * norm(*right) * norm(*J_inverse));
-    RC_LOG() << "by t" << which << ": |J(-)(t12) J" << which << "(+) - J" << 3 - which
-             << "(+)((-)t2, (-)t1) J(-)(t" << which << ")|_F = " << residual << ", tolerance " << tolerance << "\n";
+    const double tolerance = 4 * (e12 * norm(J_inverse12) * norm(*left) + e_inverses * norm(*right) * norm(*J_inverse));
+    RC_LOG() << "by t" << which << ": |J(-)(t12) J" << which << "(+) - J" << 3 - which << "(+)((-)t2, (-)t1) J(-)(t"
+             << which << ")|_F = " << residual << ", tolerance " << tolerance << "\n";
     RC_ASSERT(residual <= tolerance);
   }
 }
@@ -440,7 +446,7 @@ void jacobian_of_inverse_across_compose(const Subject& s) {
 // are 1e-5 c': the remainder is then ~1e-5 of the first-order term.  The
 // steps are taken as the doubles move (an angle of many turns rounds them).
 void compose_first_order_taylor(const Subject& s) {
-  const ComposeCase c = draw_compose_case();
+  const ComposeCase c = draw_compose_case(s);
   const double cp = c.truth.cos_pitch;
   RC_PRE(in_compose_domain(s, cp) && cp >= 1e-8);
   Pose d1 = draw_direction(), d2 = draw_direction();
@@ -472,8 +478,8 @@ const std::vector<Property>& catalogue() {
        "(-)t and J(-) agree with the oracle within the implementation's claim: rotation, translation, J by output "
        "block",
        inverse_matches_oracle,
-       {"paper_as_printed", "jacobian_entry_flipped", "rotation_not_inverted", "translation_not_rotated",
-        "yaw_offset"}},
+       {"paper_as_printed", "jacobian_entry_flipped", "rotation_not_inverted", "translation_not_rotated", "yaw_offset",
+        "sequence_parity_sign_dropped", "sequence_intrinsic_as_extrinsic", "proper_lock_branch_next_to_lock"}},
       {"batch_entry_matches_oracle",
        "the batch entry's (-)t and J(-), with J and without, agree with the oracle pose by pose within the "
        "implementation's claim, on batches of every length up to 19 that mix every kind of pose",
@@ -519,8 +525,9 @@ const std::vector<Property>& catalogue() {
        "t1 (+) t2, J1(+) and J2(+) agree with the oracle within the implementation's claim for (+), concentrated "
        "on the output's gimbal lock: rotation, translation, J1 and J2 by output block",
        compose_matches_oracle,
-       {"compose_J1_entry_flipped", "compose_J2_entry_flipped", "compose_J1_angle_entry_flipped",
-        "compose_dropped_p1", "compose_p1_rotated", "compose_yaw_offset", "compose_double_path_everywhere"},
+       {"compose_J1_entry_flipped", "compose_J2_entry_flipped", "compose_J1_angle_entry_flipped", "compose_dropped_p1",
+        "compose_p1_rotated", "compose_yaw_offset", "compose_double_path_everywhere", "sequence_parity_sign_dropped",
+        "sequence_intrinsic_as_extrinsic"},
        Judges::compose},
       {"compose_batch_entry_matches_oracle",
        "the batch (+) entry's t1 (+) t2, J1(+) and J2(+), with J and without, agree with the oracle pair by pair "
@@ -538,7 +545,8 @@ const std::vector<Property>& catalogue() {
       {"extreme_inputs_follow_the_compose_contract",
        "(+), NaN or +-inf in either pose: invalid_input, all NaN out, J1 and J2 too; any finite pair (subnormal, "
        "1e300, huge translation): ok or singular, finite canonical angles, cos_pitch in [0, 1], finite J1 and J2 "
-       "when ok (p3 and J1's translation rows where translations are within 1e307, J2's everywhere)",
+       "when ok (p3 and J1's translation rows where translations are within 1e307, J2's everywhere; the angle rows "
+       "where c' is a normal double)",
        extreme_inputs_follow_the_compose_contract,
        {"compose_nonfinite_reported_ok", "compose_nonfinite_J2_left_zero", "compose_yaw_not_canonical",
         "compose_huge_angles_unreduced", "compose_overflow_reported_invalid"},
@@ -575,6 +583,12 @@ const std::vector<Property>& catalogue() {
 std::span<const Property> properties() { return catalogue(); }
 
 std::optional<std::string_view> not_applicable(const Property& property, const Subject& subject) {
+  if (property.body == implementations_agree &&
+      std::ranges::none_of(in_tree_subjects_in(subject.sequence),
+                           [&subject](const Subject& other) { return other.name != subject.name; }))
+    return "no other in-tree implementation in its sequence to agree with";
+  if (property.body == compose_and_inverse_jacobians_cancel && subject.sequence.proper())
+    return "t (+) (-)t is the identity, at the lock of a proper-Euler sequence: J(+) does not exist there";
   if (judges_compose(property) && !subject.provides_compose) return "provides no (+) to judge";
   if (property.judges == Judges::compose_jacobian && !subject.has_jacobian) return "value only: no Jacobian to judge";
   if (property.judges == Judges::jacobian && !subject.has_jacobian) return "value only: no Jacobian to judge";

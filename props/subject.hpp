@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ominus/implementation.hpp"
+#include "ominus/sequence.hpp"
 
 namespace ominus::props {
 
@@ -37,6 +38,9 @@ struct Subject {
   // The batch (+) entry (Implementation::compose_many) where compose is the
   // implementation's own; empty: compose pair by pair.
   ComposeBatchFn compose_many;
+  // The Euler-angle sequence of every entry's poses and Jacobians, in which
+  // the properties judge it (docs/design.md §12).
+  Sequence sequence = kXyz;
 };
 
 // s.inverse_many, or s.inverse pose by pose when it has none.
@@ -48,13 +52,25 @@ void compose_many(const Subject& s, std::span<const Pose> t1, std::span<const Po
                   std::span<Jacobian> J1, std::span<Jacobian> J2);
 
 // The subject of an implementation: its inverse and claim, its (+) and claim
-// (or the recommended (+), not judged here, when it has none).
+// (or the recommended (+), not judged here, when it has none), in its own
+// sequence (Implementation::sequence).
 Subject subject_of(const Implementation& impl);
+// The same in one of the sequences it declares (sequences_of), named
+// "<name>_in_<sequence>" outside its own ('analytic_in_ZYZ').
+Subject subject_of(const Implementation& impl, Sequence sequence);
+
+// "analytic_in_ZYZ": the subject's name in a sequence other than the implementation's own.
+std::string name_in_sequence(std::string_view implementation, Sequence sequence);
 
 // One subject per registered implementation, in registry order.
 const std::vector<Subject>& registered_subjects();
 // Those of lib/implementations.list only (see in_tree_registry()).
 const std::vector<Subject>& in_tree_subjects();
+// Those of lib/implementations.list that declare the sequence, in it.
+const std::vector<Subject>& in_tree_subjects_in(Sequence sequence);
+// Every in-tree implementation in every sequence it declares other than its
+// own: the subjects the catalogue judges beside registered_subjects().
+const std::vector<Subject>& sequence_subjects();
 
 // Deliberately wrong subjects: mutants of the reference (each property lists
 // those it must reject) and the mutation sets of the analytic implementation.
@@ -62,6 +78,10 @@ const std::vector<Subject>& reference_mutants();
 const std::vector<Subject>& analytic_mutants();
 // The mutation set of analytic's (+) (J1(+), J2(+), its value and statuses).
 const std::vector<Subject>& analytic_compose_mutants();
+// Mutants of the sequences' code: the reduction's parity sign dropped, an
+// intrinsic sequence computed as its extrinsic twin, the proper-Euler lock
+// branch taken next to the lock.
+const std::vector<Subject>& sequence_mutants();
 const Subject* find_mutant(std::string_view name);
 
 // What the seed's printed N(3,2) adds to the correct one: 2 a_z x cos(phi),

@@ -32,7 +32,17 @@ include(GoogleTest)
 # the entry point a consumer's checks use.
 add_executable(ominus_catalogue_test checks/catalogue_test.cpp)
 target_link_libraries(ominus_catalogue_test PRIVATE ominus_verify ominus_warnings)
-gtest_discover_tests(ominus_catalogue_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS props)
+gtest_discover_tests(ominus_catalogue_test DISCOVERY_TIMEOUT 60 TEST_FILTER "-*_in_*" PROPERTIES LABELS props)
+# ... and in the 23 other sequences of the implementations that declare them
+# all (checks/property_tests.cpp sets their case count): one test per sequence
+# and implementation, not per property, as each runs in well under a second.
+set(ominus_other_sequences xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz
+                           XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ)
+foreach(sequence IN LISTS ominus_other_sequences)
+  add_test(NAME analytic.properties_in_${sequence}
+           COMMAND ominus_catalogue_test --gtest_filter=*__analytic_in_${sequence})
+  set_tests_properties(analytic.properties_in_${sequence} PROPERTIES LABELS "props;sequence")
+endforeach()
 
 # ... and once more on simd at AVX2 (the best level runs above).
 add_test(NAME simd.properties_avx2 COMMAND ominus_catalogue_test --gtest_filter=*__simd)

@@ -4,13 +4,17 @@
 //
 // A Convention says how the other code's 6-vector relates to ours.  Its parts
 // compose: the order of the entries (angle order, rotation first), the angle
-// unit, and the order and layout of the Jacobian's rows and columns.
+// unit, the order and layout of the Jacobian's rows and columns, and the
+// Euler-angle sequence its angles are in (ominus/sequence.hpp).
 //
 //   // mylib: (-)t of [x y z yaw pitch roll] in degrees, J in that order.
 //   ominus::Pose mylib_inverse(const ominus::Pose& t, ominus::Jacobian* J);
 //   constexpr ominus::Convention kMylib{.pose = ominus::kYawPitchRoll, .unit = ominus::AngleUnit::degrees};
 //   const ominus::Implementation mylib =
 //       ominus::adapt<mylib_inverse, kMylib>("mylib", "mylib's inverse", ominus::kClosedFormClaim);
+//
+//   // robot: (-)t of [x y z a1 a2 a3], intrinsic 'ZYZ' angles in radians.
+//   constexpr ominus::Convention kRobot{.sequence = ominus::kIntrinsicZyz};
 //
 // Poses as translation + unit quaternion (value only): adapt_quaternion.
 #pragma once
@@ -21,16 +25,19 @@
 #include "ominus/export.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/pose.hpp"
+#include "ominus/sequence.hpp"
 
 namespace ominus {
 
 // Where each entry of the other code's 6-vector comes from: entry i of
-// theirs is our component slot[i] (kX .. kYaw).
+// theirs is our component slot[i] (kX .. kYaw; in a sequence other than
+// 'xyz', kRoll, kPitch and kYaw are its a1, a2 and a3).
 struct PoseOrder {
   std::array<int, 6> slot;
 };
 inline constexpr PoseOrder kRollPitchYaw{{kX, kY, kZ, kRoll, kPitch, kYaw}};  // ours
-inline constexpr PoseOrder kYawPitchRoll{{kX, kY, kZ, kYaw, kPitch, kRoll}};  // MRPT's CPose3D(x, y, z, yaw, pitch, roll)
+inline constexpr PoseOrder kYawPitchRoll{
+    {kX, kY, kZ, kYaw, kPitch, kRoll}};  // MRPT's CPose3D(x, y, z, yaw, pitch, roll)
 inline constexpr PoseOrder kRotationFirst{{kRoll, kPitch, kYaw, kX, kY, kZ}};  // [roll pitch yaw x y z]
 inline constexpr PoseOrder kRotationFirstYawPitchRoll{{kYaw, kPitch, kRoll, kX, kY, kZ}};
 
@@ -46,6 +53,9 @@ struct Convention {
   AngleUnit unit = AngleUnit::radians;
   PoseOrder jacobian = pose;  // the order of J's rows and columns (usually the pose's)
   JacobianLayout layout = JacobianLayout::rows_are_outputs;
+  // The sequence of the angles (docs/design.md §12); the adapted
+  // Implementation declares it, and is judged in it.
+  Sequence sequence = kXyz;
 };
 
 // Conversions between ours and a convention.  Into degrees, each angle is
@@ -67,8 +77,9 @@ using ForeignInverse = Pose (*)(const Pose& t, Jacobian* J);
 // The adapted result: non-finite input gets the contract's invalid_input
 // result without calling the other code (none defines one); otherwise the
 // pose is converted back as returned (not made canonical, so that the
-// properties see the other code's own ranges), c' is |(n'_x, n'_y)| of its
-// rotation, and the status is singular where c' = 0, else ok.
+// properties see the other code's own ranges), c' is the distance to lock of
+// its rotation in the convention's sequence (|(n'_x, n'_y)| for 'xyz'), and
+// the status is singular where c' = 0, else ok.
 OMINUS_API PoseResult adapted_inverse(ForeignInverse inverse, const Convention& convention, const Pose& t,
                                       Jacobian* J_inv_t, bool has_jacobian);
 
@@ -80,7 +91,8 @@ PoseResult adapted(const Pose& t, Jacobian* J_inv_t) {
 
 template <ForeignInverse fn, Convention c>
 constexpr Implementation adapt(std::string_view name, std::string_view summary, AccuracyClaim claim) {
-  return {.name = name, .summary = summary, .inverse = &adapted<fn, c, true>, .accuracy = claim};
+  return {
+      .name = name, .summary = summary, .inverse = &adapted<fn, c, true>, .accuracy = claim, .sequence = c.sequence};
 }
 
 // Value only: fn's J argument is always null, and asked for J the adapter fills it with NaN.
@@ -90,7 +102,8 @@ constexpr Implementation adapt_value_only(std::string_view name, std::string_vie
           .summary = summary,
           .inverse = &adapted<fn, c, false>,
           .accuracy = claim,
-          .has_jacobian = false};
+          .has_jacobian = false,
+          .sequence = c.sequence};
 }
 
 // Poses as [x y z] + unit quaternion, value only.

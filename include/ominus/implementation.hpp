@@ -6,9 +6,11 @@
 
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "ominus/export.hpp"
 #include "ominus/pose.hpp"
+#include "ominus/sequence.hpp"
 
 namespace ominus {
 
@@ -28,6 +30,12 @@ using InverseBatchFunction = void (*)(std::span<const Pose> poses, std::span<Pos
 // long as t1 (t1 and t2 as long as out).
 using ComposeBatchFunction = void (*)(std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
                                       std::span<Jacobian> J1, std::span<Jacobian> J2);
+
+// The same entries in a sequence given at run time (ominus/sequence.hpp): for
+// an implementation that offers every Euler-angle sequence.
+using SequenceInverseFunction = PoseResult (*)(const Pose& t, Sequence sequence, Jacobian* J_inv_t);
+using SequenceComposeFunction = PoseResult (*)(const Pose& t1, const Pose& t2, Sequence sequence, Jacobian* J1,
+                                               Jacobian* J2);
 
 // What an implementation claims about its accuracy against the exact result
 // (docs/design.md §3), as bounds in units of u = 2^-53 that may grow toward
@@ -55,8 +63,11 @@ inline constexpr AccuracyClaim kClosedFormClaim{
 // The same for (+): what the closed form of t1 (+) t2 achieves (rotation 32 u
 // / c', J1 and J2 32 u / c' by output block, for c' >= 1e-7, c' that of the
 // output): the reference's claim for (+) and the peers' yardstick for it.
-inline constexpr AccuracyClaim kClosedFormComposeClaim{
-    .rotation_ulps = 32, .rotation_lock_power = 1, .jacobian_ulps = 32, .jacobian_lock_power = 1, .min_cos_pitch = 1e-7};
+inline constexpr AccuracyClaim kClosedFormComposeClaim{.rotation_ulps = 32,
+                                                       .rotation_lock_power = 1,
+                                                       .jacobian_ulps = 32,
+                                                       .jacobian_lock_power = 1,
+                                                       .min_cos_pitch = 1e-7};
 
 struct OMINUS_API Implementation {
   std::string_view name;
@@ -74,12 +85,24 @@ struct OMINUS_API Implementation {
   ComposeFunction compose = nullptr;
   AccuracyClaim compose_accuracy = {};
   ComposeBatchFunction compose_batch = nullptr;  // null: compose in a loop
+  // The Euler-angle sequence of every entry's poses and Jacobians (t = [x y z
+  // a1 a2 a3], docs/design.md §12): extrinsic 'xyz' unless declared.
+  Sequence sequence = kXyz;
+  // Optional: the implementation in every sequence, under the same claims
+  // (c' the distance to each sequence's lock); null when it offers `sequence`
+  // only.  The properties judge it in each (sequences_of).
+  SequenceInverseFunction inverse_in_sequence = nullptr;
+  SequenceComposeFunction compose_in_sequence = nullptr;  // with inverse_in_sequence, when compose is set
 
   void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) const;
   // compose_batch, or compose pair by pair; requires compose.
   void compose_many(std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
                     std::span<Jacobian> J1, std::span<Jacobian> J2) const;
 };
+
+// The sequences an implementation declares: all 24 (kAllSequences, its own
+// `sequence` first) when it has inverse_in_sequence, else its `sequence`.
+OMINUS_API std::vector<Sequence> sequences_of(const Implementation& implementation);
 
 // Every registered implementation: those of lib/implementations.list, then
 // those compiled in from outside the tree (OMINUS_EXTRA_IMPLEMENTATIONS), then

@@ -2,11 +2,13 @@
 // with R's vanishing entries computed without cancellation next to the
 // output's gimbal lock (inverse_rotation.hpp), c'^2 = n_x^2 + o_x^2 instead of
 // 1 - a_x^2, one sine-cosine pair per angle and one division.
+#include "ominus/compose.hpp"
 #include "ominus/compose_near_lock.hpp"
 #include "ominus/implementation.hpp"
 #include "ominus/inverse_jacobian.hpp"
 #include "ominus/inverse_value.hpp"
 #include "ominus/nonfinite.hpp"
+#include "ominus/ominus.hpp"
 #include "ominus/vector_math.hpp"
 
 using namespace ominus::detail;  // lib's internals (lib/ominus/)
@@ -74,13 +76,20 @@ PoseResult analytic_inverse(const Pose& t, Jacobian* J_inv_t) {
 }
 
 extern const Implementation analytic;
-const Implementation analytic{
-    .name = "analytic",
-    .summary = "closed form, cancellation-free next to gimbal lock (recommended)",
-    .inverse = analytic_inverse,
-    // Every entry is a short sum of accurate products: a few ulps, at any c'.
-    .accuracy = {.rotation_ulps = 16, .rotation_lock_power = 0, .jacobian_ulps = 32, .jacobian_lock_power = 0, .min_cos_pitch = 0},
-    .compose = analytic_compose,
-    .compose_accuracy = kAccurateComposeClaim};
+const Implementation analytic{.name = "analytic",
+                              .summary = "closed form, cancellation-free next to gimbal lock (recommended)",
+                              .inverse = analytic_inverse,
+                              // Every entry is a short sum of accurate products: a few ulps, at any c'.
+                              .accuracy = {.rotation_ulps = 16,
+                                           .rotation_lock_power = 0,
+                                           .jacobian_ulps = 32,
+                                           .jacobian_lock_power = 0,
+                                           .min_cos_pitch = 0},
+                              .compose = analytic_compose,
+                              .compose_accuracy = kAccurateComposeClaim,
+                              // The recommended entries in every sequence: the exact reduction to this
+                              // code's 'xyz' or to the 'zyz' core (docs/design.md §12.5), under the same claims.
+                              .inverse_in_sequence = static_cast<SequenceInverseFunction>(ominus::inverse),
+                              .compose_in_sequence = static_cast<SequenceComposeFunction>(ominus::compose)};
 
 }  // namespace ominus::impl
