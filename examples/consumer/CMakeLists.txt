@@ -45,6 +45,16 @@ ominus_add_checks(ypr_checks IMPLEMENTATIONS consumer::ypr_degrees LINK ypr_omin
 # A deliberately wrong variant (the translation rotated by R instead of R^T): it must fail.
 ominus_add_checks(ypr_wrong_checks IMPLEMENTATIONS consumer::ypr_degrees_wrong LINK ypr_ominus EXPECT_FAILURE)
 
+# The wrist code in intrinsic ZYZ: its adapter declares the sequence, and
+# its checks judge it in that sequence.
+add_library(wrist_geometry STATIC wrist_geometry.cpp)
+target_include_directories(wrist_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(wrist_ominus STATIC wrist_ominus.cpp)
+target_link_libraries(wrist_ominus PUBLIC ominus::ominus wrist_geometry)
+ominus_add_checks(wrist_checks IMPLEMENTATIONS consumer::wrist_zyz LINK wrist_ominus)
+# ... and read as extrinsic 'zyz', which swaps a1 and a3: it must fail.
+ominus_add_checks(wrist_wrong_checks IMPLEMENTATIONS consumer::wrist_zyz_wrong LINK wrist_ominus EXPECT_FAILURE)
+
 # [gate]
 # The gate in CI: `ypr_ominus_tool gate --impl consumer_ypr_degrees --baseline ominus-baseline --junit gate.xml`.
 ominus_add_tool(ypr_ominus_tool IMPLEMENTATIONS consumer::ypr_degrees LINK ypr_ominus)
