@@ -15,6 +15,8 @@ function(ominus_lib_test name label)
 endfunction()
 
 ominus_lib_test(oracle_test oracle ominus_oracle ominus_internal Boost::headers quadmath)
+# The oracle in all 24 sequences against a definition of each that avoids the reduction.
+ominus_lib_test(oracle_sequence_test oracle ominus_oracle ominus_internal Boost::headers quadmath)
 # The double-double primitives of analytic's (+) next to lock, against libquadmath.
 ominus_lib_test(double_double_test oracle ominus_core ominus_internal_objects rapidcheck_gtest quadmath)
 ominus_lib_test(conventions_test conventions ominus_core ominus_internal_objects)

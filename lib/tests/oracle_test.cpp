@@ -3,71 +3,17 @@
 // values are also checked against the same value functions in 100 digits.
 #include <gtest/gtest.h>
 
-#include <boost/multiprecision/cpp_bin_float.hpp>
-#include <cmath>
 #include <random>
 
 #include "ominus/oracle_jet.hpp"
+#include "oracle_validation.hpp"
 
-using namespace ominus::detail;  // lib's internals (lib/ominus/)
-using namespace ominus::detail::oracle;  // the jets
+using namespace ominus::detail;             // lib's internals (lib/ominus/)
+using namespace ominus::detail::oracle;     // the jets
+using namespace ominus::oracle_validation;  // 100-digit measures
 
 namespace ominus::oracle {
 namespace {
-
-using Wide = boost::multiprecision::cpp_bin_float_100;
-
-// Relative agreement in significant digits: -log10(|a - b| / |b|).
-double digits(const Wide& difference, const Wide& scale) {
-  if (difference == 0) return 100;
-  return -static_cast<double>(log10(difference / scale));
-}
-
-template <std::size_t N>
-std::array<Wide, N> widen(const std::array<Real, N>& a) {
-  std::array<Wide, N> w;
-  for (std::size_t i = 0; i < N; ++i) w[i] = Wide(a[i]);
-  return w;
-}
-
-// d f / d t by central differences, step h: truncation error O(h^2 f''') and
-// rounding O(1e-100 / h); h = 1e-30 leaves both far below 1e-40.
-template <class F>
-JacobianOf<Wide> central_differences(F f, const PoseOf<Wide>& t) {
-  const Wide h("1e-30");
-  JacobianOf<Wide> J;
-  for (std::size_t j = 0; j < 6; ++j) {
-    PoseOf<Wide> plus = t, minus = t;
-    plus[j] += h;
-    minus[j] -= h;
-    const PoseOf<Wide> fp = f(plus), fm = f(minus);
-    for (std::size_t i = 0; i < 6; ++i) J[i][j] = (fp[i] - fm[i]) / (2 * h);
-  }
-  return J;
-}
-
-Wide frobenius(const JacobianOf<Wide>& A) {
-  Wide s = 0;
-  for (const auto& row : A)
-    for (const Wide& x : row) s += x * x;
-  return sqrt(s);
-}
-
-Wide frobenius_difference(const JacobianOf<Real>& A, const JacobianOf<Wide>& B) {
-  Wide s = 0;
-  for (std::size_t i = 0; i < 6; ++i)
-    for (std::size_t j = 0; j < 6; ++j) {
-      const Wide d = Wide(A[i][j]) - B[i][j];
-      s += d * d;
-    }
-  return sqrt(s);
-}
-
-PoseOf<Wide> widen_pose(const Pose& t) {
-  PoseOf<Wide> w;
-  for (int i = 0; i < 6; ++i) w[static_cast<std::size_t>(i)] = Wide(t[i]);
-  return w;
-}
 
 std::vector<Pose> sample_poses(int count) {
   std::mt19937_64 random(20261214);
@@ -80,8 +26,6 @@ std::vector<Pose> sample_poses(int count) {
   }
   return poses;
 }
-
-constexpr double kRequiredDigits = 25;
 
 TEST(Oracle, InverseJacobianAgreesWithWideCentralDifferences) {
   double worst = 100;
