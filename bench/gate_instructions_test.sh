@@ -14,7 +14,7 @@ cp "$accuracy_baseline" "$work/baseline/accuracy.csv"
 
 counts() { "$here/instruction_counts.sh" "$driver" "$work/$1.csv" --impl analytic --poses 256 "${@:2}"; }
 gate() {
-  "$ominus" gate --baseline "$work/baseline" --impl analytic --samples 300 --no-mutation \
+  "$ominus" gate --baseline "$work/baseline" --impl analytic --sequence xyz --samples 300 --no-mutation \
     --instructions "$work/$1.csv" --out "$work/$1" "${@:2}" 2>/dev/null
 }
 

@@ -18,7 +18,7 @@ run_bench() {
     --benchmark_min_time=0.2 --benchmark_out="$work/$1.json" --benchmark_out_format=json "${@:2}" >/dev/null
 }
 gate() {
-  "$ominus" gate --baseline "$work/baseline" --samples 1000 --no-mutation --bench "$work/$1.json" \
+  "$ominus" gate --baseline "$work/baseline" --sequence xyz --samples 1000 --no-mutation --bench "$work/$1.json" \
     --out "$work/$1" "${@:2}" 2>/dev/null
 }
 
@@ -29,7 +29,7 @@ gate() {
 attempt() {
   # The baseline from 3 runs, each ratio the highest (as scripts/record-speed-baseline does).
   for i in 1 2 3; do run_bench "base$i"; done
-  "$ominus" gate --baseline "$work/baseline" --samples 1000 --no-mutation --bench "$work/base1.json" \
+  "$ominus" gate --baseline "$work/baseline" --sequence xyz --samples 1000 --no-mutation --bench "$work/base1.json" \
     --baseline-runs "$work/base2.json" "$work/base3.json" --update-baseline --out "$work/base" 2>/dev/null
   for i in 1 2 3 4 5; do
     run_bench "rerun$i"

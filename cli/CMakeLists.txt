@@ -6,7 +6,7 @@ find_package(CLI11 2.1 REQUIRED)  # header-only: a build dependency, not on a co
 
 add_library(ominus_cli STATIC command_line.cpp
   subcommands/list.cpp subcommands/eval.cpp subcommands/report.cpp subcommands/gate.cpp subcommands/check.cpp
-  subcommands/sweep.cpp)
+  subcommands/sweep.cpp subcommands/sequence_option.cpp)
 add_library(ominus::cli ALIAS ominus_cli)
 # One translation unit: CLI11 is header-only, and every file that adds
 # options would compile its App code again.
@@ -42,6 +42,16 @@ set_tests_properties(cli.eval_sequence_zyz PROPERTIES LABELS cli PASS_REGULAR_EX
                      "x_inv,y_inv,z_inv,a1_inv,a2_inv,a3_inv.*,2.7415926535897932,9.9999999999999995e-21,2.8415926535897933,.*ok,9.9999999999999995e-21\n.*,-0.69999999999999996,0,0,.*singular,0\n")
 add_test(NAME cli.eval_unknown_sequence COMMAND ominus eval --impl oracle --sequence xxz)
 set_tests_properties(cli.eval_unknown_sequence PROPERTIES WILL_FAIL TRUE LABELS cli)
+# One property in another sequence, as the gate's replay lines give it; and a
+# sequence the implementation does not declare, refused by name (exit 2).
+add_test(NAME cli.check_in_sequence
+         COMMAND ominus check --property inverse_matches_oracle --impl analytic --sequence ZYZ --seed 1)
+set_tests_properties(cli.check_in_sequence PROPERTIES PASS_REGULAR_EXPRESSION "analytic_in_ZYZ with seed 1: holds"
+                     ENVIRONMENT "RC_PARAMS=max_success=30" LABELS cli)
+add_test(NAME cli.check_undeclared_sequence
+         COMMAND ominus check --property inverse_matches_oracle --impl reference --sequence ZYZ)
+set_tests_properties(cli.check_undeclared_sequence PROPERTIES PASS_REGULAR_EXPRESSION
+                     "reference does not declare the sequence ZYZ" LABELS cli)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--jacobian" LABELS cli)
 
 # A small sweep, and an unknown implementation refused by name.
@@ -69,8 +79,10 @@ endif()
 # analytic), with JUnit XML that names the failing property and a replay line
 # that reproduces it.  (500 poses and 30 cases a property: enough to see
 # both, quick under the sanitizers.)
-set(gate_run $<TARGET_FILE:ominus> gate --baseline ${PROJECT_SOURCE_DIR}/reports/baseline --samples 500 --no-mutation)
-add_test(NAME gate.unchanged_passes COMMAND ${gate_run} --out gate-unchanged)
+# In 'xyz' only, but for the first test, which also judges two other sequences (the main job's gate judges all 24).
+set(gate_run_any $<TARGET_FILE:ominus> gate --baseline ${PROJECT_SOURCE_DIR}/reports/baseline --samples 500 --no-mutation)
+set(gate_run ${gate_run_any} --sequence xyz)
+add_test(NAME gate.unchanged_passes COMMAND ${gate_run_any} --sequence xyz,ZYZ,yxz --out gate-unchanged)
 add_test(NAME gate.catches_injected_sign_error
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_injected_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd analytic_sign_J45
                  inverse_matches_oracle "analytic, .*Jacobian error" ${gate_run})

@@ -36,7 +36,7 @@ baseline() {  # CPU SIMD_LEVEL: half this run's ratio and count, recorded there
 }
 gate() {  # NAME: runs the gate into $work/NAME, its exit status in $status
   status=0
-  "$ominus" gate --baseline "$work/baseline" --impl analytic --samples 500 --no-mutation --bench "$work/bench.json" \
+  "$ominus" gate --baseline "$work/baseline" --impl analytic --sequence xyz --samples 500 --no-mutation --bench "$work/bench.json" \
     --instructions "$work/instructions.csv" --out "$work/$1" --junit "$work/$1/gate.xml" 2>"$work/$1.err" || status=$?
 }
 section() {  # FILE TITLE: the rows of gate.md's table under that title

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "gate/replay.hpp"
+#include "subcommands/sequence_option.hpp"
 #include "subcommands/subcommands.hpp"
 
 namespace ominus::cli {
@@ -18,8 +19,16 @@ void add_check_subcommand(CLI::App& app) {
   command->add_option("--property", options->property, "Property name (see report.md)")->required();
   command->add_option("--impl", options->implementation, "Implementation")->required();
   command->add_option("--seed", options->seed, "RapidCheck seed")->capture_default_str();
+  auto sequence = std::make_shared<std::string>();
+  command
+      ->add_option("--sequence", *sequence,
+                   "In this Euler-angle sequence, one the implementation declares (default: its own)")
+      ->check(sequence_name_error);
   command->add_option("--inject", options->inject, "implementation=mutant, as for gate");
-  command->callback([options] { throw CLI::RuntimeError(verify::replay(*options, std::cout, std::cerr)); });
+  command->callback([options, sequence] {
+    if (!sequence->empty()) options->sequence = *parse_sequence(*sequence);
+    throw CLI::RuntimeError(verify::replay(*options, std::cout, std::cerr));
+  });
 }
 
 }  // namespace ominus::cli

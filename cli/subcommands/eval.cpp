@@ -5,6 +5,7 @@
 #include <string>
 
 #include "io/eval.hpp"
+#include "subcommands/sequence_option.hpp"
 #include "subcommands/subcommands.hpp"
 
 namespace ominus::cli {
@@ -21,8 +22,9 @@ void add_eval_subcommand(CLI::App& app) {
       "  the exit status is 1.");
   auto options = std::make_shared<verify::EvalOptions>();
   auto operation = std::make_shared<std::string>("inverse");
-  command->add_option("--impl", options->implementation,
-                      "Implementation (see `ominus list`), or `oracle` for the 113-bit reference values")
+  command
+      ->add_option("--impl", options->implementation,
+                   "Implementation (see `ominus list`), or `oracle` for the 113-bit reference values")
       ->required();
   command->add_option("--op", *operation, "Operation")
       ->check(CLI::IsMember({"inverse", "compose"}))
@@ -34,9 +36,7 @@ void add_eval_subcommand(CLI::App& app) {
                    "Euler-angle sequence of the poses: scipy's name (xyz extrinsic, ZYX intrinsic, zyz, ...) or\n"
                    "  transforms3d's (sxyz, rzyx, ...).  Angle columns a1,a2,a3 (psi,theta,phi for xyz); other than\n"
                    "  xyz, --impl analytic and oracle")
-      ->check([](const std::string& name) {
-        return parse_sequence(name) ? std::string() : "not an Euler-angle sequence: " + name;
-      })
+      ->check(sequence_name_error)
       ->capture_default_str();
   command->callback([options, operation, sequence] {
     options->operation = *operation == "compose" ? verify::Operation::compose : verify::Operation::inverse;

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "gate/gate.hpp"
+#include "subcommands/sequence_option.hpp"
 #include "subcommands/subcommands.hpp"
 
 namespace ominus::cli {
@@ -24,8 +25,9 @@ void add_gate_subcommand(CLI::App& app, std::string program) {
   command->add_option("--out", options->report.directory, "Directory for the reports")->capture_default_str();
   command->add_option("--seed", options->report.fixed_seed, "The fixed seed (the baseline's)")->capture_default_str();
   auto* fresh = command->add_option("--fresh-seed", *fresh_seed, "The second seed (default: drawn at random, printed)");
-  command->add_option("--samples", options->report.accuracy_samples,
-                      "Poses in the accuracy sample (at most the baseline's)")
+  command
+      ->add_option("--samples", options->report.accuracy_samples,
+                   "Poses in the accuracy sample (at most the baseline's)")
       ->capture_default_str();
   command->add_option("--baseline", options->baseline, "Directory of accuracy.csv, speed.csv and instructions.csv")
       ->capture_default_str();
@@ -36,21 +38,31 @@ void add_gate_subcommand(CLI::App& app, std::string program) {
       ->capture_default_str();
   command->add_option("--instructions", options->instructions_csv,
                       "Instructions per pose of this run (bench/instruction_counts.sh), against instructions.csv");
-  command->add_option("--instruction-tolerance", options->instruction_tolerance,
-                      "Allowed growth of a count per pose (0.02 = 2 %)")
+  command
+      ->add_option("--instruction-tolerance", options->instruction_tolerance,
+                   "Allowed growth of a count per pose (0.02 = 2 %)")
       ->capture_default_str();
   command->add_flag("--update-baseline", options->update_baseline, "Record this run as the baseline");
   command->add_flag("!--no-mutation", options->report.mutation_analysis,
                     "Skip the mutation analysis of analytic's (-) and (+)");
   command->add_option("--inject", options->inject,
                       "implementation=mutant: check a mutant (props/mutants.cpp) in its place, to see the gate fail");
-  command->add_option("--impl", options->implementations,
-                      "Only these implementations (repeat, or a comma list; default: all registered)")
+  command
+      ->add_option("--impl", options->implementations,
+                   "Only these implementations (repeat, or a comma list; default: all registered)")
       ->delimiter(',');
   command->add_option("--junit", options->junit, "Also write every check as JUnit XML to this file");
+  auto sequences = std::make_shared<std::vector<std::string>>();
+  command
+      ->add_option("--sequence", *sequences,
+                   "Judge only in these Euler-angle sequences (repeat, or a comma list; default: every sequence each\n"
+                   "  implementation declares)")
+      ->delimiter(',')
+      ->check(sequence_name_error);
   options->program = std::move(program);
-  command->callback([options, fresh_seed, fresh] {
+  command->callback([options, fresh_seed, fresh, sequences] {
     if (fresh->count() > 0) options->report.fresh_seed = *fresh_seed;
+    options->report.sequences = sequences_named(*sequences);
     throw CLI::RuntimeError(verify::gate(*options));
   });
 }

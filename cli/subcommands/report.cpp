@@ -3,8 +3,11 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "report/report.hpp"
+#include "subcommands/sequence_option.hpp"
 #include "subcommands/subcommands.hpp"
 
 namespace ominus::cli {
@@ -21,8 +24,16 @@ void add_report_subcommand(CLI::App& app) {
   command->add_option("--seed", options->fixed_seed, "The fixed seed")->capture_default_str();
   auto* fresh = command->add_option("--fresh-seed", *fresh_seed, "The second seed (default: drawn at random, printed)");
   command->add_option("--samples", options->accuracy_samples, "Poses in the accuracy sample")->capture_default_str();
-  command->callback([options, fresh_seed, fresh] {
+  auto sequences = std::make_shared<std::vector<std::string>>();
+  command
+      ->add_option("--sequence", *sequences,
+                   "Judge only in these Euler-angle sequences (repeat, or a comma list; default: every sequence each\n"
+                   "  implementation declares)")
+      ->delimiter(',')
+      ->check(sequence_name_error);
+  command->callback([options, fresh_seed, fresh, sequences] {
     if (fresh->count() > 0) options->fresh_seed = *fresh_seed;
+    options->sequences = sequences_named(*sequences);
     throw CLI::RuntimeError(verify::report(*options));
   });
 }

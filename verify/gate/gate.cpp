@@ -41,6 +41,7 @@ int gate(const GateOptions& options) {
   }
   ReportOptions report_options = options.report;
   report_options.subjects = inputs.subjects;
+  report_options.sequence_subjects = inputs.sequence_subjects;
   const ReportRun run = run_checks(report_options);
   const AccuracyTable accuracy = measured_accuracy(run);
   const Judgement judgement = judge(run, accuracy, inputs, options);

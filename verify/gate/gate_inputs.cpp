@@ -20,6 +20,7 @@ GateInputs load_gate_inputs(const GateOptions& options) {
   const ReportOptions& report = options.report;
   GateInputs in;
   in.subjects = select_subjects(options.implementations, options.inject);
+  in.sequence_subjects = select_sequence_subjects(options.implementations);
   in.cpu = cpu_model();
   if (!options.update_baseline) {
     in.accuracy_baseline = read_accuracy_csv(options.baseline / "accuracy.csv");
@@ -42,7 +43,8 @@ GateInputs load_gate_inputs(const GateOptions& options) {
     // The counts are taken on the machine that runs the gate, just before
     // it: the libm they ran with is this process's.
     if (in.instructions.libm.empty()) in.instructions.libm = running_libm();
-    if (!options.update_baseline) in.instruction_baseline = read_instructions_csv(options.baseline / "instructions.csv");
+    if (!options.update_baseline)
+      in.instruction_baseline = read_instructions_csv(options.baseline / "instructions.csv");
   }
   if (!options.baseline_runs.empty() && !(options.update_baseline && options.bench_json))
     throw std::invalid_argument("--baseline-runs goes with --update-baseline and --bench");

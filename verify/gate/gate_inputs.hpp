@@ -17,13 +17,14 @@ namespace ominus::verify {
 
 struct GateInputs {
   std::vector<props::Subject> subjects;
-  std::string cpu;                             // this machine's model name, as the baseline records it
-  AccuracyBaseline accuracy_baseline;          // empty with update_baseline
-  std::map<BenchKey, double> speed;            // this run's paired ratios (empty without bench_json)
-  std::map<BenchKey, double> throughput;       // this run's medians, for the report
-  SpeedBaseline speed_baseline;                // empty with update_baseline or without bench_json
-  InstructionCounts instructions;              // this run's (empty without instructions_csv)
-  InstructionCounts instruction_baseline;      // empty with update_baseline or without instructions_csv
+  std::vector<props::Subject> sequence_subjects;  // the same implementations in their other sequences
+  std::string cpu;                                // this machine's model name, as the baseline records it
+  AccuracyBaseline accuracy_baseline;             // empty with update_baseline
+  std::map<BenchKey, double> speed;               // this run's paired ratios (empty without bench_json)
+  std::map<BenchKey, double> throughput;          // this run's medians, for the report
+  SpeedBaseline speed_baseline;                   // empty with update_baseline or without bench_json
+  InstructionCounts instructions;                 // this run's (empty without instructions_csv)
+  InstructionCounts instruction_baseline;         // empty with update_baseline or without instructions_csv
 };
 
 // Reads them, and makes sure the output directories can be created.  Throws

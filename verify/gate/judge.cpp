@@ -34,16 +34,20 @@ void mark_not_judged(std::vector<Finding>& findings, const std::string& why) {
       f.kind = Finding::Kind::not_judged, f.why_not_judged = why;
 }
 
-void append(std::vector<Finding>& to, const std::vector<Finding>& from) { to.insert(to.end(), from.begin(), from.end()); }
+void append(std::vector<Finding>& to, const std::vector<Finding>& from) {
+  to.insert(to.end(), from.begin(), from.end());
+}
 
 }  // namespace
 
 int Judgement::count(Finding::Kind kind) const {
-  return static_cast<int>(std::count_if(findings.begin(), findings.end(), [&](const Finding& f) { return f.kind == kind; }));
+  return static_cast<int>(
+      std::count_if(findings.begin(), findings.end(), [&](const Finding& f) { return f.kind == kind; }));
 }
 
 std::string replay_line(const GateOptions& options, const PropertyRun& r, std::uint64_t seed) {
-  return replay_command(options.program, std::string(r.property->name), r.subject, options.inject, seed);
+  return replay_command(options.program, std::string(r.property->name), r.sequence ? r.implementation : r.subject,
+                        options.inject, seed, r.sequence);
 }
 
 AccuracyTable measured_accuracy(const ReportRun& run) {

@@ -13,7 +13,8 @@ std::vector<props::Subject> select_subjects(const std::vector<std::string>& only
                                             const std::vector<std::string>& inject) {
   std::vector<props::Subject> subjects;
   for (const std::string& name : only)
-    if (find_implementation(name) == nullptr) throw std::invalid_argument("--impl " + name + ": no such implementation");
+    if (find_implementation(name) == nullptr)
+      throw std::invalid_argument("--impl " + name + ": no such implementation");
   for (const props::Subject& s : props::registered_subjects())
     if (only.empty() || std::find(only.begin(), only.end(), s.name) != only.end()) subjects.push_back(s);
   for (const std::string& spec : inject) {
@@ -32,10 +33,24 @@ std::vector<props::Subject> select_subjects(const std::vector<std::string>& only
   return subjects;
 }
 
+std::vector<props::Subject> select_sequence_subjects(const std::vector<std::string>& only) {
+  std::vector<props::Subject> subjects;
+  for (const Implementation* impl : registry()) {
+    if (!only.empty() && std::find(only.begin(), only.end(), impl->name) == only.end()) continue;
+    const std::vector<Sequence> declared = sequences_of(*impl);
+    for (std::size_t k = 1; k < declared.size(); ++k) subjects.push_back(props::subject_of(*impl, declared[k]));
+  }
+  return subjects;
+}
+
 int replay(const ReplayOptions& options, std::ostream& out, std::ostream& errors) {
   std::vector<props::Subject> subjects;
   try {
     subjects = select_subjects({options.implementation}, options.inject);
+    if (options.sequence && *options.sequence != subjects.front().sequence) {
+      if (!options.inject.empty()) throw std::invalid_argument("--inject applies to an implementation's own sequence");
+      subjects.front() = props::subject_of(*find_implementation(options.implementation), *options.sequence);
+    }
   } catch (const std::exception& e) {
     errors << "ominus check: " << e.what() << "\n";
     return 2;
@@ -59,9 +74,11 @@ int replay(const ReplayOptions& options, std::ostream& out, std::ostream& errors
 }
 
 std::string replay_command(const std::string& program, const std::string& property, const std::string& implementation,
-                           const std::vector<std::string>& inject, std::uint64_t seed) {
-  std::string command = program + " check --property " + property + " --impl " + implementation + " --seed " +
-                        std::to_string(seed);
+                           const std::vector<std::string>& inject, std::uint64_t seed,
+                           std::optional<Sequence> sequence) {
+  std::string command =
+      program + " check --property " + property + " --impl " + implementation + " --seed " + std::to_string(seed);
+  if (sequence) command += " --sequence " + name_of(*sequence);
   for (const std::string& spec : inject)
     if (spec.rfind(implementation + "=", 0) == 0) command += " --inject " + spec;
   return command;

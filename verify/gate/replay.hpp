@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,8 @@ std::vector<props::Subject> select_subjects(const std::vector<std::string>& only
 struct ReplayOptions {
   std::string property;
   std::string implementation;
-  std::vector<std::string> inject;  // as for the gate
+  std::optional<Sequence> sequence;  // one the implementation declares; default its own
+  std::vector<std::string> inject;   // as for the gate
   std::uint64_t seed = 1;
 };
 
@@ -33,6 +35,11 @@ int replay(const ReplayOptions& options, std::ostream& out, std::ostream& errors
 
 // The command line that replays it with `program` (the tool that ran the gate).
 std::string replay_command(const std::string& program, const std::string& property, const std::string& implementation,
-                           const std::vector<std::string>& inject, std::uint64_t seed);
+                           const std::vector<std::string>& inject, std::uint64_t seed,
+                           std::optional<Sequence> sequence = std::nullopt);
+
+// The implementations named in `only` (all registered when empty) in each of
+// their other sequences.
+std::vector<props::Subject> select_sequence_subjects(const std::vector<std::string>& only);
 
 }  // namespace ominus::verify

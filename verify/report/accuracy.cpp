@@ -25,7 +25,7 @@ void add(Accuracy& a, const props::Subject& s, const Pose& t, const oracle::Inve
     return;
   }
   const double u = props::kUnitRoundoff;
-  const double rotation = props::rotation_error(r.pose, truth.pose);
+  const double rotation = props::rotation_error(r.pose, truth.pose, s.sequence);
   a.max_rotation_ulps = std::max(a.max_rotation_ulps, rotation / u);
   a.max_translation_ulps =
       std::max(a.max_translation_ulps, props::translation_error(r.pose, truth.pose, t.head<3>().norm()) / u);

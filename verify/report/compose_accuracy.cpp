@@ -27,7 +27,7 @@ void add(ComposeAccuracy& a, const props::Subject& s, const std::pair<Pose, Pose
   const AccuracyClaim& claim = s.compose_accuracy;
   const bool claimed = truth.cos_pitch >= claim.min_cos_pitch;
   const double u = props::kUnitRoundoff, scale = t1.head<3>().norm() + t2.head<3>().norm();
-  const double rotation = props::rotation_error(r.pose, truth.pose);
+  const double rotation = props::rotation_error(r.pose, truth.pose, s.sequence);
   a.max_rotation_ulps = std::max(a.max_rotation_ulps, rotation / u);
   a.max_translation_ulps = std::max(a.max_translation_ulps, props::translation_error(r.pose, truth.pose, scale) / u);
   if (claimed)

@@ -2,23 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <iomanip>
 #include <iostream>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "report/accuracy.hpp"
 #include "check.hpp"
-#include "report/errata.hpp"
 #include "error_model.hpp"
 #include "generators.hpp"
+#include "io/output_file.hpp"
 #include "mutation.hpp"
+#include "report/accuracy.hpp"
+#include "report/errata.hpp"
 #include "report/report_format.hpp"
 #include "report/speed_plot.hpp"
-#include "io/output_file.hpp"
 #include "report/summary.hpp"
 
 namespace ominus::verify {
@@ -65,8 +65,8 @@ std::string mutation_markdown(const std::vector<MutationSetRun>& sets, std::uint
   for (const MutationSetRun& set : sets) {
     const props::MutationScore s = props::score(set.verdicts);
     md << "## " << set.operation << "\n\n"
-       << set.method << "\n\n**Score: " << score_text(s) << "**; " << s.equivalent << " equivalent ("
-       << set.equivalents << ").\n\n"
+       << set.method << "\n\n**Score: " << score_text(s) << "**; " << s.equivalent << " equivalent (" << set.equivalents
+       << ").\n\n"
        << "| mutant | verdict | killed by | shrunk counterexample (first killing property) |\n|---|---|---|---|\n";
     for (const auto& v : set.verdicts) {
       md << "| `" << v.mutant->name << "` | "
@@ -113,7 +113,8 @@ std::string near_lock_markdown(const ReportRun& run, const std::filesystem::path
       md << " " << decade_label(decade) << ": " << a.cases << ";";
   md << " The same for (+), by decade of t1 (+) t2's distance to its lock, below it.\n\n";
   if (std::filesystem::exists(directory / "sweep" / "sweep-jacobian.png"))
-    md << "Walked toward the lock along four families of approach for (-)t and two for (+), both poles, several directions "
+    md << "Walked toward the lock along four families of approach for (-)t and two for (+), both poles, several "
+          "directions "
           "(`ominus sweep`; numbers in [sweep/sweep.md](sweep/sweep.md), every point in [sweep/sweep.csv]"
           "(sweep/sweep.csv)):\n\n"
        << "![Jacobian error vs distance to lock](sweep/sweep-jacobian.png)\n\n"
@@ -152,7 +153,8 @@ std::string speed_markdown(const ReportRun& run, const std::filesystem::path& di
   // Benchmarked but not checked here: the peers (peers/), judged in peers.md.
   std::set<std::string> peers;
   for (const auto& [key, items] : throughput)
-    if (key.name.starts_with("inverse/") && key.name.ends_with("/pose")) peers.insert(key.name.substr(8, key.name.size() - 13));
+    if (key.name.starts_with("inverse/") && key.name.ends_with("/pose"))
+      peers.insert(key.name.substr(8, key.name.size() - 13));
   for (const props::Subject& s : run.subjects) peers.erase(s.name);
   for (const std::string& peer : peers) {
     const std::string batch = "inverse/" + peer;
@@ -186,13 +188,15 @@ std::string speed_markdown(const ReportRun& run, const std::filesystem::path& di
 // Links the peers' verdicts when `ominus peers` wrote them into the same directory.
 std::string peers_markdown(const std::filesystem::path& directory) {
   if (!std::filesystem::exists(directory / "peers.md")) return {};
-  std::string md = "\n## Peers from other libraries\n\nMRPT, Ceres, Orocos KDL, tf2, Bullet, urdfdom_headers and Eigen "
-                   "behind the same interface, judged by the same properties: [peers.md](peers.md) (verdicts, safe "
-                   "distances to lock, findings, and what changed since the baseline).\n";
+  std::string md =
+      "\n## Peers from other libraries\n\nMRPT, Ceres, Orocos KDL, tf2, Bullet, urdfdom_headers and Eigen "
+      "behind the same interface, judged by the same properties: [peers.md](peers.md) (verdicts, safe "
+      "distances to lock, findings, and what changed since the baseline).\n";
   if (std::filesystem::exists(directory / "sweep-peers" / "sweep-rotation.png"))
-    md += "\nTheir rotation error walked toward the lock beside ours (`ominus sweep --impl analytic,peers`; numbers "
-          "in [sweep-peers/sweep.md](sweep-peers/sweep.md)):\n\n"
-          "![Rotation error of the peers vs distance to lock](sweep-peers/sweep-rotation.png)\n";
+    md +=
+        "\nTheir rotation error walked toward the lock beside ours (`ominus sweep --impl analytic,peers`; numbers "
+        "in [sweep-peers/sweep.md](sweep-peers/sweep.md)):\n\n"
+        "![Rotation error of the peers vs distance to lock](sweep-peers/sweep-rotation.png)\n";
   return md;
 }
 
@@ -223,9 +227,15 @@ ReportRun run_checks(const ReportOptions& options) {
   ReportRun run;
   run.fixed_seed = options.fixed_seed;
   run.fresh_seed = options.fresh_seed.value_or(std::random_device{}() * 0x9E3779B97F4A7C15ull);
-  run.subjects = options.subjects.empty() ? props::registered_subjects() : options.subjects;
-  std::cerr << "ominus: properties with seeds " << run.fixed_seed << " (fixed) and " << run.fresh_seed
-            << " (fresh)\n";
+  const auto wanted = [&options](const Subject& s) {
+    return options.sequences.empty() ||
+           std::find(options.sequences.begin(), options.sequences.end(), s.sequence) != options.sequences.end();
+  };
+  for (const Subject& s : options.subjects.empty() ? props::registered_subjects() : options.subjects)
+    if (wanted(s)) run.subjects.push_back(s);
+  for (const Subject& s : options.subjects.empty() ? props::sequence_subjects() : options.sequence_subjects)
+    if (wanted(s)) run.sequence_subjects.push_back(s);
+  std::cerr << "ominus: properties with seeds " << run.fixed_seed << " (fixed) and " << run.fresh_seed << " (fresh)\n";
 
   // 1. Every property on every implementation, two seeds.
   for (const Property& p : props::properties())
@@ -233,6 +243,18 @@ ReportRun run_checks(const ReportOptions& options) {
       if (!props::applies(p, s)) continue;
       run.property_runs.push_back({&p, s.name, props::run_property(p, s, {.seed = run.fixed_seed}),
                                    props::run_property(p, s, {.seed = run.fresh_seed})});
+    }
+
+  // ... and in the other sequences of those that declare them.
+  if (!run.sequence_subjects.empty())
+    std::cerr << "ominus: properties in " << run.sequence_subjects.size() << " (implementation, other sequence)\n";
+  for (const Property& p : props::properties())
+    for (const Subject& s : run.sequence_subjects) {
+      if (!props::applies(p, s)) continue;
+      const std::string suffix = "_in_" + name_of(s.sequence);
+      run.property_runs.push_back({&p, s.name, props::run_property(p, s, {.seed = run.fixed_seed}),
+                                   props::run_property(p, s, {.seed = run.fresh_seed}), s.sequence,
+                                   s.name.substr(0, s.name.size() - suffix.size())});
     }
 
   // 2. Every property on each reference mutant it must reject.
@@ -268,10 +290,25 @@ ReportRun run_checks(const ReportOptions& options) {
             << " mixed poses\n";
   run.generic = oracle_sample("generic", options.accuracy_samples, run.fixed_seed);
   run.mixed = oracle_sample("any", options.accuracy_samples, run.fixed_seed);
-  run.accuracy_by_decade = measure_by_decade(run.subjects, run.mixed);
+  run.sequence_samples = std::max<std::size_t>(1, options.accuracy_samples / 10);
+  // The 'xyz' tables judge the subjects in 'xyz'; the others, in their own sequences, follow.
+  std::vector<Subject> in_xyz, elsewhere;
+  for (const Subject& s : run.subjects) (s.sequence == kXyz ? in_xyz : elsewhere).push_back(s);
+  run.accuracy_by_decade = measure_by_decade(in_xyz, run.mixed);
   std::cerr << "ominus: oracle on " << options.accuracy_samples << " pairs for (+)\n";
   run.compose_pairs = compose_oracle_sample(options.accuracy_samples, run.fixed_seed);
-  run.compose_by_decade = measure_compose_by_decade(run.subjects, run.compose_pairs);
+  run.compose_by_decade = measure_compose_by_decade(in_xyz, run.compose_pairs);
+  // ... with the 'xyz' subject of each implementation judged in other sequences too, for its column.
+  for (const Subject& s : in_xyz)
+    if (std::any_of(run.sequence_subjects.begin(), run.sequence_subjects.end(),
+                    [&s](const Subject& o) { return o.name == props::name_in_sequence(s.name, o.sequence); }))
+      elsewhere.push_back(s);
+  elsewhere.insert(elsewhere.end(), run.sequence_subjects.begin(), run.sequence_subjects.end());
+  if (!elsewhere.empty()) {
+    std::cerr << "ominus: oracle on " << run.sequence_samples << " poses and pairs in each of " << elsewhere.size()
+              << " (implementation, sequence)\n";
+    run.sequence_accuracy = measure_sequences(elsewhere, run.sequence_samples, run.fixed_seed);
+  }
   return run;
 }
 
@@ -290,17 +327,30 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
      << (all_rejected ? "every property rejects the mutants it lists" : "a listed mutant SURVIVED") << "; "
      << mutation_verdict(run.mutation_sets) << ".\n\n"
      << extras.verdict_section << summary_markdown(run, extras.throughput)
-     << compose_summary_markdown(run, extras.throughput)
-     << near_lock_markdown(run, options.directory) << speed_markdown(run, options.directory, extras.throughput)
-     << "## Errata in the seed\n\n"
+     << compose_summary_markdown(run, extras.throughput) << near_lock_markdown(run, options.directory)
+     << speed_markdown(run, options.directory, extras.throughput) << "## Errata in the seed\n\n"
      << errata_summary() << peers_markdown(options.directory) << "\n# What was checked\n\n";
   md << "## Implementations and their claims\n\n"
-     << "Each implementation declares the accuracy it claims (include/ominus/implementation.hpp); the properties hold it "
+     << "Each implementation declares the accuracy it claims (include/ominus/implementation.hpp); the properties hold "
+        "it "
         "to that claim inside its domain and check the singularity contract everywhere.\n\n"
      << "| implementation | what | claim for (-)t | claim for (+) |\n|---|---|---|---|\n";
   for (const Implementation* impl : registry())
     md << "| " << impl->name << " | " << impl->summary << " | " << claim_text(impl->accuracy) << " | "
        << (impl->compose != nullptr ? claim_text(impl->compose_accuracy) : "no (+)") << " |\n";
+
+  md << "\n## Sequences judged\n\n"
+     << "Each implementation is judged in the Euler-angle sequences it declares (docs/design.md §12.9): in its own "
+        "and in each other one, as `<name>_in_<sequence>` (the test suite runs the others with a quarter of the "
+        "cases).\n\n"
+     << "| implementation | sequences |\n|---|---|\n";
+  for (const Implementation* impl : registry()) {
+    const std::vector<Sequence> sequences = sequences_of(*impl);
+    md << "| " << impl->name << " | "
+       << (sequences.size() == kAllSequences.size() ? "all 24, its own `" + name_of(impl->sequence) + "` first"
+                                                    : "`" + name_of(impl->sequence) + "`")
+       << " |\n";
+  }
 
   md << "\n## Properties\n\n"
      << "Each property on each registered implementation, with the fixed seed " << options.fixed_seed
@@ -351,16 +401,21 @@ void write_reports(const ReportRun& run, const ReportOptions& options, const Rep
 
   md << "\n## Reproducing\n\n"
      << "Every number above comes from this run. `ominus report --seed " << run.fixed_seed << " --fresh-seed "
-     << run.fresh_seed << "` repeats its checks; a failing property replays with the `RC_PARAMS` line it prints "
+     << run.fresh_seed
+     << "` repeats its checks; a failing property replays with the `RC_PARAMS` line it prints "
         "(README, \"Reproducing a failure\").\n";
 
   write_output_file(options.directory / "report.md", md.str());
   write_output_file(options.directory / "errata.md", errata_markdown(generic, options.fixed_seed, mutant_runs));
   if (!run.mutation_sets.empty())
     write_output_file(options.directory / "mutation.md", mutation_markdown(run.mutation_sets, options.fixed_seed));
-  write_output_file(options.directory / "accuracy.md",
-                    accuracy_markdown(run.accuracy_by_decade, run.mixed, options.fixed_seed) +
-                        compose_accuracy_markdown(run.compose_by_decade, run.compose_pairs, options.fixed_seed));
+  write_output_file(
+      options.directory / "accuracy.md",
+      accuracy_markdown(run.accuracy_by_decade, run.mixed, options.fixed_seed) +
+          compose_accuracy_markdown(run.compose_by_decade, run.compose_pairs, options.fixed_seed) +
+          (run.sequence_accuracy.empty()
+               ? std::string()
+               : sequence_accuracy_markdown(run.sequence_accuracy, run.sequence_samples, options.fixed_seed)));
   std::cerr << "ominus: wrote report.md, errata.md, mutation.md, accuracy.md in " << options.directory.string()
             << "; checks " << (pass ? "PASS" : "FAIL") << "\n";
 }

@@ -10,12 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "check.hpp"
+#include "gate/bench_results.hpp"
+#include "mutation.hpp"
 #include "report/accuracy.hpp"
 #include "report/compose_accuracy.hpp"
-#include "gate/bench_results.hpp"
-#include "check.hpp"
 #include "report/errata.hpp"
-#include "mutation.hpp"
+#include "report/sequence_accuracy.hpp"
 #include "subject.hpp"
 
 namespace ominus::verify {
@@ -24,15 +25,23 @@ struct ReportOptions {
   std::filesystem::path directory = "reports";
   std::uint64_t fixed_seed = 1;             // the reproducible run
   std::optional<std::uint64_t> fresh_seed;  // the exploratory run; drawn when absent
-  std::size_t accuracy_samples = 20000;
-  bool mutation_analysis = true;           // the analytic mutation sets of (-) and (+) (the longest step)
-  std::vector<props::Subject> subjects;    // empty: every registered implementation
+  std::size_t accuracy_samples = 20000;     // in each other sequence a tenth of it
+  std::vector<Sequence> sequences;          // judge only in these; empty: every sequence declared
+  bool mutation_analysis = true;            // the analytic mutation sets of (-) and (+) (the longest step)
+  std::vector<props::Subject> subjects;     // empty: every registered implementation
+  // Implementations in their other sequences (docs/design.md §12.9); with
+  // `subjects` empty: every in-tree implementation in its other sequences.
+  std::vector<props::Subject> sequence_subjects;
 };
 
 struct PropertyRun {
   const props::Property* property;
   std::string subject;
   props::CheckOutcome fixed_seed, fresh_seed;
+  // Outside the implementation's own sequence: which, and the implementation
+  // (the subject is then "<implementation>_in_<sequence>"), for the replay.
+  std::optional<Sequence> sequence = std::nullopt;
+  std::string implementation = {};
 };
 
 // A mutation set of analytic and what became of each of its mutants.
@@ -57,7 +66,10 @@ struct ReportRun {
   OracleSample generic, mixed;
   AccuracyBySubject accuracy_by_decade;  // on the mixed sample
   ComposeSample compose_pairs;
-  ComposeAccuracyBySubject compose_by_decade;  // of the subjects with their own (+)
+  ComposeAccuracyBySubject compose_by_decade;       // of the subjects with their own (+)
+  std::vector<props::Subject> sequence_subjects;    // judged outside their implementation's own sequence
+  std::size_t sequence_samples = 0;                 // poses and pairs per (implementation, sequence)
+  std::vector<SequenceAccuracy> sequence_accuracy;  // of the subjects outside 'xyz', and 'xyz' of those with more
 
   bool all_properties_hold() const;
   int mutants_rejected() const;  // of mutant_runs
@@ -70,8 +82,8 @@ ReportRun run_checks(const ReportOptions& options);
 
 // What the report shows beside the checks, when the caller has it.
 struct ReportExtras {
-  std::string verdict_section;              // Markdown after the verdict line, e.g. the gate's summary
-  std::map<BenchKey, double> throughput;    // median items/s of this job's benchmark run
+  std::string verdict_section;            // Markdown after the verdict line, e.g. the gate's summary
+  std::map<BenchKey, double> throughput;  // median items/s of this job's benchmark run
 };
 
 // Throws OutputError (io/output_file.hpp) naming a file it cannot write.

@@ -1,0 +1,18 @@
+// --sequence NAME, as eval, report, gate and check take it: scipy's names
+// ('xyz' extrinsic, 'ZYX' intrinsic) or transforms3d's ('sxyz', 'rzyx').
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ominus/sequence.hpp"
+
+namespace ominus::cli {
+
+// For CLI::Option::check: empty for a sequence name, else why not.
+std::string sequence_name_error(const std::string& name);
+
+// The sequences of names that passed sequence_name_error.
+std::vector<Sequence> sequences_named(const std::vector<std::string>& names);
+
+}  // namespace ominus::cli
