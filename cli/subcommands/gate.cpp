@@ -53,12 +53,7 @@ void add_gate_subcommand(CLI::App& app, std::string program) {
       ->delimiter(',');
   command->add_option("--junit", options->junit, "Also write every check as JUnit XML to this file");
   auto sequences = std::make_shared<std::vector<std::string>>();
-  command
-      ->add_option("--sequence", *sequences,
-                   "Judge only in these Euler-angle sequences (repeat, or a comma list; default: every sequence each\n"
-                   "  implementation declares)")
-      ->delimiter(',')
-      ->check(sequence_name_error);
+  add_sequences_option(*command, *sequences);
   options->program = std::move(program);
   command->callback([options, fresh_seed, fresh, sequences] {
     if (fresh->count() > 0) options->report.fresh_seed = *fresh_seed;

@@ -25,12 +25,7 @@ void add_report_subcommand(CLI::App& app) {
   auto* fresh = command->add_option("--fresh-seed", *fresh_seed, "The second seed (default: drawn at random, printed)");
   command->add_option("--samples", options->accuracy_samples, "Poses in the accuracy sample")->capture_default_str();
   auto sequences = std::make_shared<std::vector<std::string>>();
-  command
-      ->add_option("--sequence", *sequences,
-                   "Judge only in these Euler-angle sequences (repeat, or a comma list; default: every sequence each\n"
-                   "  implementation declares)")
-      ->delimiter(',')
-      ->check(sequence_name_error);
+  add_sequences_option(*command, *sequences);
   command->callback([options, fresh_seed, fresh, sequences] {
     if (fresh->count() > 0) options->fresh_seed = *fresh_seed;
     options->sequences = sequences_named(*sequences);

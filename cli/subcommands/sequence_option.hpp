@@ -7,10 +7,17 @@
 
 #include "ominus/sequence.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace ominus::cli {
 
 // For CLI::Option::check: empty for a sequence name, else why not.
 std::string sequence_name_error(const std::string& name);
+
+// --sequence A,B of report and gate: judge only in these (repeatable).
+void add_sequences_option(CLI::App& command, std::vector<std::string>& names);
 
 // The sequences of names that passed sequence_name_error.
 std::vector<Sequence> sequences_named(const std::vector<std::string>& names);
