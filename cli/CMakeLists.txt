@@ -54,6 +54,17 @@ set_tests_properties(cli.check_undeclared_sequence PROPERTIES PASS_REGULAR_EXPRE
                      "reference does not declare the sequence ZYZ" LABELS cli)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--jacobian" LABELS cli)
 
+# A sweep in a proper-Euler sequence, at both lock values of a2; one an
+# implementation does not declare, refused by name.
+add_test(NAME cli.sweep_in_sequence
+         COMMAND ominus sweep --sequence ZYZ --impl analytic --from 1e-2 --to 1e-20 --no-plots
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-zyz)
+set_tests_properties(cli.sweep_in_sequence PROPERTIES PASS_REGULAR_EXPRESSION "analytic: worst J error" LABELS cli)
+add_test(NAME cli.sweep_undeclared_sequence COMMAND ominus sweep --sequence ZYZ --impl reference --no-plots
+                                                  --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-undeclared)
+set_tests_properties(cli.sweep_undeclared_sequence PROPERTIES PASS_REGULAR_EXPRESSION
+                     "reference does not declare the sequence ZYZ" LABELS cli)
+
 # A small sweep, and an unknown implementation refused by name.
 add_test(NAME cli.sweep_small
          COMMAND ominus sweep --impl analytic,reference --approach input_lock --from 1e-2 --to 1e-6 --no-plots

@@ -12,7 +12,7 @@ add_library(ominus_verify STATIC
   gate/comparability.cpp gate/baseline.cpp gate/bench_results.cpp gate/junit.cpp gate/replay.cpp
   report/report.cpp report/report_format.cpp report/accuracy.cpp report/compose_accuracy.cpp report/sequence_accuracy.cpp report/errata.cpp report/summary.cpp
   report/speed_plot.cpp
-  sweep/sweep.cpp sweep/approaches.cpp sweep/plot.cpp
+  sweep/sweep.cpp sweep/approaches.cpp sweep/proper_approaches.cpp sweep/plot.cpp
   io/csv.cpp io/csv_reader.cpp io/eval.cpp io/progress.cpp io/output_file.cpp)
 add_library(ominus::verify ALIAS ominus_verify)
 # Two translation units, not twenty-six: their headers (Eigen, GoogleTest,

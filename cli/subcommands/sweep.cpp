@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "subcommands/sequence_option.hpp"
 #include "subcommands/subcommands.hpp"
 #include "sweep/approaches.hpp"
 #include "sweep/sweep.hpp"
@@ -17,6 +18,9 @@ void add_sweep_subcommand(CLI::App& app, std::span<const Implementation* const> 
       "  point against the oracle.  Writes DIR/sweep.csv, DIR/sweep.md and (with gnuplot) DIR/sweep-jacobian.png,\n"
       "  sweep-norm.png, sweep-rotation.png.  Approaches:\n";
   for (const verify::Approach& a : verify::lock_approaches())
+    description += "    " + std::string(a.info.name) + ": " + std::string(a.info.description) + "\n";
+  description += "  In a proper-Euler sequence (--sequence zyz, ZXZ, ...) the families are those of a2 -> 0 and pi:\n";
+  for (const verify::Approach& a : verify::lock_approaches(kZyz))
     description += "    " + std::string(a.info.name) + ": " + std::string(a.info.description) + "\n";
   description += "  Columns of sweep.csv:\n";
   for (const auto& [name, what] : verify::sweep_columns())
@@ -42,7 +46,16 @@ void add_sweep_subcommand(CLI::App& app, std::span<const Implementation* const> 
   command->add_option("--gnuplot", options->gnuplot, "The gnuplot program")->capture_default_str();
   command->add_option("--threads", options->threads, "Worker threads (0: one per hardware thread)")
       ->capture_default_str();
-  command->callback([options] { throw CLI::RuntimeError(verify::sweep(*options, std::cout, std::cerr)); });
+  auto sequence = std::make_shared<std::string>("xyz");
+  command
+      ->add_option("--sequence", *sequence,
+                   "Euler-angle sequence of the poses (default xyz); the implementations that declare it")
+      ->check(sequence_name_error)
+      ->capture_default_str();
+  command->callback([options, sequence] {
+    options->sequence = *parse_sequence(*sequence);
+    throw CLI::RuntimeError(verify::sweep(*options, std::cout, std::cerr));
+  });
 }
 
 }  // namespace ominus::cli

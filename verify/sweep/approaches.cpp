@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "ominus/euler.hpp"
+#include "ominus/sequence_reduction.hpp"
+#include "sweep/proper_approaches.hpp"
 
 using ominus::detail::euler_from_rotation;
 using ominus::detail::EulerAngles;
@@ -15,24 +17,23 @@ using ominus::detail::rotation_from_euler;
 using ominus::detail::transpose;
 
 namespace ominus::verify {
-namespace {
 
-constexpr double half_pi = std::numbers::pi / 2;  // fl(pi/2): 6.1e-17 below pi/2
-
-// Every pose of the sweep has this translation: ordinary, all components non-zero.
-const Translation kTranslation(0.9, -1.7, 2.3);
-
-Pose make_pose(double roll, double pitch, double yaw) {
+Pose sweep_pose(double a1, double a2, double a3) {
+  static const Translation translation(0.9, -1.7, 2.3);
   Pose t;
-  t << kTranslation, roll, pitch, yaw;
+  t << translation, a1, a2, a3;
   return t;
 }
 
-std::string angle_text(double a) {
+std::string angle_label(double a) {
   std::ostringstream s;
   s << a;
   return s.str();
 }
+
+namespace {
+
+constexpr double half_pi = std::numbers::pi / 2;  // fl(pi/2): 6.1e-17 below pi/2
 
 std::vector<Approach> make_approaches() {
   std::vector<Approach> approaches;
@@ -46,10 +47,10 @@ std::vector<Approach> make_approaches() {
   for (double s : {1.0, -1.0})
     for (const auto& [roll, yaw] : output_roll_yaw)
       output.directions.push_back(
-          {"psi'=" + angle_text(roll) + " phi'=" + angle_text(yaw), [s, roll, yaw](double delta) {
+          {"psi'=" + angle_label(roll) + " phi'=" + angle_label(yaw), [s, roll, yaw](double delta) {
              const EulerAngles<double> in =
                  euler_from_rotation(transpose(rotation_from_euler(roll, s * (half_pi - delta), yaw)));
-             return make_pose(in.roll, in.pitch, in.yaw);
+             return sweep_pose(in.roll, in.pitch, in.yaw);
            }});
   approaches.push_back(std::move(output));
 
@@ -63,12 +64,12 @@ std::vector<Approach> make_approaches() {
   constexpr double roll = 0.8;
   for (double s : {1.0, -1.0}) {
     pitch_family.directions.push_back(
-        {"yaw", [s](double delta) { return make_pose(roll, s * half_pi, s * roll + delta); }});
+        {"yaw", [s](double delta) { return sweep_pose(roll, s * half_pi, s * roll + delta); }});
     pitch_family.directions.push_back(
-        {"pitch", [s](double delta) { return make_pose(roll, s * (half_pi - delta), s * roll); }});
+        {"pitch", [s](double delta) { return sweep_pose(roll, s * (half_pi - delta), s * roll); }});
     pitch_family.directions.push_back({"pitch+yaw", [s](double delta) {
                                          const double d = delta / std::numbers::sqrt2;
-                                         return make_pose(roll, s * (half_pi - d), s * roll + d);
+                                         return sweep_pose(roll, s * (half_pi - d), s * roll + d);
                                        }});
   }
   approaches.push_back(std::move(pitch_family));
@@ -80,12 +81,12 @@ std::vector<Approach> make_approaches() {
       {}};
   for (double s : {1.0, -1.0}) {
     roll_yaw.directions.push_back(
-        {"roll theta=0.6", [s](double delta) { return make_pose(s * half_pi + delta, 0.6, half_pi); }});
+        {"roll theta=0.6", [s](double delta) { return sweep_pose(s * half_pi + delta, 0.6, half_pi); }});
     roll_yaw.directions.push_back(
-        {"yaw theta=-1.1", [s](double delta) { return make_pose(s * half_pi, -1.1, half_pi - delta); }});
+        {"yaw theta=-1.1", [s](double delta) { return sweep_pose(s * half_pi, -1.1, half_pi - delta); }});
     roll_yaw.directions.push_back({"roll+yaw theta=0.3", [s](double delta) {
                                      const double d = delta / std::numbers::sqrt2;
-                                     return make_pose(s * half_pi - d, 0.3, half_pi + d);
+                                     return sweep_pose(s * half_pi - d, 0.3, half_pi + d);
                                    }});
   }
   approaches.push_back(std::move(roll_yaw));
@@ -98,8 +99,8 @@ std::vector<Approach> make_approaches() {
   const std::pair<double, double> input_roll_yaw[] = {{0.4, -1.3}, {2.2, 2.9}, {-0.6, 0.2}};
   for (double s : {1.0, -1.0})
     for (const auto& [r, y] : input_roll_yaw)
-      input.directions.push_back({"psi=" + angle_text(r) + " phi=" + angle_text(y),
-                                  [s, r, y](double delta) { return make_pose(r, s * (half_pi - delta), y); }});
+      input.directions.push_back({"psi=" + angle_label(r) + " phi=" + angle_label(y),
+                                  [s, r, y](double delta) { return sweep_pose(r, s * (half_pi - delta), y); }});
   approaches.push_back(std::move(input));
 
   // (+): t1 fixed (generic, or at its own lock), t2 = the angles of R1^T R'
@@ -115,13 +116,13 @@ std::vector<Approach> make_approaches() {
   for (double s : {1.0, -1.0})
     for (const auto& [which, pitch1] : first_pitches)
       for (const auto& [roll3, yaw3] : composed_roll_yaw) {
-        Direction d{which + " psi'=" + angle_text(roll3) + " phi'=" + angle_text(yaw3), nullptr};
+        Direction d{which + " psi'=" + angle_label(roll3) + " phi'=" + angle_label(yaw3), nullptr};
         d.pair_at = [s, pitch1, roll3, yaw3](double delta) {
-          const Pose t1 = make_pose(0.4, pitch1, 1.2);
+          const Pose t1 = sweep_pose(0.4, pitch1, 1.2);
           const Matrix3<double> R1 = rotation_from_euler(t1[kRoll], t1[kPitch], t1[kYaw]);
           const EulerAngles<double> a2 =
               euler_from_rotation(multiply(transpose(R1), rotation_from_euler(roll3, s * (half_pi - delta), yaw3)));
-          return std::pair{t1, make_pose(a2.roll, a2.pitch, a2.yaw)};
+          return std::pair{t1, sweep_pose(a2.roll, a2.pitch, a2.yaw)};
         };
         compose_output.directions.push_back(std::move(d));
       }
@@ -137,10 +138,10 @@ std::vector<Approach> make_approaches() {
                      true};
   for (double s : {1.0, -1.0})
     for (double w : {0.5, 0.25, 1.0}) {
-      Direction d{"w=" + angle_text(w), nullptr};
+      Direction d{"w=" + angle_label(w), nullptr};
       d.pair_at = [s, w](double delta) {
         const double sum = s * (half_pi - delta);
-        return std::pair{make_pose(0.0, w * sum, 0.7), make_pose(-1.3, sum - w * sum, 0.0)};
+        return std::pair{sweep_pose(0.0, w * sum, 0.7), sweep_pose(-1.3, sum - w * sum, 0.0)};
       };
       pitch_sum.directions.push_back(std::move(d));
     }
@@ -157,6 +158,41 @@ const std::vector<Approach>& lock_approaches() {
 
 const Approach* find_approach(std::string_view name) {
   const auto& all = lock_approaches();
+  const auto it = std::find_if(all.begin(), all.end(), [&](const Approach& a) { return a.info.name == name; });
+  return it == all.end() ? nullptr : &*it;
+}
+
+namespace {
+// The core's families with every pose taken to the sequence.
+std::vector<Approach> in_sequence(Sequence sequence) {
+  const detail::SequenceReduction r = detail::reduction_of(sequence);
+  std::vector<Approach> approaches = r.proper ? proper_lock_approaches() : make_approaches();
+  for (Approach& a : approaches)
+    for (Direction& d : a.directions) {
+      if (d.pose_at) d.pose_at = [r, core = d.pose_at](double delta) { return detail::from_core(r, core(delta)); };
+      if (d.pair_at)
+        d.pair_at = [r, core = d.pair_at](double delta) {
+          const auto [t1, t2] = core(delta);
+          return std::pair{detail::from_core(r, t1), detail::from_core(r, t2)};
+        };
+    }
+  return approaches;
+}
+}  // namespace
+
+const std::vector<Approach>& lock_approaches(Sequence sequence) {
+  if (sequence == kXyz) return lock_approaches();
+  static const std::vector<std::vector<Approach>> all = [] {
+    std::vector<std::vector<Approach>> each;
+    for (const Sequence& s : kAllSequences) each.push_back(in_sequence(s));
+    return each;
+  }();
+  const auto it = std::find(kAllSequences.begin(), kAllSequences.end(), sequence);
+  return all.at(static_cast<std::size_t>(it - kAllSequences.begin()));
+}
+
+const Approach* find_approach(std::string_view name, Sequence sequence) {
+  const auto& all = lock_approaches(sequence);
   const auto it = std::find_if(all.begin(), all.end(), [&](const Approach& a) { return a.info.name == name; });
   return it == all.end() ? nullptr : &*it;
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ominus/pose.hpp"
+#include "ominus/sequence.hpp"
 
 namespace ominus::verify {
 
@@ -41,6 +42,16 @@ const std::vector<Approach>& lock_approaches();
 
 // The approach of that name, or null.
 const Approach* find_approach(std::string_view name);
+
+// The same in a sequence (docs/design.md §12): its core's families ('xyz'
+// above, or 'zyz': proper_approaches.hpp), each pose mapped exactly by D^-1.
+const std::vector<Approach>& lock_approaches(Sequence sequence);
+const Approach* find_approach(std::string_view name, Sequence sequence);
+
+// Every pose of the sweep has the same ordinary translation, all components non-zero.
+Pose sweep_pose(double a1, double a2, double a3);
+// An angle as a direction's label shows it.
+std::string angle_label(double a);
 
 // The angle delta off pi/2 at which 1 - |sin(pi/2 - delta)| = 1 - cos(delta) is d.
 double angle_for_distance(double d);

@@ -6,8 +6,8 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
-#include <numeric>
 #include <iterator>
+#include <numeric>
 #include <sstream>
 
 #include "io/output_file.hpp"

@@ -50,8 +50,9 @@ std::string gnuplot_script(const Figure& figure, const std::filesystem::path& pn
 
 struct PlotOutcome {
   bool drawn = false;
-  std::string message;   // why not, when not drawn
-  std::string warnings = {};  // what gnuplot printed (its warnings), for the caller's stderr; empty when it said nothing
+  std::string message;  // why not, when not drawn
+  std::string warnings =
+      {};  // what gnuplot printed (its warnings), for the caller's stderr; empty when it said nothing
 };
 
 // Writes the script as PNG-name.gp next to `png` (through the checked

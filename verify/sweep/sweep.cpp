@@ -13,16 +13,16 @@
 #include <thread>
 #include <tuple>
 
-#include "sweep/approaches.hpp"
-#include "io/csv.hpp"
 #include "error_model.hpp"
 #include "generators.hpp"
-#include "ominus/implementation.hpp"
-#include "ominus/oracle_jet.hpp"
-#include "sweep/plot.hpp"
+#include "io/csv.hpp"
 #include "io/output_file.hpp"
 #include "io/progress.hpp"
+#include "ominus/implementation.hpp"
+#include "ominus/oracle_jet.hpp"
 #include "report/report_format.hpp"
+#include "sweep/approaches.hpp"
+#include "sweep/plot.hpp"
 
 namespace ominus::verify {
 namespace {
@@ -42,16 +42,32 @@ struct Truth {
   Pose pose;
   Jacobian J, J2;
   double cos_pitch;
-  double distance;  // of the lock approached
-  int pole;         // sign of the pitch that approaches +-pi/2
-  double condition;  // of J(-); NaN for (+), which has none derived
+  double distance;       // of the lock approached
+  int pole;              // sign of the pitch that approaches +-pi/2
+  double condition;      // of J(-); NaN for (+), which has none derived
   double jacobian_norm;  // |J|_F, or |[J1 J2]|_F
 };
 
+// Whether an implementation offers (+) in the sequence, and its entries there.
+bool has_compose_in(const Implementation& impl, Sequence sequence) {
+  return impl.compose != nullptr && (sequence == impl.sequence || impl.compose_in_sequence != nullptr);
+}
+PoseResult inverse_in(const Implementation& impl, Sequence sequence, const Pose& t, Jacobian* J) {
+  return sequence == impl.sequence ? impl.inverse(t, J) : impl.inverse_in_sequence(t, sequence, J);
+}
+PoseResult compose_in(const Implementation& impl, Sequence sequence, const Pose& t1, const Pose& t2, Jacobian* J1,
+                      Jacobian* J2) {
+  return sequence == impl.sequence ? impl.compose(t1, t2, J1, J2) : impl.compose_in_sequence(t1, t2, sequence, J1, J2);
+}
+bool declares(const Implementation& impl, Sequence sequence) {
+  const std::vector<Sequence> declared = sequences_of(impl);
+  return std::find(declared.begin(), declared.end(), sequence) != declared.end();
+}
+
 // Whether an implementation is measured on an approach: every one on (-)t,
-// those with a (+) on (+).
-bool measured_on(const Approach& approach, const Implementation& impl) {
-  return !approach.compose || impl.compose != nullptr;
+// those with a (+) in the sequence on (+).
+bool measured_on(const Approach& approach, const Implementation& impl, Sequence sequence) {
+  return !approach.compose || has_compose_in(impl, sequence);
 }
 
 // One implementation at one point.
@@ -64,15 +80,15 @@ struct Measured {
   double jacobian_error, jacobian_frobenius_error, jacobian_norm, rotation_ulps, translation_ulps;
 };
 
-Truth truth_at(const SweepPoint& point) {
+Truth truth_at(const SweepPoint& point, Sequence sequence) {
   Truth t;
   if (point.approach->compose) {
-    const oracle::Compose c = oracle::compose(point.pose, point.pose2);
+    const oracle::Compose c = oracle::compose(point.pose, point.pose2, sequence);
     t.pose = c.pose, t.J = c.J_compose_t1, t.J2 = c.J_compose_t2, t.cos_pitch = c.cos_pitch;
     t.condition = std::numeric_limits<double>::quiet_NaN();
     t.jacobian_norm = std::hypot(t.J.norm(), t.J2.norm());
   } else {
-    const oracle::Inverse i = oracle::inverse(point.pose);
+    const oracle::Inverse i = oracle::inverse(point.pose, sequence);
     t.pose = i.pose, t.J = i.J_inv_t, t.cos_pitch = i.cos_pitch;
     t.condition = props::jacobian_condition(point.pose, t.cos_pitch);
     t.jacobian_norm = t.J.norm();
@@ -84,20 +100,22 @@ Truth truth_at(const SweepPoint& point) {
     t.pole = point.pose[kPitch] > 0 ? 1 : -1;
   } else {
     t.distance = props::lock_distance(t.cos_pitch);
-    t.pole = t.pose[kPitch] > 0 ? 1 : -1;
+    // The pole: the sign of a Tait-Bryan a2, or which lock value of a proper one.
+    t.pole = (sequence.proper() ? std::cos(t.pose[kPitch]) : t.pose[kPitch]) > 0 ? 1 : -1;
   }
   return t;
 }
 
-Measured measure(const Implementation& impl, const SweepPoint& point, const Truth& truth) {
+Measured measure(const Implementation& impl, Sequence sequence, const SweepPoint& point, const Truth& truth) {
   Measured m;
   const bool compose = point.approach->compose;
-  if (!measured_on(*point.approach, impl)) {
+  if (!measured_on(*point.approach, impl, sequence)) {
     m.applies = false;
     return m;
   }
   Jacobian J, J2 = Jacobian::Zero();
-  const PoseResult r = compose ? impl.compose(point.pose, point.pose2, &J, &J2) : impl.inverse(point.pose, &J);
+  const PoseResult r = compose ? compose_in(impl, sequence, point.pose, point.pose2, &J, &J2)
+                               : inverse_in(impl, sequence, point.pose, &J);
   m.status = r.status;
   m.cos_pitch = r.cos_pitch;
   // A value-only implementation (a peer) is judged on its pose: its J columns are NaN.
@@ -112,7 +130,7 @@ Measured measure(const Implementation& impl, const SweepPoint& point, const Trut
     m.jacobian_frobenius_error = std::max(m.jacobian_frobenius_error, props::relative_frobenius_error(J2, truth.J2));
     m.jacobian_norm = std::hypot(m.jacobian_norm, J2.norm());
   }
-  m.rotation_ulps = props::rotation_error(r.pose, truth.pose) / u;
+  m.rotation_ulps = props::rotation_error(r.pose, truth.pose, sequence) / u;
   m.translation_ulps = props::translation_error(r.pose, truth.pose, translation_norm) / u;
   return m;
 }
@@ -193,27 +211,33 @@ struct Selection {
   std::vector<const Implementation*> impls;
   std::vector<const Approach*> approaches;
   std::vector<double> targets;  // the grid of 1 - |a_x|, from far to near
+  Sequence sequence = kXyz;
 };
 
-bool applies(const Selection& s, std::size_t a, std::size_t j) { return measured_on(*s.approaches[a], *s.impls[j]); }
+bool applies(const Selection& s, std::size_t a, std::size_t j) {
+  return measured_on(*s.approaches[a], *s.impls[j], s.sequence);
+}
 
 // The rows of sweep.csv: a point times the implementations measured there.
 std::size_t row_count(const Selection& s, const std::vector<SweepPoint>& points) {
   std::size_t rows = 0;
   for (const SweepPoint& p : points)
-    for (const Implementation* impl : s.impls) rows += measured_on(*p.approach, *impl);
+    for (const Implementation* impl : s.impls) rows += measured_on(*p.approach, *impl, s.sequence);
   return rows;
 }
 
 // The selection, or a message on `errors` and nothing.
 std::optional<Selection> select(const SweepOptions& options, std::ostream& errors) {
   Selection s;
+  s.sequence = options.sequence;
   if (options.implementations.empty())
-    for (const Implementation* i : registry()) s.impls.push_back(i);
+    for (const Implementation* i : registry())
+      if (declares(*i, s.sequence)) s.impls.push_back(i);
   for (const std::string& name : options.implementations) {
     if (name == "peers" && !options.also_known.empty()) {  // every one the tool knows besides the registry
       for (const Implementation* other : options.also_known)
-        if (std::find(s.impls.begin(), s.impls.end(), other) == s.impls.end()) s.impls.push_back(other);
+        if (declares(*other, s.sequence) && std::find(s.impls.begin(), s.impls.end(), other) == s.impls.end())
+          s.impls.push_back(other);
       continue;
     }
     const Implementation* impl = find_implementation(name);
@@ -227,17 +251,21 @@ std::optional<Selection> select(const SweepOptions& options, std::ostream& error
              << (others.empty() ? "" : "; also: " + join(others, ", ")) << ")\n";
       return std::nullopt;
     }
+    if (!declares(*impl, s.sequence)) {
+      errors << "ominus sweep: " << name << " does not declare the sequence " << name_of(s.sequence) << "\n";
+      return std::nullopt;
+    }
     if (std::find(s.impls.begin(), s.impls.end(), impl) == s.impls.end()) s.impls.push_back(impl);
   }
   for (const std::string& name : options.approaches) {
-    if (find_approach(name) == nullptr) {
+    if (find_approach(name, s.sequence) == nullptr) {
       std::vector<std::string> known;
-      for (const Approach& a : lock_approaches()) known.emplace_back(a.info.name);
+      for (const Approach& a : lock_approaches(s.sequence)) known.emplace_back(a.info.name);
       errors << "ominus sweep: unknown approach '" << name << "' (known: " << join(known, ", ") << ")\n";
       return std::nullopt;
     }
   }
-  for (const Approach& a : lock_approaches())  // in their own order, whatever the order asked
+  for (const Approach& a : lock_approaches(s.sequence))  // in their own order, whatever the order asked
     if (options.approaches.empty() ||
         std::find(options.approaches.begin(), options.approaches.end(), a.info.name) != options.approaches.end())
       s.approaches.push_back(&a);
@@ -277,8 +305,9 @@ Results run(const Selection& s, const SweepOptions& options, std::ostream& error
   std::atomic<std::size_t> next{0}, done{0};
   auto work = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < r.points.size();) {
-      r.truths[i] = truth_at(r.points[i]);
-      for (const Implementation* impl : s.impls) r.measured[i].push_back(measure(*impl, r.points[i], r.truths[i]));
+      r.truths[i] = truth_at(r.points[i], s.sequence);
+      for (const Implementation* impl : s.impls)
+        r.measured[i].push_back(measure(*impl, s.sequence, r.points[i], r.truths[i]));
       done.fetch_add(1);
     }
   };
@@ -454,7 +483,8 @@ Plots draw_plots(const Selection& s, const Results& r, const SweepOptions& optio
         for (std::size_t j = 0; j < s.impls.size(); ++j)
           if (gives_j(a, j)) curves.push_back({impl_title(a, j), index(a, j), 2, 3, style(j)});
         if (!s.approaches[a]->compose)  // (+) has no condition number derived
-          curves.push_back({"{/Symbol k} u (first direction)", index(a, 0), 6, 9, "lines dt 2 lw 1.5 lc rgb '#444444'"});
+          curves.push_back(
+              {"{/Symbol k} u (first direction)", index(a, 0), 6, 9, "lines dt 2 lw 1.5 lc rgb '#444444'"});
       });
   const Figure rotation = figure(
       "Rotation error of the returned pose vs distance to gimbal lock (worst over "
@@ -501,9 +531,13 @@ std::string summary_markdown(const Selection& s, const Results& r, const SweepOp
   std::ostringstream md;
   md << "# Sweep toward gimbal lock\n\n"
      << "Generated " << now_utc() << " by `ominus sweep --impl " << join(impl_names, ",") << " --approach "
-     << join(approach_names, ",") << " --from " << sci(s.targets.front(), 0) << " --to " << sci(s.targets.back(), 0)
-     << " --points-per-decade " << options.points_per_decade << "` on " << machine_description() << ", in "
-     << fixed(seconds, 1) << " s.\n\n"
+     << join(approach_names, ",") << (s.sequence == kXyz ? "" : " --sequence " + name_of(s.sequence)) << " --from "
+     << sci(s.targets.front(), 0) << " --to " << sci(s.targets.back(), 0) << " --points-per-decade "
+     << options.points_per_decade << "` on " << machine_description() << ", in " << fixed(seconds, 1) << " s.\n\n"
+     << (s.sequence == kXyz ? std::string()
+                            : "Poses in the Euler-angle sequence " + name_of(s.sequence) +
+                                  " (docs/design.md §12): the distance below is to its lock, 1 - |sin a2| (Tait-Bryan) "
+                                  "or 1 - |cos a2| (proper Euler).\n\n")
      << "Each family of approach walks a log grid of the distance to the lock, 1 - |a_x| = 1 - |sin theta| of the "
         "pitch that tends to +-pi/2, from "
      << sci(s.targets.front(), 0) << " to " << sci(s.targets.back(), 0) << " (" << s.targets.size() << " steps, "
@@ -561,9 +595,8 @@ void print_summary(const Selection& s, const Results& r, const SweepOptions& opt
         << (s.impls[j]->has_jacobian
                 ? "worst J error " + sci(all.max_jacobian_error, 1) + " (at 1-|a_x| " + sci(all.at_distance, 0) + ")"
                 : std::string("value only (no J)"))
-        << ", worst rotation " << ulps_text(all.max_rotation_ulps) << " u, "
-        << all.non_finite << " non-finite (" << all.non_finite_singular << " flagged singular), " << all.singular
-        << " singular\n";
+        << ", worst rotation " << ulps_text(all.max_rotation_ulps) << " u, " << all.non_finite << " non-finite ("
+        << all.non_finite_singular << " flagged singular), " << all.singular << " singular\n";
   }
   for (const std::string& f : plots.files) out << "  plot: " << (options.directory / f).string() << "\n";
   for (const std::string& m : plots.skipped) out << "  plot skipped: " << m << "\n";
@@ -604,8 +637,9 @@ const std::vector<std::pair<std::string_view, std::string_view>>& sweep_columns(
       {"rotation_error_ulps", "geodesic angle between the returned and the exact rotation, in u"},
       {"translation_error_ulps", "|p' - p'_oracle| / (u |p|)"},
       {"impl_cos_pitch", "c' as the implementation reports it"},
-      {"x2", "x2, y2, z2, psi2, theta2, phi2: t2 of the (+) approaches (then x..phi are t1, the errors the worse of "
-             "J1's and J2's, condition nan); empty for (-)t"},
+      {"x2",
+       "x2, y2, z2, psi2, theta2, phi2: t2 of the (+) approaches (then x..phi are t1, the errors the worse of "
+       "J1's and J2's, condition nan); empty for (-)t"},
       {"y2", ""},
       {"z2", ""},
       {"psi2", ""},

@@ -28,10 +28,14 @@ struct SweepOptions {
   std::vector<std::string> implementations;  // registered names (or of also_known); empty: all registered
   // Implementations that may be named besides the registered ones (the tool's peers).
   std::vector<const Implementation*> also_known;
-  std::vector<std::string> approaches;       // names of lock_approaches() (approaches.hpp); empty: all
-  double from = 1e-1;                        // the grid of the approached distance 1 - |a_x|, from ..
-  double to = 1e-32;                         // .. to (either order)
-  int points_per_decade = 2;                 // of 1 - |a_x|: 4 a decade of c'
+  std::vector<std::string> approaches;  // names of lock_approaches() (approaches.hpp); empty: all
+  // The Euler-angle sequence of the poses (docs/design.md §12): its families
+  // of approach, its oracle; the implementations that declare it (all of
+  // them by default, an error for one named that does not).
+  Sequence sequence = kXyz;
+  double from = 1e-1;         // the grid of the approached distance 1 - |a_x|, from ..
+  double to = 1e-32;          // .. to (either order)
+  int points_per_decade = 2;  // of 1 - |a_x|: 4 a decade of c'
   std::filesystem::path directory = "sweep";
   bool progress = false;  // on stderr; also whenever stderr is a terminal
   bool plots = true;

@@ -348,7 +348,8 @@ TEST(Plots, NoTwoSeriesOfAPlotShareColourPointTypeAndDash) {
   Figure f;
   f.data_file = "data.dat";
   f.panels.resize(2);
-  for (std::size_t i = 0; i < 150; ++i) f.panels[i % 2].curves.push_back({std::to_string(i), 0, 1, 2, series_style(i, 1.5)});
+  for (std::size_t i = 0; i < 150; ++i)
+    f.panels[i % 2].curves.push_back({std::to_string(i), 0, 1, 2, series_style(i, 1.5)});
   const std::string script = gnuplot_script(f, "plot.png");
   ASSERT_EQ(plot_series(script).size(), 2u);
   EXPECT_EQ(plot_series(script)[0].size(), 75u);
