@@ -53,6 +53,13 @@ std::string replay_line(const GateOptions& options, const PropertyRun& r, std::u
 AccuracyTable measured_accuracy(const ReportRun& run) {
   AccuracyTable accuracy = accuracy_table(run.accuracy_by_decade);
   accuracy.merge(compose_accuracy_table(run.compose_by_decade));
+  // Each (implementation, other sequence) as a row of its own: "analytic_in_ZYZ".
+  for (const SequenceAccuracy& s : run.sequence_accuracy) {
+    if (s.sequence == kXyz) continue;  // the column of an 'xyz' implementation: its rows are above
+    const std::string& name = s.subject;
+    accuracy.merge(accuracy_table({{name, s.inverse}}));
+    if (!s.compose.empty()) accuracy.merge(compose_accuracy_table({{name, s.compose}}));
+  }
   return accuracy;
 }
 

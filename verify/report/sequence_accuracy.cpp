@@ -60,7 +60,7 @@ std::vector<SequenceAccuracy> measure_sequences(const std::vector<props::Subject
     OracleSample poses;
     poses.poses = props::sample(props::any_pose(sequence), count, seed);
     for (const Pose& t : poses.poses) poses.truth.push_back(oracle::inverse(t, sequence));
-    SequenceAccuracy s{subject.name.substr(0, suffix), sequence, measure_by_decade(subject, poses), {}, {}, {}};
+    SequenceAccuracy s{subject.name, subject.name.substr(0, suffix), sequence, measure_by_decade(subject, poses), {}, {}, {}};
     for (const oracle::Inverse& o : poses.truth) ++s.inverse_cases[decade_of(o.cos_pitch)];
     if (subject.provides_compose) {
       ComposeSample pairs;

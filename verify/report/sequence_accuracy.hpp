@@ -18,7 +18,8 @@
 namespace ominus::verify {
 
 struct SequenceAccuracy {
-  std::string implementation;
+  std::string subject;         // "analytic_in_ZYZ", or the name of one judged in its own sequence
+  std::string implementation;  // "analytic"
   Sequence sequence;
   AccuracyByDecade inverse;
   ComposeAccuracyByDecade compose;                                  // empty without its own (+)
