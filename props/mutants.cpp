@@ -152,8 +152,19 @@ Subject subject_of(const Implementation& impl, Sequence sequence) {
                                                                Jacobian* J2) { return f(t1, t2, sequence, J1, J2); })
           : library_compose(sequence);
   s.provides_compose = own;
-  s.inverse_many = nullptr;  // the scalar entry pose by pose
+  s.inverse_many = nullptr;  // without a batch entry in the sequence: the scalar entry pose by pose
   s.compose_many = nullptr;
+  if (impl.inverse_batch_in_sequence != nullptr)
+    s.inverse_many = [f = impl.inverse_batch_in_sequence, sequence](std::span<const Pose> poses,
+                                                                   std::span<PoseResult> out, std::span<Jacobian> J) {
+      f(poses, sequence, out, J);
+    };
+  if (own && impl.compose_batch_in_sequence != nullptr)
+    s.compose_many = [f = impl.compose_batch_in_sequence, sequence](std::span<const Pose> t1, std::span<const Pose> t2,
+                                                                   std::span<PoseResult> out, std::span<Jacobian> J1,
+                                                                   std::span<Jacobian> J2) {
+      f(t1, t2, sequence, out, J1, J2);
+    };
   s.sequence = sequence;
   return s;
 }

@@ -36,6 +36,11 @@ using ComposeBatchFunction = void (*)(std::span<const Pose> t1, std::span<const 
 using SequenceInverseFunction = PoseResult (*)(const Pose& t, Sequence sequence, Jacobian* J_inv_t);
 using SequenceComposeFunction = PoseResult (*)(const Pose& t1, const Pose& t2, Sequence sequence, Jacobian* J1,
                                                Jacobian* J2);
+using SequenceInverseBatchFunction = void (*)(std::span<const Pose> poses, Sequence sequence,
+                                              std::span<PoseResult> out, std::span<Jacobian> J_inv_t);
+using SequenceComposeBatchFunction = void (*)(std::span<const Pose> t1, std::span<const Pose> t2, Sequence sequence,
+                                              std::span<PoseResult> out, std::span<Jacobian> J1,
+                                              std::span<Jacobian> J2);
 
 // What an implementation claims about its accuracy against the exact result
 // (docs/design.md §3), as bounds in units of u = 2^-53 that may grow toward
@@ -93,6 +98,9 @@ struct OMINUS_API Implementation {
   // only.  The properties judge it in each (sequences_of).
   SequenceInverseFunction inverse_in_sequence = nullptr;
   SequenceComposeFunction compose_in_sequence = nullptr;  // with inverse_in_sequence, when compose is set
+  // Optional batch entries in any sequence; null: the entries above pose by pose.
+  SequenceInverseBatchFunction inverse_batch_in_sequence = nullptr;
+  SequenceComposeBatchFunction compose_batch_in_sequence = nullptr;
 
   void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) const;
   // compose_batch, or compose pair by pair; requires compose.
