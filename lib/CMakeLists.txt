@@ -18,8 +18,11 @@ add_library(ominus_core ${OMINUS_LIBRARY_TYPE}
   impl/simd.cpp
   impl/simd_arrays.cpp
   impl/simd_dispatch.cpp
+  impl/simd_sequences.cpp
   impl/simd_avx2.cpp
   impl/simd_avx512.cpp
+  impl/simd_proper_avx2.cpp
+  impl/simd_proper_avx512.cpp
 )
 add_library(ominus::ominus ALIAS ominus_core)
 
@@ -74,15 +77,17 @@ find_package(SLEEF REQUIRED)  # cmake/FindSLEEF.cmake
 target_link_libraries(ominus_core PRIVATE SLEEF::sleef)
 set(simd_avx512_flags -mavx512f -mfma -ffp-contract=off)
 set(simd_avx2_flags -mavx2 -mfma -ffp-contract=off)
-set_source_files_properties(impl/simd_avx512.cpp PROPERTIES COMPILE_OPTIONS "${simd_avx512_flags}")
-set_source_files_properties(impl/simd_avx2.cpp PROPERTIES COMPILE_OPTIONS "${simd_avx2_flags}")
+set_source_files_properties(impl/simd_avx512.cpp impl/simd_proper_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                            "${simd_avx512_flags}")
+set_source_files_properties(impl/simd_avx2.cpp impl/simd_proper_avx2.cpp PROPERTIES COMPILE_OPTIONS
+                            "${simd_avx2_flags}")
 set_source_files_properties(impl/simd_dispatch.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 # The one-pose entries, compiled for AVX2 + FMA as functions (target
 # attribute) in files built for the baseline: no contraction either, and no
 # errno from sqrt (no branch to a library call).
 set(one_pose_flags -ffp-contract=off -fno-math-errno)
-set_source_files_properties(impl/analytic.cpp transcendental_chain_floor.cpp PROPERTIES COMPILE_OPTIONS
-                            "${one_pose_flags}")
+set_source_files_properties(impl/analytic.cpp transcendental_chain_floor.cpp proper_inverse.cpp PROPERTIES
+                            COMPILE_OPTIONS "${one_pose_flags}")
 string(JOIN " " avx512 ${simd_avx512_flags})
 string(JOIN " " avx2 ${simd_avx2_flags})
 string(JOIN " " one_pose ${one_pose_flags})

@@ -24,7 +24,11 @@
 #include <vector>
 
 #include "generators.hpp"
+#include "ominus/compose.hpp"
 #include "ominus/implementation.hpp"
+#include "ominus/ominus.hpp"
+#include "ominus/sequence.hpp"
+#include "ominus/sequence_reduction.hpp"
 #include "ominus/simd.hpp"
 #include "ominus/simd_records.hpp"
 
@@ -406,6 +410,222 @@ TEST(Simd, HugeAnglesGiveAFiniteCanonicalPoseAtEveryLevel) {
     });
     EXPECT_TRUE(passed) << simd::to_string(level);
   }
+}
+
+// Every Euler-angle sequence: the rows' entries with a sequence give bit for
+// bit what ominus::inverse(t, sequence) and ominus::compose(t1, t2, sequence)
+// give, at every level, with and without J.  The poses are the sequence's
+// images of the core's hard cases (sequence_reduction.hpp's from_core): for
+// Tait-Bryan ones the 'xyz' generators' (output next to and at lock, input at
+// lock), for proper Euler ones a2 at and next to 0 and pi; angles of exactly
+// 0, -0, +-pi and +-pi/2; non-finite entries and huge angles.
+
+// An angle where the reductions' signs matter: 0, -0, +-pi, +-pi/2, or one of
+// them moved by a few ulps or by a log-uniform amount.
+rc::Gen<double> special_angle() {
+  constexpr double pi = std::numbers::pi;
+  return rc::gen::apply(
+      [](int which, int ulps, bool far, double small) {
+        const double base[] = {0.0, -0.0, pi, -pi, pi / 2, -pi / 2};
+        double a = base[which];
+        if (far) return a + small;
+        for (int k = 0; k < ulps; ++k) a = std::nextafter(a, ulps % 2 == 0 ? 4.0 : -4.0);
+        return a;
+      },
+      rc::gen::inRange(0, 6), rc::gen::inRange(0, 4), rc::gen::arbitrary<bool>(), log_uniform_small(1, 16));
+}
+
+// A proper-Euler core pose at or next to its lock: a2 at 0 or pi.
+rc::Gen<Pose> proper_lock_pose() {
+  return rc::gen::apply(
+      [](Pose t, double a2, double a1, bool other_angles_special) {
+        t[4] = a2;
+        if (other_angles_special) t[3] = a1, t[5] = -a1;
+        return t;
+      },
+      any_pose(),
+      rc::gen::mapcat(rc::gen::elementOf(std::vector<double>{0.0, -0.0, std::numbers::pi, -std::numbers::pi}),
+                      [](double a2) {
+                        return rc::gen::weightedOneOf<double>(
+                            {{1, rc::gen::just(a2)},
+                             {2, rc::gen::map(log_uniform_small(1, 17), [a2](double d) { return a2 + d; })},
+                             {2, rc::gen::map(log_uniform_small(1, 17), [a2](double d) { return a2 - d; })}});
+                      }),
+      special_angle(), rc::gen::arbitrary<bool>());
+}
+
+// A pose with every angle special.
+rc::Gen<Pose> special_angles_pose() {
+  return rc::gen::apply(
+      [](Pose t, double a1, double a2, double a3) {
+        t[3] = a1, t[4] = a2, t[5] = a3;
+        return t;
+      },
+      any_pose(), special_angle(), special_angle(), special_angle());
+}
+
+// A core pose from the hard cases of the sequence's core.
+rc::Gen<Pose> core_pose(Sequence sequence) {
+  if (sequence.proper())
+    return rc::gen::weightedOneOf<Pose>({{3, any_pose()},
+                                         {4, proper_lock_pose()},
+                                         {2, special_angles_pose()},
+                                         {1, non_finite_pose()},
+                                         {1, huge_angle_pose()}});
+  return rc::gen::weightedOneOf<Pose>({{3, any_pose()},
+                                       {2, output_near_lock_pose()},
+                                       {2, output_lock_family_pose()},
+                                       {1, input_lock_pose()},
+                                       {2, special_angles_pose()},
+                                       {1, non_finite_pose()},
+                                       {1, huge_angle_pose()}});
+}
+
+// Poses of the sequence whose core poses are the core's hard cases.
+rc::Gen<std::vector<Pose>> sequence_batch(Sequence sequence) {
+  const detail::SequenceReduction r = detail::reduction_of(sequence);
+  return rc::gen::container<std::vector<Pose>>(
+      rc::gen::map(core_pose(sequence), [r](const Pose& core) { return detail::from_core(r, core); }));
+}
+
+// Pairs of the sequence: for Tait-Bryan ones the 'xyz' pair generator's, for
+// proper Euler ones t2 = (-)t1 (+) t3 with t3 at or next to lock, so that
+// t1 (+) t2 is at or next to the output's lock; and odd poses on either side.
+rc::Gen<std::vector<std::pair<Pose, Pose>>> sequence_pairs(Sequence sequence) {
+  const detail::SequenceReduction r = detail::reduction_of(sequence);
+  const auto odd_pose = rc::gen::weightedOneOf<Pose>({{1, non_finite_pose()}, {1, huge_angle_pose()}});
+  const auto core_pair =
+      sequence.proper() ? rc::gen::apply(
+                              [](const Pose& t1, const Pose& t3) {
+                                return std::pair{t1, ominus::compose(ominus::inverse(t1, kZyz).pose, t3, kZyz).pose};
+                              },
+                              any_pose(), proper_lock_pose())
+                        : compose_pair();
+  const auto pair =
+      rc::gen::weightedOneOf<std::pair<Pose, Pose>>({{6, core_pair},
+                                                     {1, rc::gen::pair(any_pose(), any_pose())},
+                                                     {1, rc::gen::pair(special_angles_pose(), special_angles_pose())},
+                                                     {1, rc::gen::pair(odd_pose, any_pose())},
+                                                     {1, rc::gen::pair(any_pose(), odd_pose)}});
+  return rc::gen::container<std::vector<std::pair<Pose, Pose>>>(rc::gen::map(pair, [r](const std::pair<Pose, Pose>& p) {
+    return std::pair{detail::from_core(r, p.first), detail::from_core(r, p.second)};
+  }));
+}
+
+// (-) of `poses` in `sequence` through the rows, with J (full rows) or without.
+std::vector<std::pair<PoseResult, Jacobian>> inverse_rows_in(Sequence sequence, const std::vector<Pose>& poses,
+                                                             bool with_J) {
+  simd::InverseArrays arrays(poses.size(), with_J);
+  for (std::size_t i = 0; i < poses.size(); ++i) arrays.set_input(i, poses[i]);
+  simd::inverse_rows(arrays.rows(), poses.size(), sequence);
+  std::vector<std::pair<PoseResult, Jacobian>> out;
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    out.emplace_back(arrays.result(i), with_J ? arrays.jacobian(i) : Jacobian::Zero());
+  return out;
+}
+
+void expect_sequence_inverse_rows_are_one_pose_bitwise(const std::vector<Pose>& poses, Sequence sequence) {
+  const auto with_J = inverse_rows_in(sequence, poses, true);
+  const auto without_J = inverse_rows_in(sequence, poses, false);
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    Jacobian J;
+    const PoseResult one = ominus::inverse(poses[i], sequence, &J);
+    RC_LOG() << "pose " << i << " of " << poses.size() << ": " << poses[i].transpose() << "\n";
+    RC_ASSERT(same_bits(with_J[i].first, one));
+    RC_ASSERT(same_bits(with_J[i].second, J));
+    RC_ASSERT(same_bits(without_J[i].first, ominus::inverse(poses[i], sequence)));
+  }
+}
+
+void expect_sequence_compose_rows_are_one_pose_bitwise(const std::vector<std::pair<Pose, Pose>>& pairs,
+                                                       Sequence sequence) {
+  simd::ComposeArrays arrays(pairs.size(), true), pose_only(pairs.size(), false);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    arrays.set_input(i, pairs[i].first, pairs[i].second);
+    pose_only.set_input(i, pairs[i].first, pairs[i].second);
+  }
+  simd::compose_rows(arrays.rows(), pairs.size(), sequence);
+  simd::compose_rows(pose_only.rows(), pairs.size(), sequence);
+  // J1 alone: J2's rows null.
+  simd::ComposeArrays first_only(pairs.size(), true);
+  for (std::size_t i = 0; i < pairs.size(); ++i) first_only.set_input(i, pairs[i].first, pairs[i].second);
+  simd::ComposeRows rows = first_only.rows();
+  rows.J2.fill(nullptr);
+  simd::compose_rows(rows, pairs.size(), sequence);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    Jacobian J1, J2;
+    const auto& [t1, t2] = pairs[i];
+    const PoseResult one = ominus::compose(t1, t2, sequence, &J1, &J2);
+    RC_LOG() << "pair " << i << " of " << pairs.size() << ": " << t1.transpose() << " | " << t2.transpose() << "\n";
+    RC_ASSERT(same_bits(arrays.result(i), one));
+    RC_ASSERT(same_bits(arrays.jacobian_1(i), J1));
+    RC_ASSERT(same_bits(arrays.jacobian_2(i), J2));
+    RC_ASSERT(same_bits(pose_only.result(i), ominus::compose(t1, t2, sequence)));
+    RC_ASSERT(same_bits(first_only.result(i), one));
+    RC_ASSERT(same_bits(first_only.jacobian_1(i), J1));
+  }
+}
+
+TEST(SimdSequences, InverseRowsAgreeBitwiseWithOnePoseEntryInEverySequenceAtEveryLevel) {
+  for (const Level level : supported_levels()) {
+    const AtLevel at(level);
+    ASSERT_TRUE(at.ok());
+    for (const Sequence sequence : kAllSequences) {
+      const bool passed = rc::check(
+          name_of(sequence) + " (-) rows == one pose at " + std::string(to_string(level)),
+          [sequence] { expect_sequence_inverse_rows_are_one_pose_bitwise(*sequence_batch(sequence), sequence); });
+      EXPECT_TRUE(passed) << name_of(sequence) << " at " << simd::to_string(level);
+    }
+  }
+}
+
+TEST(SimdSequences, ComposeRowsAgreeBitwiseWithOnePoseEntryInEverySequenceAtEveryLevel) {
+  for (const Level level : supported_levels()) {
+    const AtLevel at(level);
+    ASSERT_TRUE(at.ok());
+    for (const Sequence sequence : kAllSequences) {
+      const bool passed = rc::check(
+          name_of(sequence) + " (+) rows == one pose at " + std::string(to_string(level)),
+          [sequence] { expect_sequence_compose_rows_are_one_pose_bitwise(*sequence_pairs(sequence), sequence); });
+      EXPECT_TRUE(passed) << name_of(sequence) << " at " << simd::to_string(level);
+    }
+  }
+}
+
+// Batches of every length up to two vectors of the widest level, and about
+// the chunk the sequences' entries pass the rows in: every tail, every chunk,
+// each case in a sequence drawn from the 24.
+TEST(SimdSequences, RowsOfEveryLengthAgreeBitwiseWithOnePoseEntry) {
+  std::vector<std::size_t> lengths;
+  for (std::size_t n = 0; n <= 2 * simd::kMaxLanes + 1; ++n) lengths.push_back(n);
+  for (const std::size_t n : {255, 256, 257, 513, 600}) lengths.push_back(n);
+  const std::vector<Sequence> sequences(kAllSequences.begin(), kAllSequences.end());
+  for (const Level level : supported_levels()) {
+    const AtLevel at(level);
+    ASSERT_TRUE(at.ok());
+    const bool passed = rc::check("rows of every length at " + std::string(to_string(level)), [&] {
+      const Sequence sequence = *rc::gen::elementOf(sequences);
+      const std::size_t n = *rc::gen::elementOf(lengths);
+      const detail::SequenceReduction r = detail::reduction_of(sequence);
+      const auto of_sequence = [r](const Pose& core) { return detail::from_core(r, core); };
+      const auto poses = *rc::gen::container<std::vector<Pose>>(n, rc::gen::map(core_pose(sequence), of_sequence));
+      const auto others = *rc::gen::container<std::vector<Pose>>(n, rc::gen::map(core_pose(sequence), of_sequence));
+      RC_LOG() << name_of(sequence) << ", " << n << " poses\n";
+      std::vector<std::pair<Pose, Pose>> pairs;
+      for (std::size_t i = 0; i < n; ++i) pairs.emplace_back(poses[i], others[i]);
+      expect_sequence_inverse_rows_are_one_pose_bitwise(poses, sequence);
+      expect_sequence_compose_rows_are_one_pose_bitwise(pairs, sequence);
+    });
+    EXPECT_TRUE(passed) << simd::to_string(level);
+  }
+}
+
+TEST(SimdSequences, InvalidSequenceThrows) {
+  simd::InverseArrays inverse_arrays(3, true);
+  simd::ComposeArrays compose_arrays(3, true);
+  const Sequence twice{{Axis::x, Axis::x, Axis::y}, false};
+  EXPECT_THROW(simd::inverse_rows(inverse_arrays.rows(), 3, twice), std::invalid_argument);
+  EXPECT_THROW(simd::compose_rows(compose_arrays.rows(), 3, twice), std::invalid_argument);
 }
 
 // Rows 4096 doubles long are padded: never a power of two apart.

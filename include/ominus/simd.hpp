@@ -23,6 +23,7 @@
 
 #include "ominus/export.hpp"
 #include "ominus/pose.hpp"
+#include "ominus/sequence.hpp"
 
 namespace ominus::simd {
 
@@ -119,6 +120,18 @@ struct ComposeRows {
 // (+), pairs whose output is near lock (c3 < 0.25) given their extended
 // entries one lane at a time.
 OMINUS_API void compose_rows(const ComposeRows& rows, std::size_t count);
+
+// The same in any Euler-angle sequence (ominus/sequence.hpp): every lane gives
+// bit for bit what ominus::inverse(t, sequence) / ominus::compose(t1, t2,
+// sequence) give for its pose, at every level.  The rows' layout is the
+// sequence's (angles a1, a2, a3 in rows 3, 4, 5; J's entry (r, c) in row
+// 6 r + c); the structural entries of J are the core's, moved and signed by
+// the sequence's reduction (docs/design.md §12.5), so the compact rows of
+// InverseArrays and ComposeArrays serve kXyz only: other sequences take full
+// rows (or any rows left null, which are not stored).  Throws
+// std::invalid_argument for a sequence that is not valid().
+OMINUS_API void inverse_rows(const InverseRows& rows, std::size_t count, Sequence sequence);
+OMINUS_API void compose_rows(const ComposeRows& rows, std::size_t count, Sequence sequence);
 
 // The widest vector: rows of this many doubles hold one vector of poses at any level.
 inline constexpr std::size_t kMaxLanes = 8;

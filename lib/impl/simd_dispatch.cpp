@@ -14,6 +14,7 @@
 #include "ominus/simd.hpp"
 #include "ominus/simd_compose_kernel.hpp"
 #include "ominus/simd_kernel.hpp"
+#include "ominus/simd_proper_kernel.hpp"
 #include "ominus/simd_record_moves.hpp"
 
 using namespace ominus::detail;  // lib's internals (lib/ominus/)
@@ -39,6 +40,14 @@ struct Lanes<double> {
 void inverse_rows_scalar(const InverseRows& rows, std::size_t count) { inverse_rows_with<double>(rows, count); }
 
 void compose_rows_scalar(const ComposeRows& rows, std::size_t count) { compose_rows_with<double>(rows, count); }
+
+void proper_inverse_rows_scalar(const InverseRows& rows, std::size_t count) {
+  proper_inverse_rows_with<double>(rows, count);
+}
+
+void proper_compose_rows_scalar(const ComposeRows& rows, std::size_t count) {
+  proper_compose_rows_with<double>(rows, count);
+}
 
 void inverse_records_scalar(const InverseRecords& records, std::size_t count) {
   inverse_records_with<double>(records, count);
@@ -174,3 +183,32 @@ void compose_transcendental_floor_rows(const std::array<const double*, 6>& angle
 }
 
 }  // namespace ominus::simd
+
+// (Declared in simd_proper_rows.hpp, internal.)
+namespace ominus::detail::simd {
+
+void proper_inverse_rows(const InverseRows& rows, std::size_t count) {
+  switch (active_level()) {
+    case Level::avx512:
+      return proper_inverse_rows_avx512(rows, count);
+    case Level::avx2:
+      return proper_inverse_rows_avx2(rows, count);
+    case Level::scalar:
+      break;
+  }
+  proper_inverse_rows_scalar(rows, count);
+}
+
+void proper_compose_rows(const ComposeRows& rows, std::size_t count) {
+  switch (active_level()) {
+    case Level::avx512:
+      return proper_compose_rows_avx512(rows, count);
+    case Level::avx2:
+      return proper_compose_rows_avx2(rows, count);
+    case Level::scalar:
+      break;
+  }
+  proper_compose_rows_scalar(rows, count);
+}
+
+}  // namespace ominus::detail::simd

@@ -12,8 +12,9 @@
 // precision, at any c' down to the smallest double.
 #pragma once
 
-#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "ominus/euler.hpp"
@@ -22,6 +23,8 @@
 #include "ominus/nonfinite.hpp"
 #include "ominus/pose.hpp"
 #include "ominus/proper_euler.hpp"
+#include "ominus/sequence.hpp"
+#include "ominus/simd.hpp"
 #include "ominus/transcendentals.hpp"
 
 namespace ominus::detail {
@@ -61,90 +64,141 @@ ProperLockEntriesOf<S> proper_lock_entries(const S& a1, const S& b1, const S& g2
 
 namespace proper_compose_detail {
 
-inline double nan() { return std::numeric_limits<double>::quiet_NaN(); }
-
 // The rotation about z at exact lock, where M = Ry(0 or pi) Rz(m1) and R3's
 // top-left block is Rz(g1) M Rz(a2) restricted to x, y (docs/design.md §13.2):
-// atan2 of its (y, x) and (y, y) entries in either case.
-inline double angle_at_lock(const ProperLockEntriesOf<double>& e, SinCos g1, SinCos a2) {
-  const double cos_d = e.d.c, sin_d = e.d.s;
+// the (y, x) and (y, y) entries whose atan2 is the angle, in either case.
+template <class S>
+std::array<S, 2> lock_angle_arguments(const ProperLockEntriesOf<S>& e, const SinCosOf<S>& g1, const SinCosOf<S>& a2) {
+  const S cos_d = e.d.c, sin_d = e.d.s;
   // M's top-left block: Ry(b1) Rz(d) Ry(b2) restricted to x, y.
-  const double xx = e.b1.c * cos_d * e.b2.c - e.b1.s * e.b2.s, xy = -e.b1.c * sin_d;
-  const double yx = sin_d * e.b2.c, yy = cos_d;
+  const S xx = e.b1.c * cos_d * e.b2.c - e.b1.s * e.b2.s, xy = -e.b1.c * sin_d;
+  const S yx = sin_d * e.b2.c, yy = cos_d;
   // Rows by Rz(g1), then columns by Rz(a2): only row y is needed.
-  const double ryx = g1.s * xx + g1.c * yx, ryy = g1.s * xy + g1.c * yy;
-  return canonical_angle(std::atan2(ryx * a2.c + ryy * a2.s, ryy * a2.c - ryx * a2.s));
+  const S ryx = g1.s * xx + g1.c * yx, ryy = g1.s * xy + g1.c * yy;
+  return {ryx * a2.c + ryy * a2.s, ryy * a2.c - ryx * a2.s};
 }
 
 }  // namespace proper_compose_detail
 
-// t1 (+) t2 for core 'zyz' poses (any finite angles), the Jacobians if asked
-// for.  Status singular where c' = 0 (J's angle rows NaN there, a3' = 0 and
-// a1' the rotation about z: docs/design.md §12.3); invalid_input with NaN
-// outputs for non-finite input.
-inline PoseResult proper_core_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
-  using proper_compose_detail::nan;
-  if (!all_finite(t1) || !all_finite(t2)) {
-    if (J2 != nullptr) invalid_input_result(J2);
-    return invalid_input_result(J1);
-  }
-  const SinCos g1 = sin_cos(t1[5]), a2 = sin_cos(t2[3]);
-  const ProperLockEntriesOf<double> e = proper_lock_entries(t1[3], t1[4], t2[5], t2[4]);
+template <class S>
+struct ProperComposeOf {
+  PoseOf<S> pose;
+  S cos_pitch;  // sin(a2'), clamped to 1: 0 exactly at lock
+};
+
+// t1 (+) t2 of core 'zyz' poses over S (double, or a vector of lanes in the
+// SIMD kernels) and the transcendentals' policy Math, for finite input only
+// (the caller gives non-finite input its NaNs).  put1(row, column, value)
+// receives every entry of J1 when with_J1, put2 J2's when with_J2; at lock
+// (c' = 0) their angle rows are NaN, a3' = 0 and a1' the rotation about z
+// (docs/design.md §12.3).
+template <class Math, class S, class Put1, class Put2>
+ProperComposeOf<S> proper_compose_of(const PoseOf<S>& t1, const PoseOf<S>& t2, bool with_J1, bool with_J2, Put1&& put1,
+                                     Put2&& put2) {
+  using std::hypot;
+  const auto [g1, a2, a1] = Math::sin_cos_of(t1[5], t2[3], t1[3]);
+  const ProperLockEntriesOf<S> e = proper_lock_entries<Math>(t1[3], t1[4], t2[5], t2[4]);
 
   // R3's third column Rz(g1) M e_z and third row e_z^T M Rz(a2), rotated in
   // double: errors ~u of their lengths c', angles off by ~u.
-  const double column_x = g1.c * e.xz - g1.s * e.yz, column_y = g1.s * e.xz + g1.c * e.yz;
-  const double row_x = e.zx * a2.c + e.zy * a2.s, row_y = e.zy * a2.c - e.zx * a2.s;
-  const double c_column = std::hypot(e.xz, e.yz), c_row = std::hypot(e.zx, e.zy);  // no underflow of squares
-  const bool at_lock = !(c_column > 0);
+  const S column_x = g1.c * e.xz - g1.s * e.yz, column_y = g1.s * e.xz + g1.c * e.yz;
+  const S row_x = e.zx * a2.c + e.zy * a2.s, row_y = e.zy * a2.c - e.zx * a2.s;
+  const S c_column = hypot(e.xz, e.yz), c_row = hypot(e.zx, e.zy);  // no underflow of squares
+  const auto at_lock = c_column == 0.0;
+  const std::array<S, 2> lock = proper_compose_detail::lock_angle_arguments(e, g1, a2);
 
-  const SinCos a1 = sin_cos(t1[3]);  // b1's and g1's are e.b1 and g1
-  const Matrix3<double> R1 = proper_rotation_from_sines_cosines(a1.s, a1.c, e.b1.s, e.b1.c, g1.s, g1.c);
-  const Vector3<double> v = multiply(R1, Vector3<double>{t2[0], t2[1], t2[2]});
-  PoseResult r;
-  r.pose << v[0] + t1[0], v[1] + t1[1], v[2] + t1[2], 0.0, std::atan2(c_column, e.zz), 0.0;
-  if (at_lock) {
-    r.pose[3] = proper_compose_detail::angle_at_lock(e, g1, a2);
-  } else {
-    r.pose[3] = canonical_angle(std::atan2(row_y, -row_x));
-    r.pose[5] = canonical_angle(std::atan2(column_y, column_x));
-  }
-  r.cos_pitch = std::min(c_column, 1.0);  // sin(a2') (docs/design.md §13.1); hypot can round past 1
-  r.status = at_lock ? Status::singular : Status::ok;
-  if (J1 == nullptr && J2 == nullptr) return r;
+  const Matrix3<S> R1 = proper_rotation_from_sines_cosines(a1.s, a1.c, e.b1.s, e.b1.c, g1.s, g1.c);
+  const Vector3<S> v = multiply(R1, Vector3<S>{t2[0], t2[1], t2[2]});
+  const std::array<S, 3> angle = Math::atan2_of(std::array<S, 3>{c_column, select(at_lock, lock[0], row_y), column_y},
+                                                std::array<S, 3>{e.zz, select(at_lock, lock[1], -row_x), column_x});
+  ProperComposeOf<S> r;
+  r.pose = {v[0] + t1[0], v[1] + t1[1], v[2] + t1[2]};
+  r.pose[3] = canonical_angle(angle[1]);
+  r.pose[4] = angle[0];
+  r.pose[5] = select(at_lock, S(0.0), canonical_angle(angle[2]));
+  r.cos_pitch = select(c_column > 1.0, S(1.0), c_column);  // sin(a2') (docs/design.md §13.1); hypot can round past 1
+  if (!with_J1 && !with_J2) return r;
 
   // J's angle rows (docs/design.md §13.4): m3 = a3' - g1 and m1 = a1' - a2
   // are the angles of M's third column and row, their sines and cosines
   // ratios of the entries; cos a2' is M_zz.
-  const double inv_c = at_lock ? nan() : 1 / c_column, cos_a2 = e.zz;
-  const double s3 = e.yz / c_column, c3 = e.xz / c_column;  // of m3
-  const double s1 = e.zy / c_row, c1 = -e.zx / c_row;       // of m1
-  if (J1 != nullptr) {
-    Jacobian& J = *J1;
-    J.setZero();
-    J.topLeftCorner<3, 3>().setIdentity();
+  const S nan(std::numeric_limits<double>::quiet_NaN());
+  const S inv_c = select(at_lock, nan, 1 / c_column), cos_a2 = e.zz;
+  const S s3 = e.yz / c_column, c3 = e.xz / c_column;  // of m3
+  const S s1 = e.zy / c_row, c1 = -e.zx / c_row;       // of m1
+  // The angle rows' entries, NaN at lock.
+  const auto angle_entry = [&](const S& value) { return select(at_lock, nan, value); };
+  const S zero(0.0), one(1.0);
+  if (with_J1) {
     // d p3 / d angles1 = [e_k] x v over the columns of E_s(t1): R1 e_z,
     // Rz(g1) e_y = (-sin g1, cos g1, 0), e_z.
-    const double ax = R1[0][2], ay = R1[1][2], az = R1[2][2];
-    J(0, 3) = ay * v[2] - az * v[1], J(1, 3) = az * v[0] - ax * v[2], J(2, 3) = ax * v[1] - ay * v[0];
-    J(0, 4) = g1.c * v[2], J(1, 4) = g1.s * v[2], J(2, 4) = -(g1.s * v[1]) - g1.c * v[0];
-    J(0, 5) = -v[1], J(1, 5) = v[0];
-    J(3, 3) = c3 * e.b1.s * inv_c, J(3, 4) = s3 * inv_c;
-    J(4, 3) = -s3 * e.b1.s, J(4, 4) = c3;
-    J(5, 3) = e.b1.c - cos_a2 * (c3 * e.b1.s * inv_c), J(5, 4) = -cos_a2 * (s3 * inv_c), J(5, 5) = 1;
-    if (at_lock) J.bottomRows<3>().setConstant(nan());
+    const S ax = R1[0][2], ay = R1[1][2], az = R1[2][2];
+    const std::array<std::array<S, 6>, 6> J{{
+        {one, zero, zero, ay * v[2] - az * v[1], g1.c * v[2], -v[1]},
+        {zero, one, zero, az * v[0] - ax * v[2], g1.s * v[2], v[0]},
+        {zero, zero, one, ax * v[1] - ay * v[0], -(g1.s * v[1]) - g1.c * v[0], zero},
+        {zero, zero, zero, c3 * e.b1.s * inv_c, s3 * inv_c, zero},
+        {zero, zero, zero, -s3 * e.b1.s, c3, zero},
+        {zero, zero, zero, e.b1.c - cos_a2 * (c3 * e.b1.s * inv_c), -cos_a2 * (s3 * inv_c), one},
+    }};
+    for (int row = 0; row < 6; ++row)
+      for (int column = 0; column < 6; ++column) {
+        const S& value = J[static_cast<std::size_t>(row)][static_cast<std::size_t>(column)];
+        put1(row, column, row < 3 ? value : angle_entry(value));
+      }
   }
-  if (J2 != nullptr) {
-    Jacobian& J = *J2;
-    J.setZero();
-    for (int row = 0; row < 3; ++row)
-      for (int column = 0; column < 3; ++column)
-        J(row, column) = R1[static_cast<std::size_t>(row)][static_cast<std::size_t>(column)];
-    J(3, 3) = 1, J(3, 4) = -cos_a2 * (s1 * inv_c), J(3, 5) = e.b2.c - cos_a2 * (c1 * e.b2.s * inv_c);
-    J(4, 4) = c1, J(4, 5) = -s1 * e.b2.s;
-    J(5, 4) = s1 * inv_c, J(5, 5) = c1 * e.b2.s * inv_c;
-    if (at_lock) J.bottomRows<3>().setConstant(nan());
+  if (with_J2) {
+    const std::array<std::array<S, 3>, 3> J{{
+        {one, -cos_a2 * (s1 * inv_c), e.b2.c - cos_a2 * (c1 * e.b2.s * inv_c)},
+        {zero, c1, -s1 * e.b2.s},
+        {zero, s1 * inv_c, c1 * e.b2.s * inv_c},
+    }};
+    for (int row = 0; row < 6; ++row)
+      for (int column = 0; column < 6; ++column) {
+        const auto r_ = static_cast<std::size_t>(row), c_ = static_cast<std::size_t>(column);
+        if (row < 3)
+          put2(row, column, column < 3 ? R1[r_][c_] : zero);
+        else
+          put2(row, column, angle_entry(column < 3 ? zero : J[r_ - 3][c_ - 3]));
+      }
   }
+  return r;
+}
+
+// t1 (+) t2 for core 'zyz' poses (any finite angles), the Jacobians if asked
+// for; invalid_input with NaN outputs for non-finite input.  At the SIMD
+// levels above scalar one pair goes through simd's batch (one lane: the
+// kernel's transcendentals, bit for bit what the pair gives in any batch);
+// at the scalar level through glibc's.
+inline PoseResult proper_core_compose(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2) {
+  if (!all_finite(t1) || !all_finite(t2)) {
+    if (J2 != nullptr) invalid_input_result(J2);
+    return invalid_input_result(J1);
+  }
+  PoseResult r;
+  if (::ominus::simd::active_level() != ::ominus::simd::Level::scalar) {
+    ::ominus::simd::ComposeRows rows{};
+    for (std::size_t k = 0; k < 6; ++k) {
+      const auto index = static_cast<Eigen::Index>(k);
+      rows.t1[k] = t1.data() + index, rows.t2[k] = t2.data() + index, rows.pose[k] = r.pose.data() + index;
+    }
+    rows.cos_pitch = &r.cos_pitch;
+    rows.status = &r.status;
+    for (std::size_t k = 0; k < 36; ++k) {
+      const std::size_t column_major = 6 * (k % 6) + k / 6;  // entry (k / 6, k % 6)
+      if (J1 != nullptr) rows.J1[k] = J1->data() + column_major;
+      if (J2 != nullptr) rows.J2[k] = J2->data() + column_major;
+    }
+    ::ominus::simd::compose_rows(rows, 1, kZyz);
+    return r;
+  }
+  const PoseOf<double> a{t1[0], t1[1], t1[2], t1[3], t1[4], t1[5]}, b{t2[0], t2[1], t2[2], t2[3], t2[4], t2[5]};
+  const auto into = [](Jacobian* J) { return [J](int row, int column, double value) { (*J)(row, column) = value; }; };
+  const ProperComposeOf<double> core =
+      proper_compose_of<OneAtATime>(a, b, J1 != nullptr, J2 != nullptr, into(J1), into(J2));
+  for (Eigen::Index k = 0; k < 6; ++k) r.pose[k] = core.pose[static_cast<std::size_t>(k)];
+  r.cos_pitch = core.cos_pitch;
+  r.status = core.cos_pitch > 0 ? Status::ok : Status::singular;
   return r;
 }
 
