@@ -1,7 +1,8 @@
 // Google Benchmark over the registry, 1 and 2 threads, every benchmark in the
 // same run so that ratios between them survive a noisy machine: those of (-)t
 // (inverse_bench.cpp) and of (+) (compose_bench.cpp), each beside its floor,
-// and 10^6 poses beside the memory floor (big_batch_bench.cpp).
+// 10^6 poses beside the memory floor (big_batch_bench.cpp), and every
+// Euler-angle sequence beside 'xyz' (sequence_bench.cpp).
 // Counters: poses/s and ns/pose (on 2 threads, both threads' poses over the
 // wall time).
 //   ominus_bench [--markdown=reports/bench.md] [--slow-down=NAME:FACTOR] [Google Benchmark flags]
@@ -58,6 +59,7 @@ int main(int argc, char** argv) {
   bench::register_inverse_benchmarks();
   bench::register_compose_benchmarks();
   bench::register_big_batch_benchmarks();
+  bench::register_sequence_benchmarks();
 
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;

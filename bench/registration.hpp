@@ -72,5 +72,7 @@ void add(const std::string& name, Function function, Args... args) {
 void register_inverse_benchmarks();
 void register_compose_benchmarks();
 void register_big_batch_benchmarks();
+// Every Euler-angle sequence against 'xyz' (sequence_bench.cpp).
+void register_sequence_benchmarks();
 
 }  // namespace ominus::bench
