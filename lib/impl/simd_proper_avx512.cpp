@@ -8,10 +8,6 @@
 using namespace ominus::detail;  // lib's internals (lib/ominus/)
 
 namespace ominus::detail::simd {
-namespace {
-// Found by argument-dependent lookup from proper_compose_of.
-Vec hypot(Vec a, Vec b) { return hypot_lane_by_lane(a, b); }
-}  // namespace
 
 void proper_inverse_rows_avx512(const InverseRows& rows, std::size_t count) {
   proper_inverse_rows_with<Vec>(rows, count);

@@ -78,6 +78,20 @@ std::array<S, 2> lock_angle_arguments(const ProperLockEntriesOf<S>& e, const Sin
   return {ryx * a2.c + ryy * a2.s, ryy * a2.c - ryx * a2.s};
 }
 
+// |(x, y)| of two entries of a rotation (at most 1 in magnitude), to within
+// an ulp at any size: scaled by 2^600 (exactly) when both are below 2^-500,
+// so that their squares never underflow.  The same arithmetic on double and on
+// lanes (glibc's hypot has no vector form), so one pair gives its lane's bits.
+template <class S>
+S length_of(const S& x, const S& y) {
+  using std::abs;
+  using std::sqrt;
+  const S larger = select(abs(x) > abs(y), abs(x), abs(y));
+  const S scale = select(larger < 0x1p-500, S(0x1p600), S(1.0));
+  const S xs = x * scale, ys = y * scale;
+  return sqrt(xs * xs + ys * ys) / scale;
+}
+
 }  // namespace proper_compose_detail
 
 template <class S>
@@ -95,7 +109,6 @@ struct ProperComposeOf {
 template <class Math, class S, class Put1, class Put2>
 ProperComposeOf<S> proper_compose_of(const PoseOf<S>& t1, const PoseOf<S>& t2, bool with_J1, bool with_J2, Put1&& put1,
                                      Put2&& put2) {
-  using std::hypot;
   const auto [g1, a2, a1] = Math::sin_cos_of(t1[5], t2[3], t1[3]);
   const ProperLockEntriesOf<S> e = proper_lock_entries<Math>(t1[3], t1[4], t2[5], t2[4]);
 
@@ -103,7 +116,8 @@ ProperComposeOf<S> proper_compose_of(const PoseOf<S>& t1, const PoseOf<S>& t2, b
   // double: errors ~u of their lengths c', angles off by ~u.
   const S column_x = g1.c * e.xz - g1.s * e.yz, column_y = g1.s * e.xz + g1.c * e.yz;
   const S row_x = e.zx * a2.c + e.zy * a2.s, row_y = e.zy * a2.c - e.zx * a2.s;
-  const S c_column = hypot(e.xz, e.yz), c_row = hypot(e.zx, e.zy);  // no underflow of squares
+  const S c_column = proper_compose_detail::length_of(e.xz, e.yz);
+  const S c_row = proper_compose_detail::length_of(e.zx, e.zy);
   const auto at_lock = c_column == 0.0;
   const std::array<S, 2> lock = proper_compose_detail::lock_angle_arguments(e, g1, a2);
 
@@ -116,7 +130,7 @@ ProperComposeOf<S> proper_compose_of(const PoseOf<S>& t1, const PoseOf<S>& t2, b
   r.pose[3] = canonical_angle(angle[1]);
   r.pose[4] = angle[0];
   r.pose[5] = select(at_lock, S(0.0), canonical_angle(angle[2]));
-  r.cos_pitch = select(c_column > 1.0, S(1.0), c_column);  // sin(a2') (docs/design.md §13.1); hypot can round past 1
+  r.cos_pitch = select(c_column > 1.0, S(1.0), c_column);  // sin(a2') (docs/design.md §13.1); can round past 1
   if (!with_J1 && !with_J2) return r;
 
   // J's angle rows (docs/design.md §13.4): m3 = a3' - g1 and m1 = a1' - a2

@@ -19,18 +19,6 @@ namespace ominus::detail::simd {
 
 using namespace ::ominus::simd;  // the public rows and levels the kernels serve
 
-// hypot of each lane by glibc's, as one pair takes it: no vector hypot is as
-// accurate where the squares underflow, and it is two calls a pair.
-template <class V>
-V hypot_lane_by_lane(const V& a, const V& b) {
-  using L = Lanes<V>;
-  double x[L::count], y[L::count];
-  L::store(x, a, L::count);
-  L::store(y, b, L::count);
-  for (std::size_t j = 0; j < L::count; ++j) x[j] = std::hypot(x[j], y[j]);
-  return L::load(x, L::count);
-}
-
 namespace kernel_detail {
 
 // Poses i .. i+n-1 (n <= Lanes<V>::count), as inverse_lanes.
