@@ -43,12 +43,27 @@ bool is_identity(const SequenceReduction& r) {
   return true;
 }
 
+// The passes over the rows D negates, cloned for AVX2 (chosen when the
+// library loads): negation and negated_angle are exact, so every clone gives
+// the same bits, and the wider one shortens the passes' share of a batch.
+#define OMINUS_NEGATION_PASS [[gnu::target_clones("avx2", "default")]]
+
+OMINUS_NEGATION_PASS void negate_entries(const double* in, double* out, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = -in[i];
+}
+
+OMINUS_NEGATION_PASS void negate_angles(const double* in, double* out, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = ::ominus::detail::negated_angle(in[i]);
+}
+
+#undef OMINUS_NEGATION_PASS
+
 // -x of a translation, negated_angle of an angle, for n entries.
 void negate(std::size_t component, const double* in, double* out, std::size_t n) {
   if (component < 3)
-    for (std::size_t i = 0; i < n; ++i) out[i] = -in[i];
+    negate_entries(in, out, n);
   else
-    for (std::size_t i = 0; i < n; ++i) out[i] = ::ominus::detail::negated_angle(in[i]);
+    negate_angles(in, out, n);
 }
 
 template <class Row>
@@ -90,7 +105,7 @@ void jacobian_from_core_in_place(const SequenceReduction& r, const std::array<do
     for (std::size_t column = 0; column < 6; ++column) {
       double* entries = core[6 * row + column];
       if (entries == nullptr || flips(r, row) == flips(r, column)) continue;
-      for (std::size_t i = 0; i < n; ++i) entries[i] = -entries[i];
+      negate_entries(entries, entries, n);
     }
 }
 
