@@ -43,6 +43,9 @@ foreach(sequence IN LISTS ominus_other_sequences)
            COMMAND ominus_catalogue_test --gtest_filter=*__analytic_in_${sequence})
   set_tests_properties(analytic.properties_in_${sequence} PROPERTIES LABELS "props;sequence")
 endforeach()
+# simd's batch entries in the other sequences, and its agreement with analytic there, in one test.
+add_test(NAME simd.properties_in_other_sequences COMMAND ominus_catalogue_test --gtest_filter=*__simd_in_*)
+set_tests_properties(simd.properties_in_other_sequences PROPERTIES LABELS "props;sequence;simd")
 
 # ... and once more on simd at AVX2 (the best level runs above).
 add_test(NAME simd.properties_avx2 COMMAND ominus_catalogue_test --gtest_filter=*__simd)
