@@ -1,7 +1,10 @@
 // The entry points of ominus/ominus.hpp: the implementations the reports
 // recommend, behind names that do not change when the recommendation does.
+#include <array>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "ominus/compose.hpp"
 #include "ominus/ominus.hpp"
@@ -16,10 +19,68 @@ extern const Implementation simd;
 }  // namespace impl
 
 namespace {
-detail::SequenceReduction reduction_checked(Sequence sequence, const char* function) {
+// Position of a sequence in kAllSequences, by its axes and kind; -1 where
+// the name is not a sequence (an axis twice in a row).
+constexpr std::array<int, 54> kIndexByCode = [] {
+  std::array<int, 54> index{};
+  index.fill(-1);
+  for (std::size_t k = 0; k < kAllSequences.size(); ++k) {
+    const Sequence& s = kAllSequences[k];
+    const int code =
+        (static_cast<int>(s.axes[0]) * 9 + static_cast<int>(s.axes[1]) * 3 + static_cast<int>(s.axes[2])) * 2 +
+        (s.intrinsic ? 1 : 0);
+    index[static_cast<std::size_t>(code)] = static_cast<int>(k);
+  }
+  return index;
+}();
+
+std::size_t index_checked(Sequence sequence, const char* function) {
   if (!sequence.valid()) throw std::invalid_argument(std::string(function) + ": not an Euler-angle sequence");
-  return detail::reduction_of(sequence);
+  const int code = (static_cast<int>(sequence.axes[0]) * 9 + static_cast<int>(sequence.axes[1]) * 3 +
+                    static_cast<int>(sequence.axes[2])) *
+                       2 +
+                   (sequence.intrinsic ? 1 : 0);
+  return static_cast<std::size_t>(kIndexByCode[static_cast<std::size_t>(code)]);
 }
+
+// One function per sequence, its reduction a constant: D's moves and sign
+// flips compile to plain moves and negations (docs/design.md §12.5).
+template <std::size_t index>
+PoseResult inverse_in(const Pose& t, Jacobian* J_inv_t) {
+  constexpr detail::SequenceReduction reduction = detail::reduction_of(kAllSequences[index]);
+  Jacobian J_core;
+  Jacobian* const J = J_inv_t != nullptr ? &J_core : nullptr;
+  const Pose core = detail::to_core(reduction, t);
+  PoseResult r = reduction.proper ? detail::proper_core_inverse(core, J) : inverse(core, J);
+  r.pose = detail::from_core(reduction, r.pose);
+  if (J_inv_t != nullptr) detail::jacobian_from_core(reduction, J_core, *J_inv_t);
+  return r;
+}
+
+template <std::size_t index>
+PoseResult compose_in(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacobian* J_compose_t2) {
+  constexpr detail::SequenceReduction reduction = detail::reduction_of(kAllSequences[index]);
+  Jacobian J1_core, J2_core;
+  Jacobian* const J1 = J_compose_t1 != nullptr ? &J1_core : nullptr;
+  Jacobian* const J2 = J_compose_t2 != nullptr ? &J2_core : nullptr;
+  const Pose core1 = detail::to_core(reduction, t1), core2 = detail::to_core(reduction, t2);
+  PoseResult r = reduction.proper ? detail::proper_core_compose(core1, core2, J1, J2) : compose(core1, core2, J1, J2);
+  r.pose = detail::from_core(reduction, r.pose);
+  if (J1 != nullptr) detail::jacobian_from_core(reduction, J1_core, *J_compose_t1);
+  if (J2 != nullptr) detail::jacobian_from_core(reduction, J2_core, *J_compose_t2);
+  return r;
+}
+
+template <std::size_t... index>
+constexpr std::array<InverseFunction, sizeof...(index)> inverse_table(std::index_sequence<index...>) {
+  return {&inverse_in<index>...};
+}
+template <std::size_t... index>
+constexpr std::array<ComposeFunction, sizeof...(index)> compose_table(std::index_sequence<index...>) {
+  return {&compose_in<index>...};
+}
+constexpr auto kInverseIn = inverse_table(std::make_index_sequence<kAllSequences.size()>{});
+constexpr auto kComposeIn = compose_table(std::make_index_sequence<kAllSequences.size()>{});
 }  // namespace
 
 PoseResult inverse(const Pose& t, Jacobian* J_inv_t) { return impl::analytic.inverse(t, J_inv_t); }
@@ -28,14 +89,7 @@ PoseResult inverse(const Pose& t, Jacobian* J_inv_t) { return impl::analytic.inv
 // analytic's 'xyz' for Tait-Bryan angles, the 'zyz' core for proper Euler ones.
 PoseResult inverse(const Pose& t, Sequence sequence, Jacobian* J_inv_t) {
   if (sequence == kXyz) return inverse(t, J_inv_t);
-  const detail::SequenceReduction reduction = reduction_checked(sequence, "ominus::inverse");
-  Jacobian J_core;
-  Jacobian* const J = J_inv_t != nullptr ? &J_core : nullptr;
-  const Pose core = detail::to_core(reduction, t);
-  PoseResult r = reduction.proper ? detail::proper_core_inverse(core, J) : inverse(core, J);
-  r.pose = detail::from_core(reduction, r.pose);
-  if (J_inv_t != nullptr) *J_inv_t = detail::jacobian_from_core(reduction, J_core);
-  return r;
+  return kInverseIn[index_checked(sequence, "ominus::inverse")](t, J_inv_t);
 }
 
 PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacobian* J_compose_t2) {
@@ -44,16 +98,7 @@ PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacob
 
 PoseResult compose(const Pose& t1, const Pose& t2, Sequence sequence, Jacobian* J_compose_t1, Jacobian* J_compose_t2) {
   if (sequence == kXyz) return compose(t1, t2, J_compose_t1, J_compose_t2);
-  const detail::SequenceReduction reduction = reduction_checked(sequence, "ominus::compose");
-  Jacobian J1_core, J2_core;
-  Jacobian* const J1 = J_compose_t1 != nullptr ? &J1_core : nullptr;
-  Jacobian* const J2 = J_compose_t2 != nullptr ? &J2_core : nullptr;
-  const Pose core1 = detail::to_core(reduction, t1), core2 = detail::to_core(reduction, t2);
-  PoseResult r = reduction.proper ? detail::proper_core_compose(core1, core2, J1, J2) : compose(core1, core2, J1, J2);
-  r.pose = detail::from_core(reduction, r.pose);
-  if (J1 != nullptr) *J_compose_t1 = detail::jacobian_from_core(reduction, J1_core);
-  if (J2 != nullptr) *J_compose_t2 = detail::jacobian_from_core(reduction, J2_core);
-  return r;
+  return kComposeIn[index_checked(sequence, "ominus::compose")](t1, t2, J_compose_t1, J_compose_t2);
 }
 
 void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) {

@@ -120,14 +120,24 @@ constexpr int sign_of(const SequenceReduction& r, int c) {
   return c < 3 ? r.translation_sign[static_cast<std::size_t>(c)] : r.angle_sign[static_cast<std::size_t>(c - 3)];
 }
 
-// J_s = D^-1 J_core D (D^-1 = D^T), for J(-), J1(+) and J2(+) alike: entries moved, signs flipped.
+// J_s = D^-1 J_core D (D^-1 = D^T), for J(-), J1(+) and J2(+) alike: entries
+// moved, signs flipped, into J (not J_core itself).
+inline void jacobian_from_core(const SequenceReduction& r, const Jacobian& J_core, Jacobian& J) {
+  std::array<int, 6> slot{}, sign{};
+  for (int c = 0; c < 6; ++c)
+    slot[static_cast<std::size_t>(c)] = slot_of(r, c), sign[static_cast<std::size_t>(c)] = sign_of(r, c);
+  for (int column = 0; column < 6; ++column) {
+    const std::size_t k = static_cast<std::size_t>(column);
+    for (int row = 0; row < 6; ++row) {
+      const double entry = J_core(row, column);
+      J(slot[static_cast<std::size_t>(row)], slot[k]) =
+          sign[static_cast<std::size_t>(row)] * sign[k] < 0 ? -entry : entry;
+    }
+  }
+}
 inline Jacobian jacobian_from_core(const SequenceReduction& r, const Jacobian& J_core) {
   Jacobian J;
-  for (int row = 0; row < 6; ++row)
-    for (int column = 0; column < 6; ++column) {
-      const double entry = J_core(row, column);
-      J(slot_of(r, row), slot_of(r, column)) = sign_of(r, row) * sign_of(r, column) < 0 ? -entry : entry;
-    }
+  jacobian_from_core(r, J_core, J);
   return J;
 }
 
