@@ -127,7 +127,8 @@ ominus_use_header_peers(ominus_peers)
 # Part of the verification engine: it uses ominus::verify, and the tool calls it.
 add_library(ominus_peers_report STATIC
   judging/near_lock_sweep.cpp judging/angle_ranges.cpp judging/peer_notes.cpp
-  report/measure_peers.cpp report/peers_watch.cpp report/peers_markdown.cpp report/peers_report.cpp)
+  report/measure_peers.cpp report/sequence_accuracy.cpp report/peers_watch.cpp report/peers_markdown.cpp
+  report/peers_report.cpp)
 # adapters/: peer.hpp, the claim every peer is held to, which the report states.
 target_include_directories(ominus_peers_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/judging ${CMAKE_CURRENT_SOURCE_DIR}/report
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/adapters)
@@ -148,6 +149,12 @@ gtest_discover_tests(ominus_peers_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS pe
 add_executable(ominus_broken_peer_test tests/broken_peer_test.cpp)
 target_link_libraries(ominus_broken_peer_test PRIVATE ominus_peers_report GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_broken_peer_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peers)
+
+# The judging in a peer's own sequence: the moved oracle samples, the sweep's inputs.
+add_executable(ominus_peers_sequence_test tests/sequence_judging_test.cpp)
+target_include_directories(ominus_peers_sequence_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report)
+target_link_libraries(ominus_peers_sequence_test PRIVATE ominus_peers_report GTest::gtest GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_peers_sequence_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peers)
 
 # Each library's conventions, checked numerically; the Jacobian recovery from J Sigma J^T.
 add_executable(ominus_peers_conventions_test tests/jacobian_from_covariance_test.cpp ${peer_conventions_tests})

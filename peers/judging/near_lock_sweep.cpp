@@ -4,11 +4,14 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "error_model.hpp"
 #include "generators.hpp"
 #include "ominus/euler.hpp"
 #include "ominus/oracle.hpp"
+#include "ominus/sequence_reduction.hpp"
 
 using ominus::detail::euler_from_rotation;
 using ominus::detail::EulerAngles;
@@ -41,6 +44,24 @@ Pose input_at(double d, double pole, double out_roll, double out_yaw) {
   return t;
 }
 
+// The same in the proper core, extrinsic 'zyz' (R = Rz(a3) Ry(a2) Rz(a1)), whose lock has two families: the output
+// a2 = delta (pole +1) or pi - delta (pole -1), with 1 - |cos a2| = 1 - cos(delta) = d.  R^T = Rz(-a1) Ry(-a2)
+// Rz(-a3) is the rotation of the angles (-a3, -a2, -a1): an exact input, no rotation to read angles from.
+Pose proper_input_at(double d, double pole, double out_a1, double out_a3) {
+  const double delta = 2 * std::asin(std::sqrt(d / 2));
+  const double out_a2 = pole > 0 ? delta : pi - delta;
+  Pose t;
+  t << 1.5, -2.25, 0.75, -out_a3, -out_a2, -out_a1;
+  return t;
+}
+
+// The input in the sequence: made in its core (Tait-Bryan 'xyz' or proper 'zyz'), moved to the sequence by the
+// exact reduction D^-1 (lib/ominus/sequence_reduction.hpp), which keeps the distance to lock.
+Pose input_in(Sequence sequence, double d, double pole, double out_a1, double out_a3) {
+  const detail::SequenceReduction r = detail::reduction_of(sequence);
+  return detail::from_core(r, r.proper ? proper_input_at(d, pole, out_a1, out_a3) : input_at(d, pole, out_a1, out_a3));
+}
+
 // t1 of each direction of approach of (+): generic, distinct, of both signs.
 constexpr std::array<std::array<double, 3>, 4> kFirstAngles{
     {{0.4, -0.7, 1.1}, {-2.2, 0.9, -0.3}, {1.3, 0.2, 2.8}, {-0.6, -1.2, -1.9}}};
@@ -57,8 +78,8 @@ std::pair<Pose, Pose> pair_at(double d, double pole, std::size_t direction) {
   return {t1, t2};
 }
 
-double rotation_error_of(const PoseResult& r, const Pose& exact) {
-  return r.pose.allFinite() ? props::rotation_error(r.pose, exact) : std::numeric_limits<double>::quiet_NaN();
+double rotation_error_of(const PoseResult& r, const Pose& exact, Sequence sequence = kXyz) {
+  return r.pose.allFinite() ? props::rotation_error(r.pose, exact, sequence) : std::numeric_limits<double>::quiet_NaN();
 }
 
 // The verdicts from the points, in the grid's order (by decade).
@@ -81,12 +102,13 @@ void summarize(NearLockSweep& sweep) {
 
 NearLockSweep sweep_lock(const Implementation& implementation) {
   NearLockSweep sweep;
+  const Sequence sequence = implementation.sequence;
   for (int decade = kFarthestDecade; decade <= kClosestDecade; ++decade)
     for (const double pole : {1.0, -1.0})
       for (const auto& [out_roll, out_yaw] : kDirections) {
-        const Pose t = input_at(std::pow(10.0, -decade), pole, out_roll, out_yaw);
-        const oracle::Inverse exact = oracle::inverse(t);
-        const double error = rotation_error_of(implementation.inverse(t, nullptr), exact.pose);
+        const Pose t = input_in(sequence, std::pow(10.0, -decade), pole, out_roll, out_yaw);
+        const oracle::Inverse exact = oracle::inverse(t, sequence);
+        const double error = rotation_error_of(implementation.inverse(t, nullptr), exact.pose, sequence);
         sweep.points.push_back({decade, t, std::nullopt, props::lock_distance(exact.cos_pitch), error});
       }
   summarize(sweep);
@@ -94,6 +116,8 @@ NearLockSweep sweep_lock(const Implementation& implementation) {
 }
 
 NearLockSweep sweep_compose_lock(const Implementation& implementation) {
+  if (implementation.sequence != kXyz)
+    throw std::invalid_argument("sweep_compose_lock: " + std::string(implementation.name) + " is not in 'xyz'");
   NearLockSweep sweep;
   for (int decade = kFarthestDecade; decade <= kClosestDecade; ++decade)
     for (const double pole : {1.0, -1.0})

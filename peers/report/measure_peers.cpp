@@ -2,13 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <numbers>
+#include <utility>
 
 #include "generators.hpp"
 #include "judging.hpp"
+#include "ominus/sequence_reduction.hpp"
 #include "peers.hpp"
 #include "report/report_format.hpp"
 #include "sampling.hpp"
+#include "sequence_accuracy.hpp"
 
 namespace ominus::peer {
 namespace {
@@ -19,19 +23,6 @@ using verify::ComposeAccuracy;
 using verify::ComposeAccuracyByDecade;
 using verify::ComposeSample;
 using verify::OracleSample;
-
-// The same poses with every input angle reduced to [-pi, pi] (a new exact
-// input, its oracle recomputed): the errors that do not come from angles of
-// many turns.
-OracleSample with_reduced_angles(const OracleSample& sample) {
-  OracleSample reduced;
-  for (Pose t : sample.poses) {
-    for (int i = kRoll; i <= kYaw; ++i) t[i] = std::remainder(t[i], 2 * std::numbers::pi);
-    reduced.poses.push_back(t);
-    reduced.truth.push_back(oracle::inverse(t));
-  }
-  return reduced;
-}
 
 // The same pairs with every input angle reduced to [-pi, pi] (new exact inputs, the oracle recomputed).
 ComposeSample with_reduced_angles(const ComposeSample& sample) {
@@ -99,19 +90,58 @@ std::vector<Verdict> judge(const std::vector<const Subject*>& judged, std::uint6
   return verdicts;
 }
 
-// Per subject: its sweep to lock and the ranges of its angles.
-std::vector<LockVerdict> lock_verdicts(const std::vector<const Subject*>& measured, const OracleSample& generic,
-                                       const OracleSample& mixed) {
-  std::vector<Pose> generic_truth, mixed_truth;
-  for (const oracle::Inverse& e : generic.truth) generic_truth.push_back(e.pose);
-  for (const oracle::Inverse& e : mixed.truth) mixed_truth.push_back(e.pose);
+// The oracle's poses of one sequence: generic, mixed, and the mixed with their angles reduced.
+struct SequenceSamples {
+  OracleSample generic, mixed, reduced;
+  std::vector<Pose> generic_truth, mixed_truth;  // the canonical outputs alone, for angle_ranges
+};
+
+// Per sequence, made once and shared by the subjects in it: the poses of its core (extrinsic 'xyz' or 'zyz',
+// drawn with the same seed), moved to the sequence.
+class SamplesBySequence {
+ public:
+  SamplesBySequence(std::uint64_t seed, std::size_t samples) : seed_(seed), samples_(samples) {}
+  const SequenceSamples& of(Sequence sequence) {
+    for (const auto& [s, samples] : made_)
+      if (s == sequence) return samples;
+    const detail::SequenceReduction r = detail::reduction_of(sequence);
+    const Sequence core = detail::core_of(r);
+    if (sequence != core) {  // the core's poses and oracle, moved exactly
+      const SequenceSamples& in_core = of(core);
+      SequenceSamples& made = made_.emplace_back(sequence, SequenceSamples{}).second;
+      made.generic = moved_to(in_core.generic, sequence);
+      made.mixed = moved_to(in_core.mixed, sequence);
+      made.reduced = moved_to(in_core.reduced, sequence);
+      return with_truths(made);
+    }
+    SequenceSamples& made = made_.emplace_back(sequence, SequenceSamples{}).second;
+    made.generic = oracle_sample_in(sequence, "generic", samples_, seed_);
+    made.mixed = oracle_sample_in(sequence, "any", samples_, seed_);
+    made.reduced = peer::with_reduced_angles(made.mixed, sequence);
+    return with_truths(made);
+  }
+
+ private:
+  static const SequenceSamples& with_truths(SequenceSamples& made) {
+    for (const oracle::Inverse& e : made.generic.truth) made.generic_truth.push_back(e.pose);
+    for (const oracle::Inverse& e : made.mixed.truth) made.mixed_truth.push_back(e.pose);
+    return made;
+  }
+  std::uint64_t seed_;
+  std::size_t samples_;
+  std::deque<std::pair<Sequence, SequenceSamples>> made_;  // a deque: references stay valid
+};
+
+// Per subject: its sweep to lock and the ranges of its angles, in its sequence.
+std::vector<LockVerdict> lock_verdicts(const std::vector<const Subject*>& measured, SamplesBySequence& samples) {
   std::vector<LockVerdict> verdicts;
   for (const Subject* s : measured) {
     const Implementation& impl = *implementation_named(s->name);
-    AngleRanges mixed_ranges = angle_ranges(impl, mixed.poses, mixed_truth);
+    const SequenceSamples& in = samples.of(impl.sequence);
+    AngleRanges mixed_ranges = angle_ranges(impl, in.mixed.poses, in.mixed_truth);
     NearLockSweep sweep = sweep_lock(impl);
     verdicts.push_back(
-        {s, std::move(sweep), std::move(mixed_ranges), angle_ranges(impl, generic.poses, generic_truth)});
+        {s, std::move(sweep), std::move(mixed_ranges), angle_ranges(impl, in.generic.poses, in.generic_truth)});
   }
   return verdicts;
 }
@@ -155,23 +185,24 @@ PeersResults measure_peers(std::uint64_t seed, std::size_t samples, std::ostream
   progress << "ominus peers: " << results.judged.size() << " peers, every property with seed " << seed << "\n";
   results.verdicts = judge(results.judged, seed);
 
-  progress << "ominus peers: oracle on " << samples << " generic and twice " << samples << " mixed poses\n";
-  const OracleSample generic = verify::oracle_sample("generic", samples, seed);
-  const OracleSample mixed = verify::oracle_sample("any", samples, seed);
-  const OracleSample reduced = with_reduced_angles(mixed);
-  results.generic_poses = generic.poses.size();
-  results.mixed_poses = mixed.poses.size();
+  progress << "ominus peers: oracle on " << samples << " generic and twice " << samples
+           << " mixed poses in each peer's sequence\n";
+  SamplesBySequence by_sequence(seed, samples);
+  const SequenceSamples& xyz = by_sequence.of(kXyz);
+  results.generic_poses = xyz.generic.poses.size();
+  results.mixed_poses = xyz.mixed.poses.size();
   for (const Subject& s : props::registered_subjects())
     if (s.name == "analytic") results.measured.push_back(&s);  // ours, for scale
   results.measured.insert(results.measured.end(), results.judged.begin(), results.judged.end());
   for (const Subject* s : results.measured) {
-    results.by_decade.push_back(verify::measure_by_decade(*s, mixed));
-    results.reduced_by_decade.push_back(verify::measure_by_decade(*s, reduced));
-    results.generic_accuracy.push_back(verify::measure(*s, generic));
+    const SequenceSamples& in = by_sequence.of(s->sequence);
+    results.by_decade.push_back(measure_by_decade_in_sequence(*s, in.mixed));
+    results.reduced_by_decade.push_back(measure_by_decade_in_sequence(*s, in.reduced));
+    results.generic_accuracy.push_back(measure_in_sequence(*s, in.generic));
   }
 
   progress << "ominus peers: sweep to lock and angle ranges\n";
-  results.lock_verdicts = lock_verdicts(results.measured, generic, mixed);
+  results.lock_verdicts = lock_verdicts(results.measured, by_sequence);
 
   std::vector<const Subject*> composing;  // (+): analytic, for scale, and the peers that provide one
   for (const Subject* s : results.measured)

@@ -142,10 +142,12 @@ void header(std::ostream& md, const PeersResults& results) {
 }
 
 void peers_table(std::ostream& md, const PeersResults& results) {
-  md << "## The peers\n\n| peer | what | Jacobian | (+) |\n|---|---|---|---|\n";
+  md << "## The peers\n\nEach is judged in the Euler-angle sequence of its angles (docs/design.md §12; scipy's names, "
+     << "lower case extrinsic, upper case intrinsic).\n\n| peer | sequence | what | Jacobian | (+) "
+        "|\n|---|---|---|---|---|\n";
   for (const Implementation* peer : results.peers)
-    md << "| " << peer->name << " | " << peer->summary << " | " << (peer->has_jacobian ? "yes" : "no (value only)")
-       << " | "
+    md << "| " << peer->name << " | '" << name_of(peer->sequence) << "' | " << peer->summary << " | "
+       << (peer->has_jacobian ? "yes" : "no (value only)") << " | "
        << (peer->compose == nullptr ? "-"
            : peer->has_jacobian     ? "yes, with J1 and J2"
                                     : "yes, value only")
@@ -171,7 +173,8 @@ void verdicts_table(std::ostream& md, const PeersResults& results) {
 // them for canonical ones gets, and (checked by hand, peer_notes.cpp) the cause and what to do instead.
 void per_peer_verdicts(std::ostream& md, const PeersResults& results) {
   md << "\n## Verdicts per peer\n\n"
-     << "**Safe down to**: a sweep over the output's distance to lock 1 - |a_x| (peers/judging/near_lock_sweep.cpp): one "
+     << "**Safe down to**: a sweep over the output's distance to lock 1 - |a_x| (peers/judging/near_lock_sweep.cpp): "
+        "one "
      << "input per decade from 1e-1 to 1e-32, "
      << "4 directions of approach (output roll and yaw), both poles, the rotation "
      << "against the oracle; the smallest distance down to which every point from 1e-1 on is within "
@@ -181,14 +184,17 @@ void per_peer_verdicts(std::ostream& md, const PeersResults& results) {
      << "and, over the " << results.generic_poses << " generic poses, the largest |returned - canonical| of one "
      << "angle: what a user who reads the angles as canonical is off by (0 where they are the canonical ones). "
      << "`analytic` is ours, for scale.\n\n"
-     << "| subject | safe down to 1 - \\|a_x\\| = | worst error below [rad] | roll | pitch | yaw | "
-        "non-canonical (mixed) | off by, read as canonical [rad] |\n|---|---|---|---|---|---|---|---|\n";
+     << "In a sequence other than 'xyz' the sweep, the ranges and the oracle are in the peer's own sequence: the "
+     << "distance to lock is 1 - |sin a2| (Tait-Bryan) or 1 - |cos a2| (proper Euler, both a2 -> 0 and a2 -> pi, "
+     << "the two poles), roll, pitch, yaw are its a1, a2, a3, and a2's canonical range is [0, pi] for proper Euler.\n\n"
+     << "| subject | sequence | safe down to 1 - \\|a_x\\| = | worst error below [rad] | roll | pitch | yaw | "
+        "non-canonical (mixed) | off by, read as canonical [rad] |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const LockVerdict& v : results.lock_verdicts) {
     const AngleRanges& ranges = v.mixed_ranges;
-    md << "| " << v.subject->name << " | " << safe_down_to_text(v.sweep) << " | " << worst_below_text(v.sweep) << " | "
-       << range_text(ranges, 0) << " | " << range_text(ranges, 1) << " | " << range_text(ranges, 2) << " | "
-       << ranges.non_canonical << " of " << ranges.cases << " (" << ranges.minus_pi << " only by a -pi) | "
-       << sci(v.generic_ranges.max_angle_difference, 1) << " |\n";
+    md << "| " << v.subject->name << " | '" << name_of(v.subject->sequence) << "' | " << safe_down_to_text(v.sweep)
+       << " | " << worst_below_text(v.sweep) << " | " << range_text(ranges, 0) << " | " << range_text(ranges, 1)
+       << " | " << range_text(ranges, 2) << " | " << ranges.non_canonical << " of " << ranges.cases << " ("
+       << ranges.minus_pi << " only by a -pi) | " << sci(v.generic_ranges.max_angle_difference, 1) << " |\n";
   }
   std::vector<std::pair<const Subject*, const NearLockSweep*>> sweeps;
   for (const LockVerdict& v : results.lock_verdicts) sweeps.emplace_back(v.subject, &v.sweep);
