@@ -7,8 +7,9 @@ namespace ominus::peer {
 namespace {
 
 // Checked by hand: the source lines are those of the Debian packages the peers are built against
-// (peers/CMakeLists.txt); peers/README.md shows the programs that reproduce each mechanism.
-constexpr std::array<std::pair<std::string_view, PeerNotes>, 6> kNotes{{
+// (peers/CMakeLists.txt); peers/README.md shows the programs that reproduce each mechanism.  A name ending in '*'
+// is the notes of every peer of that prefix (the Eigen peers in their own sequences).
+constexpr std::array<std::pair<std::string_view, PeerNotes>, 10> kNotes{{
     {"tf2_transform",
      {"/usr/include/tf2/LinearMath/Matrix3x3.h:309-315 (getEulerYPR, behind getRPY): once |r31| rounds to 1, yaw is "
       "set to 0 and roll to atan2(r32, r33), two entries that vanish at lock, where roll must absorb the yaw (row 2 of "
@@ -51,13 +52,53 @@ constexpr std::array<std::pair<std::string_view, PeerNotes>, 6> kNotes{{
       "205-211 solve the sum). Its ranges are canonical except that atan2 returns -pi for a -0.0 numerator.",
       "Far from lock it is fine; closer to lock than its safe distance above use Eigen's eulerAngles(2, 1, 0) for the "
       "rotation (mapping its angles to canonical ones), KDL's GetRPY or ominus's inverse."}},
+    {"eigen_euler_angles_*",
+     {"/usr/include/eigen3/Eigen/src/Geometry/EulerAngles.h:31 (MatrixBase::eulerAngles(a0, a1, a2), intrinsic 'A0 "
+      "A1 A2'): documented ranges [0, pi] x [-pi, pi] x [-pi, pi], i.e. the first angle is never negative. Where the "
+      "canonical one is, lines 56-66 (proper Euler) shift it by pi and return a2 = -atan2(s2, r_ii) < 0, outside [0, "
+      "pi]; lines 91-98 (Tait-Bryan) return a2 = atan2(-r_ik, -c2), |a2| > pi/2; lines 106-107 negate all three for "
+      "the even triples. The same rotation: right to a few u everywhere, also at lock (a3 is solved from the matrix "
+      "rotated back by a1, lines 83-85 and 102-104).",
+      "Keep it for the rotation, but map the angles before comparing them: Tait-Bryan, where |a2| > pi/2, (a1 - pi, "
+      "+-pi - a2 with the sign of a2, a3 - pi); proper Euler, where a2 < 0, (a1 - pi, -a2, a3 + pi); a1 and a3 "
+      "wrapped to (-pi, pi]. For proper Euler, EulerAngles<double, EulerSystemABA> returns canonical angles and is as "
+      "accurate next to lock."}},
+    {"eigen_euler_system_*",
+     {"/usr/include/eigen3/unsupported/Eigen/src/EulerAngles/EulerSystem.h (EulerAngles<double, EulerSystemABC> from "
+      "a matrix; intrinsic 'ABC', checked numerically for all 12 systems). Tait-Bryan, lines 197-203: as for "
+      "eigen_euler_system, a1 and a3 are two independent atan2 of lock entries with absolute error u until Rsum <= 4 "
+      "eps (lines 205-218), so the rotation loses u / c' toward lock; for the even systems (XYZ, YZX, ZXY) line 203 "
+      "multiplies an exact +0 entry by minusPlus = -1, and atan2(-0.0, r_ii < 0) is -pi, outside (-pi, pi]. Proper "
+      "Euler, lines 233-241: a2 = atan2(Rsum, r_ii) and a1, a3 from r_ji, r_ki and r_ij, r_ik, entries that are "
+      "single products sin(a2) cos(.) of the input's angles and keep their relative accuracy next to lock: right down "
+      "to 1e-32, a2 in [0, pi]; only at an extreme input (a2 = -1e307) does line 239's atan2(-1.7e-21, -0.92) round "
+      "to -pi.",
+      "Proper Euler systems: fine, also next to lock. Tait-Bryan systems: closer to lock than their safe distance "
+      "use Eigen's eulerAngles for the rotation (mapping its angles, its row above) or ominus's inverse in that "
+      "sequence; wrap a returned -pi to pi."}},
+    {"kdl_euler_zyz",
+     {"orocos_kdl/src/frames.cpp:275-291 at upstream tag v1.5.1 (Rotation::GetEulerZYZ; the Debian package installs "
+      "no .cpp, the source was read from the tag of its version): once |r33| > 1 - 1e-12 (line 277, i.e. sin(beta) < "
+      "1.41e-6) it sets gamma = 0, beta = 0 or pi and alpha = atan2(r21, r11) (lines 278-285): the rotation is off by "
+      "up to sin(beta), 1.4e-6 rad, and its c' becomes 0 (status singular) inside the claim's domain c' >= 1e-7. "
+      "Above that, alpha and gamma are atan2 of single-product entries (lines 287, 289), accurate; line 287 returns "
+      "-pi for a -0.0 numerator, outside (-pi, pi].",
+      "Use Eigen's EulerAngles<double, EulerSystemZYZ> (right down to 1e-32 here) or ominus's inverse in 'ZYZ'; with "
+      "KDL, do not trust GetEulerZYZ within 1.41e-6 rad of beta = 0 or pi."}},
+    {"kdl_euler_zyx",
+     {"/usr/include/kdl/frames.hpp:493-495: GetEulerZYX is GetRPY with the angles reversed (orocos_kdl/src/"
+      "frames.cpp:249-260 at tag v1.5.1), so it does exactly as kdl_frame: pitch by atan2 of a norm, its lock branch "
+      "at |pitch| > pi/2 - 1e-12 solves the sum; roll and yaw by atan2 (lines 257-258) are -pi for a -0.0 numerator.",
+      "Fine; wrap a returned -pi to pi before comparing angles."}},
 }};
 
 }  // namespace
 
 const PeerNotes* notes_for(std::string_view peer) {
-  for (const auto& [name, notes] : kNotes)
+  for (const auto& [name, notes] : kNotes) {
     if (name == peer) return &notes;
+    if (name.ends_with('*') && peer.starts_with(name.substr(0, name.size() - 1))) return &notes;
+  }
   return nullptr;
 }
 
