@@ -1,6 +1,7 @@
 #include "peers.hpp"
 
 #include <array>
+#include <vector>
 
 namespace ominus::peer {
 #define OMINUS_PEER(name) extern const Implementation name;
@@ -17,7 +18,17 @@ constexpr std::array kPeers = {
 };
 }  // namespace
 
-std::span<const Implementation* const> peers() { return kPeers; }
+std::span<const Implementation* const> all_peers() { return kPeers; }
+
+std::span<const Implementation* const> peers() {
+  static const std::vector<const Implementation*> in_xyz = [] {
+    std::vector<const Implementation*> v;
+    for (const Implementation* p : kPeers)
+      if (p->sequence == kXyz) v.push_back(p);
+    return v;
+  }();
+  return in_xyz;
+}
 
 std::string_view peer_libraries() { return OMINUS_PEER_LIBRARIES; }
 

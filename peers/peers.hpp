@@ -12,7 +12,12 @@
 
 namespace ominus {
 
-// The peers that were built, in the order of the generated peers.list.
+// Every peer that was built, each in its own sequence (Implementation::sequence), in the order of the generated
+// peers.list: what `ominus peers` judges.
+std::span<const Implementation* const> all_peers();
+
+// Those of them in extrinsic 'xyz': what the tools that judge in 'xyz' only take (`ominus sweep --impl peers`, the
+// benchmarks), so that a peer in another sequence is never compared with the 'xyz' oracle.
 std::span<const Implementation* const> peers();
 
 // "MRPT 2.5.8, Ceres 2.1.0, ...": the libraries the peers were built against.

@@ -16,7 +16,7 @@ namespace ominus::peer {
 inline const std::vector<props::Subject>& peer_subjects() {
   static const std::vector<props::Subject> subjects = [] {
     std::vector<props::Subject> s;
-    for (const Implementation* peer : peers()) s.push_back(props::subject_of(*peer));
+    for (const Implementation* peer : all_peers()) s.push_back(props::subject_of(*peer));
     return s;
   }();
   return subjects;

@@ -48,7 +48,7 @@ ComposeSample generic_pairs(std::size_t count, std::uint64_t seed) {
 
 // The implementation behind a subject: a peer, or one of the registry (analytic, for scale).
 const Implementation* implementation_named(std::string_view name) {
-  for (const Implementation* p : peers())
+  for (const Implementation* p : all_peers())
     if (p->name == name) return p;
   return find_implementation(name);
 }
@@ -179,7 +179,7 @@ PeersResults measure_peers(std::uint64_t seed, std::size_t samples, std::ostream
   results.seed = seed;
   results.machine = verify::machine_description();
   results.libraries = peer_libraries();
-  results.peers.assign(peers().begin(), peers().end());
+  results.peers.assign(all_peers().begin(), all_peers().end());
   for (const Subject& s : peer_subjects()) results.judged.push_back(&s);
 
   progress << "ominus peers: " << results.judged.size() << " peers, every property with seed " << seed << "\n";

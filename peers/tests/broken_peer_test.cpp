@@ -26,7 +26,7 @@ constexpr std::string_view kComposeJacobianPeer = "ceres_jet_value";
 constexpr double kYawOffset = 1e-6;
 
 bool has_peer(std::string_view name) {
-  for (const Implementation* p : peers())
+  for (const Implementation* p : all_peers())
     if (p->name == name) return true;
   return false;
 }

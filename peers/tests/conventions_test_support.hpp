@@ -26,7 +26,7 @@ inline std::vector<Pose> generic_test_poses() {
 }
 
 inline const Implementation& peer_named(std::string_view name) {
-  for (const Implementation* peer : peers())
+  for (const Implementation* peer : all_peers())
     if (peer->name == name) return *peer;
   throw std::invalid_argument("no peer " + std::string(name));
 }

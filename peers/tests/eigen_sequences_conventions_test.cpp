@@ -64,7 +64,7 @@ TEST(EigenSequenceConventions, EulerAnglesIsIntrinsicWithTheFirstAngleInZeroPi) 
 
 TEST(EigenSequenceConventions, EveryPeerInASequenceDeclaresIt) {
   int checked = 0;
-  for (const Implementation* peer : peers()) {
+  for (const Implementation* peer : all_peers()) {
     const std::string name(peer->name);
     if (!name.starts_with("eigen_euler_angles_") && !name.starts_with("eigen_euler_system_")) continue;
     ++checked;

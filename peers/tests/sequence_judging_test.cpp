@@ -1,6 +1,7 @@
 // The judging in a peer's own sequence: the core's oracle samples moved to a
 // sequence are the oracle's in that sequence, and the sweep's inputs in it
-// have their outputs at the distance to lock of their decade, on both poles.
+// have their outputs at the distance to lock of their decade, on both poles;
+// the 'xyz'-only tools get only the peers in 'xyz'.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "near_lock_sweep.hpp"
 #include "ominus/oracle.hpp"
 #include "ominus/sequence_reduction.hpp"
+#include "peers.hpp"
 #include "sequence_accuracy.hpp"
 
 namespace ominus::peer {
@@ -57,6 +59,20 @@ TEST(SequenceJudging, SweepInputsReachTheLockOfTheirSequence) {
   expect_sweep_reaches_the_lock<kIntrinsicZyz>();
   expect_sweep_reaches_the_lock<kZyz>();
   expect_sweep_reaches_the_lock<Sequence{{Axis::x, Axis::y, Axis::x}, true}>();
+}
+
+}  // namespace
+}  // namespace ominus::peer
+
+namespace ominus::peer {
+namespace {
+
+// The tools that judge in 'xyz' only (ominus sweep, the benchmarks) get peers(): never a peer in another sequence.
+TEST(SequenceJudging, PeersForTheXyzToolsAreTheXyzOnes) {
+  std::size_t in_xyz = 0;
+  for (const Implementation* p : all_peers()) in_xyz += p->sequence == kXyz;
+  EXPECT_EQ(peers().size(), in_xyz);
+  for (const Implementation* p : peers()) EXPECT_EQ(p->sequence, kXyz) << p->name;
 }
 
 }  // namespace
