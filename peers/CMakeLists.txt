@@ -30,8 +30,8 @@ if(Ceres_FOUND)
   list(APPEND peer_libraries "Ceres ${Ceres_VERSION}")
 endif()
 if(orocos_kdl_FOUND)
-  list(APPEND peer_names kdl_frame)
-  list(APPEND peer_sources adapters/kdl_frame.cpp)
+  list(APPEND peer_names kdl_frame kdl_euler_zyz kdl_euler_zyx)
+  list(APPEND peer_sources adapters/kdl_frame.cpp adapters/kdl_euler.cpp)
   list(APPEND peer_conventions_tests tests/kdl_conventions_test.cpp)
   list(APPEND peer_libraries "Orocos KDL ${orocos_kdl_VERSION}")
 endif()
@@ -59,8 +59,14 @@ if(urdfdom_headers_FOUND)
 endif()
 if(EIGEN_EULER_ANGLES_INCLUDE_DIR)
   list(APPEND peer_names eigen_euler_angles eigen_euler_system)
-  list(APPEND peer_sources adapters/eigen_euler_angles.cpp adapters/eigen_euler_system.cpp)
-  list(APPEND peer_conventions_tests tests/eigen_conventions_test.cpp)
+  # Each in its own intrinsic sequence: the 12 axis triples but ZYX, which the two above judge in 'xyz'.
+  set(eigen_sequences XYZ XZY YXZ YZX ZXY XYX XZX YXY YZY ZXZ ZYZ)
+  list(TRANSFORM eigen_sequences PREPEND eigen_euler_angles_ OUTPUT_VARIABLE eigen_angles_names)
+  list(TRANSFORM eigen_sequences PREPEND eigen_euler_system_ OUTPUT_VARIABLE eigen_system_names)
+  list(APPEND peer_names ${eigen_angles_names} ${eigen_system_names})
+  list(APPEND peer_sources adapters/eigen_euler_angles.cpp adapters/eigen_euler_system.cpp
+       adapters/eigen_euler_angles_sequences.cpp adapters/eigen_euler_system_sequences.cpp)
+  list(APPEND peer_conventions_tests tests/eigen_conventions_test.cpp tests/eigen_sequences_conventions_test.cpp)
   list(APPEND peer_libraries "Eigen ${Eigen3_VERSION}")
 endif()
 
@@ -127,7 +133,8 @@ ominus_use_header_peers(ominus_peers)
 # Part of the verification engine: it uses ominus::verify, and the tool calls it.
 add_library(ominus_peers_report STATIC
   judging/near_lock_sweep.cpp judging/angle_ranges.cpp judging/peer_notes.cpp
-  report/measure_peers.cpp report/peers_watch.cpp report/peers_markdown.cpp report/peers_report.cpp)
+  report/measure_peers.cpp report/sequence_accuracy.cpp report/peers_watch.cpp report/peers_markdown.cpp
+  report/peers_report.cpp)
 # adapters/: peer.hpp, the claim every peer is held to, which the report states.
 target_include_directories(ominus_peers_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/judging ${CMAKE_CURRENT_SOURCE_DIR}/report
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/adapters)
@@ -148,6 +155,12 @@ gtest_discover_tests(ominus_peers_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS pe
 add_executable(ominus_broken_peer_test tests/broken_peer_test.cpp)
 target_link_libraries(ominus_broken_peer_test PRIVATE ominus_peers_report GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_broken_peer_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peers)
+
+# The judging in a peer's own sequence: the moved oracle samples, the sweep's inputs.
+add_executable(ominus_peers_sequence_test tests/sequence_judging_test.cpp)
+target_include_directories(ominus_peers_sequence_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report)
+target_link_libraries(ominus_peers_sequence_test PRIVATE ominus_peers_report GTest::gtest GTest::gtest_main ominus_warnings)
+gtest_discover_tests(ominus_peers_sequence_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peers)
 
 # Each library's conventions, checked numerically; the Jacobian recovery from J Sigma J^T.
 add_executable(ominus_peers_conventions_test tests/jacobian_from_covariance_test.cpp ${peer_conventions_tests})
