@@ -19,12 +19,15 @@ namespace ominus::impl {
 
 namespace ominus {
 namespace {
+// The order of the two lists is the registry's (in-tree first): not for sorting.
+// clang-format off
 constexpr std::array kRegistry = {
 #define OMINUS_IMPLEMENTATION(name) &impl::name,
-#include "extra_implementations.list"
 #include "implementations.list"
+#include "extra_implementations.list"
 #undef OMINUS_IMPLEMENTATION
 };
+// clang-format on
 // The in-tree ones come first.
 constexpr std::size_t kInTree = std::size({
 #define OMINUS_IMPLEMENTATION(name) &impl::name,
