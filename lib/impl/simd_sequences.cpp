@@ -43,20 +43,16 @@ bool is_identity(const SequenceReduction& r) {
   return true;
 }
 
-// The passes over the rows D negates, cloned for AVX2 (chosen when the
-// library loads): negation and negated_angle are exact, so every clone gives
-// the same bits, and the wider one shortens the passes' share of a batch.
-#define OMINUS_NEGATION_PASS [[gnu::target_clones("avx2", "default")]]
-
-OMINUS_NEGATION_PASS void negate_entries(const double* in, double* out, std::size_t n) {
+// The passes over the rows D negates.  (Not target_clones: an ifunc's
+// resolver runs while the library is relocated, before ThreadSanitizer's
+// runtime is up, and crashes an instrumented build.)
+void negate_entries(const double* in, double* out, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) out[i] = -in[i];
 }
 
-OMINUS_NEGATION_PASS void negate_angles(const double* in, double* out, std::size_t n) {
+void negate_angles(const double* in, double* out, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) out[i] = ::ominus::detail::negated_angle(in[i]);
 }
-
-#undef OMINUS_NEGATION_PASS
 
 // -x of a translation, negated_angle of an angle, for n entries.
 void negate(std::size_t component, const double* in, double* out, std::size_t n) {
