@@ -90,10 +90,10 @@ endif()
 # analytic), with JUnit XML that names the failing property and a replay line
 # that reproduces it.  (500 poses and 30 cases a property: enough to see
 # both, quick under the sanitizers.)
-# In 'xyz' only, but for the first test, which also judges two other sequences (the main job's gate judges all 24).
+# In 'xyz' only, but for the first test, which also judges one other sequence (the main job's gate judges all 24).
 set(gate_run_any $<TARGET_FILE:ominus> gate --baseline ${PROJECT_SOURCE_DIR}/reports/baseline --samples 500 --no-mutation)
 set(gate_run ${gate_run_any} --sequence xyz)
-add_test(NAME gate.unchanged_passes COMMAND ${gate_run_any} --sequence xyz,ZYZ,yxz --out gate-unchanged)
+add_test(NAME gate.unchanged_passes COMMAND ${gate_run_any} --sequence xyz,ZYZ --out gate-unchanged)
 add_test(NAME gate.catches_injected_sign_error
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_injected_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd analytic_sign_J45
                  inverse_matches_oracle "analytic, .*Jacobian error" ${gate_run})

@@ -566,6 +566,11 @@ void expect_sequence_compose_rows_are_one_pose_bitwise(const std::vector<std::pa
   }
 }
 
+// Batches of up to 20 poses (RapidCheck's size bounds a container's length):
+// every tail of the widest vector and a vector more, in each of 24 sequences
+// at each level, in a time the sanitizer run of the test command can afford.
+constexpr int kBatchSize = 20;
+
 TEST(SimdSequences, InverseRowsAgreeBitwiseWithOnePoseEntryInEverySequenceAtEveryLevel) {
   for (const Level level : supported_levels()) {
     const AtLevel at(level);
@@ -573,7 +578,10 @@ TEST(SimdSequences, InverseRowsAgreeBitwiseWithOnePoseEntryInEverySequenceAtEver
     for (const Sequence sequence : kAllSequences) {
       const bool passed = rc::check(
           name_of(sequence) + " (-) rows == one pose at " + std::string(to_string(level)),
-          [sequence] { expect_sequence_inverse_rows_are_one_pose_bitwise(*sequence_batch(sequence), sequence); });
+          [sequence] {
+            expect_sequence_inverse_rows_are_one_pose_bitwise(*rc::gen::resize(kBatchSize, sequence_batch(sequence)),
+                                                              sequence);
+          });
       EXPECT_TRUE(passed) << name_of(sequence) << " at " << simd::to_string(level);
     }
   }
@@ -586,7 +594,10 @@ TEST(SimdSequences, ComposeRowsAgreeBitwiseWithOnePoseEntryInEverySequenceAtEver
     for (const Sequence sequence : kAllSequences) {
       const bool passed = rc::check(
           name_of(sequence) + " (+) rows == one pose at " + std::string(to_string(level)),
-          [sequence] { expect_sequence_compose_rows_are_one_pose_bitwise(*sequence_pairs(sequence), sequence); });
+          [sequence] {
+            expect_sequence_compose_rows_are_one_pose_bitwise(*rc::gen::resize(kBatchSize, sequence_pairs(sequence)),
+                                                              sequence);
+          });
       EXPECT_TRUE(passed) << name_of(sequence) << " at " << simd::to_string(level);
     }
   }

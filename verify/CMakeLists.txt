@@ -43,8 +43,10 @@ foreach(sequence IN LISTS ominus_other_sequences)
            COMMAND ominus_catalogue_test --gtest_filter=*__analytic_in_${sequence})
   set_tests_properties(analytic.properties_in_${sequence} PROPERTIES LABELS "props;sequence")
 endforeach()
-# simd's batch entries in the other sequences, and its agreement with analytic there, in one test.
-add_test(NAME simd.properties_in_other_sequences COMMAND ominus_catalogue_test --gtest_filter=*__simd_in_*)
+# simd's batch entries in four other sequences (one of each kind), and its agreement with analytic
+# there, in one test (all 23: scripts/long-run; its rows in all 24 bit for bit: props/simd_test.cpp).
+add_test(NAME simd.properties_in_other_sequences
+         COMMAND ominus_catalogue_test --gtest_filter=*__simd_in_ZYZ:*__simd_in_xzx:*__simd_in_yxz:*__simd_in_ZXY)
 set_tests_properties(simd.properties_in_other_sequences PROPERTIES LABELS "props;sequence;simd")
 
 # ... and once more on simd at AVX2 (the best level runs above).
