@@ -76,6 +76,50 @@ HalvesOf<S> halves_of(const S& c, const S& s) {
   return {select(positive, (1 + c) / 2, s2 / (2 * (1 - c))), select(positive, s2 / (2 * (1 + c)), (1 - c) / 2)};
 }
 
+// sin and cos of x + y, accurate relative to the result even where it
+// vanishes (x + y next to a multiple of pi, which is where gimbal lock is).
+// x + y = s + e exactly; s = k pi + r, k the integer nearest s / pi (so
+// |r| <= pi/2 + a few ulps), with s - k kPi[0] exact (Sterbenz), the
+// other products exact but the last, and the small rest summed with
+// compensation, so r carries an error ~u |r| + u^2 |k| 1e-28 at most.  For
+// |x + y| >= 2^30 the sum's rounding e enters as sin(s) cos(e) + cos(s) sin(e),
+// whose cancellation costs u^2 |x + y| absolute.  Where x + y overflows, the
+// angle-addition formula: absolute errors of a few u (no accuracy is claimed
+// for angles beyond 2^50 rad anyway).
+template <class Math, class S>
+SinCosOf<S> sincos_of_exact_sum(const S& x, const S& y) {
+  using std::abs;
+  const Sum<S> sum = two_sum(x, y);
+  const auto reducible = abs(sum.value) < 0x1p30;
+  // 1 / pi, not 1 / kPi[0]: the two differ by 5e-8 relative, which for
+  // |s| > 2^25 would pick a k off by one or more and leave |r| ~ |k| 1.5e-7.
+  const S k = round_to_integer(sum.value * kInversePi);
+  S r = sum.value - k * kPi[0], compensation = 0;
+  for (const S term : {-k * kPi[1], -k * kPi[2], -k * kPi[3], -k * kPi[4], sum.error}) {
+    const Sum<S> step = two_sum(r, term);
+    r = step.value;
+    compensation += step.error;
+  }
+  r += compensation;
+  const auto k_odd = round_to_integer(k * 0.5) != k * 0.5;
+  // (r of a lane that is not reducible is not used: 0 spares a vector sine the work.)
+  const SinCosOf<S> reduced = Math::sin_cos_of(select(reducible, r, S(0.0)));
+  SinCosOf<S> result{select(k_odd, -reduced.s, reduced.s), select(k_odd, -reduced.c, reduced.c)};
+  if (all_lanes(reducible)) return result;
+  const auto finite_sum = abs(sum.value) <= std::numeric_limits<double>::max();
+  const SinCosOf<S> of_value = Math::sin_cos_of(select(finite_sum, sum.value, S(0.0)));
+  const SinCosOf<S> of_error = Math::sin_cos_of(select(finite_sum, sum.error, S(0.0)));
+  SinCosOf<S> large{of_value.s * of_error.c + of_value.c * of_error.s,
+                    of_value.c * of_error.c - of_value.s * of_error.s};
+  if (!all_lanes(finite_sum)) {  // x + y overflows (both near the largest double): angle addition
+    const SinCosOf<S> of_x = Math::sin_cos_of(x), of_y = Math::sin_cos_of(y);
+    large.s = select(finite_sum, large.s, of_x.s * of_y.c + of_x.c * of_y.s);
+    large.c = select(finite_sum, large.c, of_x.c * of_y.c - of_x.s * of_y.s);
+  }
+  result.s = select(reducible, result.s, large.s);
+  result.c = select(reducible, result.c, large.c);
+  return result;
+}
 // a b = value + error exactly (Dekker's product: no fma, so any lane type).
 template <class S>
 Sum<S> two_product(const S& a, const S& b) {
@@ -99,8 +143,10 @@ S compensated_rest(S r, std::initializer_list<S> terms) {
   return r + compensation;
 }
 
-// sin and cos of x + y, accurate relative to the result even where it
-// vanishes (x + y next to a multiple of pi, which is where gimbal lock is).
+// sincos_of_exact_sum, also accurate relative to the result for 2^30 <= |x
+// + y| < 2^52 (where the other uses angle addition): for the proper-Euler
+// core, whose sums of angles include a turn of t2 taken whole.  A separate
+// function, so that the 'xyz' kernels keep their instructions.
 // x + y = s + e exactly; s = k pi + r, k the integer nearest s / pi (so
 // |r| <= pi/2 + a few ulps), with s - k kPi[0] exact (Sterbenz), the
 // other products exact but the last, and the small rest summed with
@@ -112,14 +158,21 @@ S compensated_rest(S r, std::initializer_list<S> terms) {
 // angle-addition formula: absolute errors of a few u (no accuracy is claimed
 // for angles beyond 2^50 rad anyway).
 template <class Math, class S>
-SinCosOf<S> sincos_of_exact_sum(const S& x, const S& y) {
+SinCosOf<S> sincos_of_exact_sum_wide(const S& x, const S& y) {
   using std::abs;
   const Sum<S> sum = two_sum(x, y);
   const auto reducible = abs(sum.value) < 0x1p30;
   // 1 / pi, not 1 / kPi[0]: the two differ by 5e-8 relative, which for
   // |s| > 2^25 would pick a k off by one or more and leave |r| ~ |k| 1.5e-7.
   const S k = round_to_integer(sum.value * kInversePi);
-  const S r = compensated_rest(sum.value - k * kPi[0], {-k * kPi[1], -k * kPi[2], -k * kPi[3], -k * kPi[4], sum.error});
+  // (The loop written out here, not compensated_rest: the kernels' hot path keeps its instructions.)
+  S r = sum.value - k * kPi[0], compensation = 0;
+  for (const S term : {-k * kPi[1], -k * kPi[2], -k * kPi[3], -k * kPi[4], sum.error}) {
+    const Sum<S> step = two_sum(r, term);
+    r = step.value;
+    compensation += step.error;
+  }
+  r += compensation;
   const auto k_odd = round_to_integer(k * 0.5) != k * 0.5;
   // (r of a lane that is not reducible is not used: 0 spares a vector sine the work.)
   const SinCosOf<S> reduced = Math::sin_cos_of(select(reducible, r, S(0.0)));

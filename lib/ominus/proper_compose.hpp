@@ -42,14 +42,14 @@ struct ProperLockEntriesOf {
 //   M_zz =  C^2 cos(b1 + b2) + S^2 cos(b1 - b2).
 // Both terms of M_xz are (M_xz -+ M_zx) / 2, so each is at most c': the sums
 // do not cancel beyond c'.  d = a1 + g2 and b1 +- b2 are formed exactly and
-// reduced modulo pi (sincos_of_exact_sum), so their sines are accurate
+// reduced modulo pi (sincos_of_exact_sum_wide), so their sines are accurate
 // relative to themselves next to a multiple of pi, where lock is; C^2 and
 // S^2 are halves_of(cos d, sin d), as P and M of rotation_entries.
 template <class Math = OneAtATime, class S>
 ProperLockEntriesOf<S> proper_lock_entries(const S& a1, const S& b1, const S& g2, const S& b2) {
-  const SinCosOf<S> d = rotation_detail::sincos_of_exact_sum<Math>(a1, g2);
-  const SinCosOf<S> sum = rotation_detail::sincos_of_exact_sum<Math>(b1, b2);
-  const SinCosOf<S> difference = rotation_detail::sincos_of_exact_sum<Math>(b1, -b2);
+  const SinCosOf<S> d = rotation_detail::sincos_of_exact_sum_wide<Math>(a1, g2);
+  const SinCosOf<S> sum = rotation_detail::sincos_of_exact_sum_wide<Math>(b1, b2);
+  const SinCosOf<S> difference = rotation_detail::sincos_of_exact_sum_wide<Math>(b1, -b2);
   const SinCosOf<S> sb1 = Math::sin_cos_of(b1), sb2 = Math::sin_cos_of(b2);
   const auto [C2, S2] = rotation_detail::halves_of(d.c, d.s);
   return {C2 * sum.s + S2 * difference.s,
