@@ -275,28 +275,27 @@ rc::Gen<Pose> in_sequence(Sequence sequence, const rc::Gen<Pose>& core) {
   const detail::SequenceReduction r = detail::reduction_of(sequence);
   return rc::gen::map(core, [r](const Pose& t) { return detail::from_core(r, t); });
 }
-bool is_proper(Sequence sequence) { return sequence.proper(); }
 }  // namespace
 
 rc::Gen<Pose> any_pose(Sequence sequence) {
   if (sequence == kXyz) return any_pose();
-  return in_sequence(sequence, is_proper(sequence) ? mixed_poses(proper::pose_shapes()) : any_pose());
+  return in_sequence(sequence, sequence.proper() ? mixed_poses(proper::pose_shapes()) : any_pose());
 }
 
 rc::Gen<Pose> generic_pose(Sequence sequence) {
   if (sequence == kXyz) return generic_pose();
-  return in_sequence(sequence, is_proper(sequence) ? proper::generic_pose() : generic_pose());
+  return in_sequence(sequence, sequence.proper() ? proper::generic_pose() : generic_pose());
 }
 
 rc::Gen<Pose> input_lock_pose(Sequence sequence) {
   if (sequence == kXyz) return input_lock_pose();
-  return in_sequence(sequence, is_proper(sequence) ? proper::input_lock_pose() : input_lock_pose());
+  return in_sequence(sequence, sequence.proper() ? proper::input_lock_pose() : input_lock_pose());
 }
 
 rc::Gen<PosePair> compose_pair(Sequence sequence) {
   if (sequence == kXyz) return compose_pair();
   const detail::SequenceReduction r = detail::reduction_of(sequence);
-  return rc::gen::map(is_proper(sequence) ? mixed_pairs(proper::pair_shapes()) : compose_pair(),
+  return rc::gen::map(sequence.proper() ? mixed_pairs(proper::pair_shapes()) : compose_pair(),
                       [r](const PosePair& pair) {
                         return PosePair{detail::from_core(r, pair.first), detail::from_core(r, pair.second)};
                       });

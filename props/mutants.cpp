@@ -156,15 +156,13 @@ Subject subject_of(const Implementation& impl, Sequence sequence) {
   s.compose_many = nullptr;
   if (impl.inverse_batch_in_sequence != nullptr)
     s.inverse_many = [f = impl.inverse_batch_in_sequence, sequence](std::span<const Pose> poses,
-                                                                   std::span<PoseResult> out, std::span<Jacobian> J) {
+                                                                    std::span<PoseResult> out, std::span<Jacobian> J) {
       f(poses, sequence, out, J);
     };
   if (own && impl.compose_batch_in_sequence != nullptr)
-    s.compose_many = [f = impl.compose_batch_in_sequence, sequence](std::span<const Pose> t1, std::span<const Pose> t2,
-                                                                   std::span<PoseResult> out, std::span<Jacobian> J1,
-                                                                   std::span<Jacobian> J2) {
-      f(t1, t2, sequence, out, J1, J2);
-    };
+    s.compose_many = [f = impl.compose_batch_in_sequence, sequence](
+                         std::span<const Pose> t1, std::span<const Pose> t2, std::span<PoseResult> out,
+                         std::span<Jacobian> J1, std::span<Jacobian> J2) { f(t1, t2, sequence, out, J1, J2); };
   s.sequence = sequence;
   return s;
 }
@@ -441,11 +439,6 @@ std::vector<Subject> subjects_of(std::span<const Implementation* const> implemen
 
 const std::vector<Subject>& registered_subjects() {
   static const std::vector<Subject> subjects = subjects_of(registry());
-  return subjects;
-}
-
-const std::vector<Subject>& in_tree_subjects() {
-  static const std::vector<Subject> subjects = subjects_of(in_tree_registry());
   return subjects;
 }
 

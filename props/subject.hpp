@@ -64,9 +64,7 @@ std::string name_in_sequence(std::string_view implementation, Sequence sequence)
 
 // One subject per registered implementation, in registry order.
 const std::vector<Subject>& registered_subjects();
-// Those of lib/implementations.list only (see in_tree_registry()).
-const std::vector<Subject>& in_tree_subjects();
-// Those of lib/implementations.list that declare the sequence, in it.
+// Those of lib/implementations.list (see in_tree_registry()) that declare the sequence, in it.
 const std::vector<Subject>& in_tree_subjects_in(Sequence sequence);
 // Every in-tree implementation in every sequence it declares other than its
 // own: the subjects the catalogue judges beside registered_subjects().

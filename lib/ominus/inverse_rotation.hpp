@@ -144,68 +144,30 @@ S compensated_rest(S r, std::initializer_list<S> terms) {
 }
 
 // sincos_of_exact_sum, also accurate relative to the result for 2^30 <= |x
-// + y| < 2^52 (where the other uses angle addition): for the proper-Euler
-// core, whose sums of angles include a turn of t2 taken whole.  A separate
-// function, so that the 'xyz' kernels keep their instructions.
-// x + y = s + e exactly; s = k pi + r, k the integer nearest s / pi (so
-// |r| <= pi/2 + a few ulps), with s - k kPi[0] exact (Sterbenz), the
-// other products exact but the last, and the small rest summed with
-// compensation, so r carries an error ~u |r| + u^2 |k| 1e-28 at most.  For
-// 2^30 <= |x + y| < 2^52 the products k kPi[i] are no longer exact: each is
-// split into two doubles (two_product), the same rest with twice the terms.
-// Beyond, the sum's rounding e enters as sin(s) cos(e) + cos(s) sin(e),
-// whose cancellation costs u^2 |x + y| absolute; where x + y overflows, the
-// angle-addition formula: absolute errors of a few u (no accuracy is claimed
-// for angles beyond 2^50 rad anyway).
+// + y| < 2^52, where that one uses angle addition: for the proper-Euler
+// core, whose sums of angles include a turn of t2 taken whole.  A function
+// of its own, so that the 'xyz' kernels keep their instructions.  In those
+// lanes the same reduction, with the products k kPi[i] (no longer exact)
+// each split into two doubles (two_product) and twice the terms in the rest.
 template <class Math, class S>
 SinCosOf<S> sincos_of_exact_sum_wide(const S& x, const S& y) {
   using std::abs;
+  SinCosOf<S> result = sincos_of_exact_sum<Math>(x, y);
   const Sum<S> sum = two_sum(x, y);
-  const auto reducible = abs(sum.value) < 0x1p30;
-  // 1 / pi, not 1 / kPi[0]: the two differ by 5e-8 relative, which for
-  // |s| > 2^25 would pick a k off by one or more and leave |r| ~ |k| 1.5e-7.
-  const S k = round_to_integer(sum.value * kInversePi);
-  // (The loop written out here, not compensated_rest: the kernels' hot path keeps its instructions.)
-  S r = sum.value - k * kPi[0], compensation = 0;
-  for (const S term : {-k * kPi[1], -k * kPi[2], -k * kPi[3], -k * kPi[4], sum.error}) {
-    const Sum<S> step = two_sum(r, term);
-    r = step.value;
-    compensation += step.error;
-  }
-  r += compensation;
-  const auto k_odd = round_to_integer(k * 0.5) != k * 0.5;
-  // (r of a lane that is not reducible is not used: 0 spares a vector sine the work.)
-  const SinCosOf<S> reduced = Math::sin_cos_of(select(reducible, r, S(0.0)));
-  SinCosOf<S> result{select(k_odd, -reduced.s, reduced.s), select(k_odd, -reduced.c, reduced.c)};
-  if (all_lanes(reducible)) return result;
-  // |s| < 2^52, where round_to_integer still rounds s / pi (0 in the other lanes).
-  const auto wide = abs(sum.value) < 0x1p52;
+  // 2^30 <= |s| < 2^52 (the reducible lanes are moved out of the range, not masked: any lane type).
+  const auto wide = select(abs(sum.value) < 0x1p30, S(0x1p53), abs(sum.value)) < 0x1p52;
+  if (!any_lane(wide)) return result;
+  // 0 in the other lanes, where round_to_integer may not round s / pi.
   const S s_wide = select(wide, sum.value, S(0.0));
-  const S k_wide = round_to_integer(s_wide * kInversePi);
-  const Sum<S> p0 = two_product(k_wide, S(kPi[0])), p1 = two_product(k_wide, S(kPi[1]));
-  const Sum<S> p2 = two_product(k_wide, S(kPi[2])), p3 = two_product(k_wide, S(kPi[3]));
-  const S r_wide = compensated_rest(s_wide - p0.value, {-p0.error, -p1.value, -p1.error, -p2.value, -p2.error,
-                                                        -p3.value, -p3.error, -k_wide * kPi[4],
-                                                        select(wide, sum.error, S(0.0))});
-  const auto k_wide_odd = round_to_integer(k_wide * 0.5) != k_wide * 0.5;
-  const SinCosOf<S> reduced_wide = Math::sin_cos_of(r_wide);
-  SinCosOf<S> large{select(k_wide_odd, -reduced_wide.s, reduced_wide.s),
-                    select(k_wide_odd, -reduced_wide.c, reduced_wide.c)};
-  if (!all_lanes(wide)) {
-    const auto finite_sum = abs(sum.value) <= std::numeric_limits<double>::max();
-    const SinCosOf<S> of_value = Math::sin_cos_of(select(finite_sum, sum.value, S(0.0)));
-    const SinCosOf<S> of_error = Math::sin_cos_of(select(finite_sum, sum.error, S(0.0)));
-    SinCosOf<S> huge{of_value.s * of_error.c + of_value.c * of_error.s, of_value.c * of_error.c - of_value.s * of_error.s};
-    if (!all_lanes(finite_sum)) {  // x + y overflows (both near the largest double): angle addition
-      const SinCosOf<S> of_x = Math::sin_cos_of(x), of_y = Math::sin_cos_of(y);
-      huge.s = select(finite_sum, huge.s, of_x.s * of_y.c + of_x.c * of_y.s);
-      huge.c = select(finite_sum, huge.c, of_x.c * of_y.c - of_x.s * of_y.s);
-    }
-    large.s = select(wide, large.s, huge.s);
-    large.c = select(wide, large.c, huge.c);
-  }
-  result.s = select(reducible, result.s, large.s);
-  result.c = select(reducible, result.c, large.c);
+  const S k = round_to_integer(s_wide * kInversePi);
+  const Sum<S> p0 = two_product(k, S(kPi[0])), p1 = two_product(k, S(kPi[1]));
+  const Sum<S> p2 = two_product(k, S(kPi[2])), p3 = two_product(k, S(kPi[3]));
+  const S r = compensated_rest(s_wide - p0.value, {-p0.error, -p1.value, -p1.error, -p2.value, -p2.error, -p3.value,
+                                                   -p3.error, -k * kPi[4], select(wide, sum.error, S(0.0))});
+  const auto k_odd = round_to_integer(k * 0.5) != k * 0.5;
+  const SinCosOf<S> reduced = Math::sin_cos_of(r);
+  result.s = select(wide, select(k_odd, -reduced.s, reduced.s), result.s);
+  result.c = select(wide, select(k_odd, -reduced.c, reduced.c), result.c);
   return result;
 }
 }  // namespace rotation_detail
