@@ -1,6 +1,7 @@
 #include "check.hpp"
 
 #include <rapidcheck.h>
+#include <rapidcheck/detail/Configuration.h>
 
 #include <sstream>
 
@@ -43,8 +44,21 @@ CheckOutcome run_property(const Property& property, const Subject& subject, cons
     }
   };
   SilentListener silent;
-  const TestResult result = options.failure_is_expected ? checkTestable(testable, metadata, params, silent)
-                                                        : checkTestable(testable, metadata, params);
+  TestResult result = options.failure_is_expected ? checkTestable(testable, metadata, params, silent)
+                                                  : checkTestable(testable, metadata, params);
+  // RapidCheck describes the counterexample by evaluating it once more, which
+  // past the shrink budget would count as passing: the description and log
+  // come from replaying the shrink path to the last case that failed instead.
+  if (result.is<FailureResult>()) {
+    FailureResult& failure = result.get<FailureResult>();
+    const auto body = [&] { property.body(subject); };
+    const TestResult replayed =
+        checkProperty(toProperty(body), metadata, params, silent, {{outcome.id, failure.reproduce}});
+    if (replayed.is<FailureResult>()) {
+      failure.description = replayed.get<FailureResult>().description;
+      failure.counterExample = replayed.get<FailureResult>().counterExample;
+    }
+  }
 
   std::ostringstream message;
   printResultMessage(result, message);
@@ -58,6 +72,9 @@ CheckOutcome run_property(const Property& property, const Subject& subject, cons
     std::ostringstream example;
     for (const auto& [type, value] : failure.counterExample) example << value << "\n";
     outcome.counterexample = example.str() + failure.description;
+    Configuration replay = configuration();
+    replay.reproduce = {{outcome.id, failure.reproduce}};
+    outcome.replay = configToMinimalString(replay);
   }
   return outcome;
 }

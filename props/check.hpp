@@ -17,6 +17,7 @@ struct CheckOutcome {
   std::string id;              // "property/subject": the key for RC_PARAMS reproduce=...
   std::string message;         // RapidCheck's own account of the result
   std::string counterexample;  // the shrunk counterexample and its log, on failure
+  std::string replay;          // on failure: the RC_PARAMS that replays it ("reproduce=...")
 };
 
 struct CheckOptions {
