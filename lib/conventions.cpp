@@ -91,8 +91,10 @@ Jacobian jacobian_from_convention(const Jacobian& theirs, const Convention& conv
   return ours;
 }
 
-PoseResult adapted_inverse(ForeignInverse inverse, const Convention& convention, const Pose& t, Jacobian* J_inv_t,
-                           bool has_jacobian) {
+namespace {
+template <typename Inverse>
+PoseResult adapted_inverse_of(const Inverse& inverse, const Convention& convention, const Pose& t, Jacobian* J_inv_t,
+                              bool has_jacobian) {
   if (!all_finite(t)) return invalid_input_result(J_inv_t);
   Jacobian J_theirs;
   const bool with_jacobian = J_inv_t != nullptr && has_jacobian;
@@ -100,6 +102,17 @@ PoseResult adapted_inverse(ForeignInverse inverse, const Convention& convention,
   if (with_jacobian) *J_inv_t = jacobian_from_convention(J_theirs, convention);
   if (J_inv_t != nullptr && !has_jacobian) J_inv_t->setConstant(std::numeric_limits<double>::quiet_NaN());
   return result_of(from_convention(theirs, convention), convention.sequence);
+}
+}  // namespace
+
+PoseResult adapted_inverse(ForeignInverse inverse, const Convention& convention, const Pose& t, Jacobian* J_inv_t,
+                           bool has_jacobian) {
+  return adapted_inverse_of(inverse, convention, t, J_inv_t, has_jacobian);
+}
+
+PoseResult adapted_inverse(const ForeignInverseCallback& inverse, const Convention& convention, const Pose& t,
+                           Jacobian* J_inv_t, bool has_jacobian) {
+  return adapted_inverse_of(inverse, convention, t, J_inv_t, has_jacobian);
 }
 
 namespace {
@@ -132,11 +145,24 @@ Pose from_quaternion_pose(const QuaternionPose& theirs, QuaternionOrder order) {
   return ours;
 }
 
-PoseResult adapted_quaternion_inverse(ForeignQuaternionInverse inverse, QuaternionOrder order, const Pose& t,
-                                      Jacobian* J_inv_t) {
+namespace {
+template <typename Inverse>
+PoseResult adapted_quaternion_inverse_of(const Inverse& inverse, QuaternionOrder order, const Pose& t,
+                                         Jacobian* J_inv_t) {
   if (!all_finite(t)) return invalid_input_result(J_inv_t);
   if (J_inv_t != nullptr) J_inv_t->setConstant(std::numeric_limits<double>::quiet_NaN());
   return result_of(from_quaternion_pose(inverse(to_quaternion_pose(t, order)), order));
+}
+}  // namespace
+
+PoseResult adapted_quaternion_inverse(ForeignQuaternionInverse inverse, QuaternionOrder order, const Pose& t,
+                                      Jacobian* J_inv_t) {
+  return adapted_quaternion_inverse_of(inverse, order, t, J_inv_t);
+}
+
+PoseResult adapted_quaternion_inverse(const ForeignQuaternionInverseCallback& inverse, QuaternionOrder order,
+                                      const Pose& t, Jacobian* J_inv_t) {
+  return adapted_quaternion_inverse_of(inverse, order, t, J_inv_t);
 }
 
 }  // namespace ominus

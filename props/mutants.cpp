@@ -135,6 +135,18 @@ Subject subject_of(const Implementation& impl) {
           impl.sequence};
 }
 
+Subject subject_of_inverse(std::string name, InverseFn inverse, AccuracyClaim claim, bool has_jacobian,
+                           Sequence sequence) {
+  Subject s;
+  s.name = std::move(name);
+  s.inverse = std::move(inverse);
+  s.accuracy = claim;
+  s.compose = library_compose(sequence);
+  s.has_jacobian = has_jacobian;
+  s.sequence = sequence;
+  return s;
+}
+
 std::string name_in_sequence(std::string_view implementation, Sequence sequence) {
   return std::string(implementation) + "_in_" + name_of(sequence);
 }

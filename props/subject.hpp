@@ -59,6 +59,12 @@ Subject subject_of(const Implementation& impl);
 // "<name>_in_<sequence>" outside its own ('analytic_in_ZYZ').
 Subject subject_of(const Implementation& impl, Sequence sequence);
 
+// The subject of an inverse that is not an Implementation (a callable from
+// Python, which a function pointer cannot hold): its claim and sequence,
+// checked with the recommended (+), which is judged elsewhere.
+Subject subject_of_inverse(std::string name, InverseFn inverse, AccuracyClaim claim, bool has_jacobian,
+                           Sequence sequence);
+
 // "analytic_in_ZYZ": the subject's name in a sequence other than the implementation's own.
 std::string name_in_sequence(std::string_view implementation, Sequence sequence);
 

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string_view>
 
 #include "ominus/export.hpp"
@@ -82,6 +83,11 @@ using ForeignInverse = Pose (*)(const Pose& t, Jacobian* J);
 // the status is singular where c' = 0, else ok.
 OMINUS_API PoseResult adapted_inverse(ForeignInverse inverse, const Convention& convention, const Pose& t,
                                       Jacobian* J_inv_t, bool has_jacobian);
+// The same for code that carries state, which a function pointer cannot (a
+// callable from Python, say).
+using ForeignInverseCallback = std::function<Pose(const Pose& t, Jacobian* J)>;
+OMINUS_API PoseResult adapted_inverse(const ForeignInverseCallback& inverse, const Convention& convention,
+                                      const Pose& t, Jacobian* J_inv_t, bool has_jacobian);
 
 // The entry point for Implementation::inverse of fn in convention c.
 template <ForeignInverse fn, Convention c, bool has_jacobian = true>
@@ -120,6 +126,9 @@ OMINUS_API QuaternionPose to_quaternion_pose(const Pose& ours, QuaternionOrder o
 OMINUS_API Pose from_quaternion_pose(const QuaternionPose& theirs, QuaternionOrder order);
 OMINUS_API PoseResult adapted_quaternion_inverse(ForeignQuaternionInverse inverse, QuaternionOrder order, const Pose& t,
                                                  Jacobian* J_inv_t);
+using ForeignQuaternionInverseCallback = std::function<QuaternionPose(const QuaternionPose& t)>;
+OMINUS_API PoseResult adapted_quaternion_inverse(const ForeignQuaternionInverseCallback& inverse, QuaternionOrder order,
+                                                 const Pose& t, Jacobian* J_inv_t);
 
 template <ForeignQuaternionInverse fn, QuaternionOrder order>
 PoseResult adapted_quaternion(const Pose& t, Jacobian* J_inv_t) {
