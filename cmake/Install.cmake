@@ -43,4 +43,8 @@ set(CPACK_DEBIAN_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4), libsleef3, libgcc-s1, libquadmath0, libstdc++6")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "librapidcheck-dev, libgtest-dev")
+if(TARGET ominus_python)  # the module is built for this interpreter, and imports numpy
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
+      "python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}, python3-numpy, python3-pytest")
+endif()
 include(CPack)

@@ -8,8 +8,17 @@ add_test(NAME package.consumer_installed
 add_test(NAME package.consumer_fetchcontent
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer_fetchcontent.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/consumer-fetchcontent)
+set(python_in_the_package)
+if(TARGET ominus_python)
+  set(python_in_the_package ${Python3_EXECUTABLE} ${OMINUS_PYTHON_INSTALL_DIR})
+  add_test(NAME package.python_installed
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_installed.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/python-installed ${Python3_EXECUTABLE} ${OMINUS_PYTHON_INSTALL_DIR})
+  set_tests_properties(package.python_installed PROPERTIES LABELS "package;python" TIMEOUT 600)
+endif()
 add_test(NAME package.deb_contents
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_contents.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deb)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_contents.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deb
+                 ${python_in_the_package})
 # The consumer builds take longest: they start first, beside the others.
 set_tests_properties(package.consumer_installed package.consumer_fetchcontent package.deb_contents PROPERTIES
                      LABELS package TIMEOUT 1200)
