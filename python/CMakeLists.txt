@@ -76,3 +76,8 @@ foreach(suite IN ITEMS arrays oracle testing threads examples)
   set_tests_properties(python.${suite} PROPERTIES LABELS python
                        ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;OMINUS_TOOL=$<TARGET_FILE:ominus>")
 endforeach()
+# The Python benchmark runs (its figures come from the main job, not from here).
+add_test(NAME python.bench_runs
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/python_bench.py --poses 2000 --repetitions 2)
+set_tests_properties(python.bench_runs PROPERTIES LABELS python
+                     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")

@@ -84,6 +84,9 @@ BroadcastPoses::BroadcastPoses(const std::vector<py::array>& arrays, const char*
     for (py::ssize_t d = 0; d < a.ndim() - 1; ++d)
       if (a.shape(d) != 1) strides[static_cast<std::size_t>(offset + d)] = a.strides(d);
     strides.back() = a.strides(a.ndim() - 1);
+    const bool in_order = (a.flags() & py::array::c_style) && a.ndim() - 1 == leading &&
+                          std::equal(shape_.begin(), shape_.end(), a.shape());
+    contiguous_.push_back(in_order ? static_cast<const double*>(a.data()) : nullptr);
     strides_.push_back(std::move(strides));
   }
 }

@@ -34,11 +34,15 @@ class BroadcastPoses {
   std::size_t count() const { return count_; }
   // Pose `index` (row-major over the leading shape) of array `array`.
   Pose pose(std::size_t array, std::size_t index) const;
+  // The poses of array `array` as doubles 6 i .. 6 i + 5 when it is read in
+  // that order (C-contiguous, not broadcast), else null.
+  const double* contiguous(std::size_t array) const { return contiguous_[array]; }
 
  private:
   std::vector<py::ssize_t> shape_;
   std::size_t count_ = 1;
   std::vector<const char*> data_;
+  std::vector<const double*> contiguous_;
   std::vector<std::vector<py::ssize_t>> strides_;  // per array: the leading strides, then the last axis's
 };
 

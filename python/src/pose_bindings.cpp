@@ -1,13 +1,16 @@
 // ominus.inverse and ominus.compose on numpy batches: simd's rows in any
 // sequence (bit for bit the one-pose entries), a chunk of poses at a time so
 // that the rows stay in the caches, with the GIL released while they run.
+#include <emmintrin.h>  // SSE2, x86-64's baseline: the streaming stores
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <string>
 
 #include "bindings.hpp"
+#include "ominus/ominus.hpp"
 #include "ominus/simd.hpp"
 #include "pose_arrays.hpp"
 
@@ -28,17 +31,45 @@ struct Outputs {
 };
 
 void gather(const BroadcastPoses& in, std::size_t array, std::size_t start, std::size_t n, simd::Rows& rows) {
+  if (const double* records = in.contiguous(array)) {
+    records += 6 * start;
+    for (std::size_t i = 0; i < n; ++i, records += 6)
+      for (std::size_t k = 0; k < 6; ++k) rows[k][i] = records[k];
+    return;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const Pose t = in.pose(array, start + i);
     for (std::size_t k = 0; k < 6; ++k) rows[k][i] = t[static_cast<Eigen::Index>(k)];
   }
 }
 
-// Rows of entries back into records of `width` doubles, from record `start`.
-void scatter(const simd::Rows& rows, std::size_t width, std::size_t start, std::size_t n, double* records) {
+// Above this many bytes of results in one call, the records are written with
+// non-temporal stores, as C++'s inverse_many writes them: such a batch is
+// written once, and a stream needs no read of the lines it writes.
+constexpr std::size_t kStreamAboveBytes = std::size_t{8} << 20;
+
+// Rows of entries back into records of `width` (even) doubles, from record
+// `start`; streamed past the caches when `stream` (records 16-byte aligned).
+void scatter(const simd::Rows& rows, std::size_t width, std::size_t start, std::size_t n, double* records,
+             bool stream) {
   double* out = records + start * width;
+  if (!stream) {
+    for (std::size_t i = 0; i < n; ++i, out += width)
+      for (std::size_t k = 0; k < width; ++k) out[k] = rows[k][i];
+    return;
+  }
   for (std::size_t i = 0; i < n; ++i, out += width)
-    for (std::size_t k = 0; k < width; ++k) out[k] = rows[k][i];
+    for (std::size_t k = 0; k < width; k += 2) _mm_stream_pd(out + k, _mm_set_pd(rows[k + 1][i], rows[k][i]));
+}
+
+bool aligned_to_16(const void* p) { return reinterpret_cast<std::uintptr_t>(p) % 16 == 0; }
+
+// Whether `count` records of `bytes` are streamed into `destinations`.
+bool streams(std::size_t count, std::size_t bytes, std::initializer_list<const double*> destinations) {
+  if (count * bytes <= kStreamAboveBytes) return false;
+  for (const double* d : destinations)
+    if (d != nullptr && !aligned_to_16(d)) return false;
+  return true;
 }
 
 template <typename Pointers>
@@ -66,14 +97,16 @@ void inverse_chunks(const BroadcastPoses& in, Sequence sequence, const Outputs& 
                          status.data(),
                          {}};
   if (out.J1 != nullptr) rows.J = row_pointers<std::array<double*, 36>>(J, 36);
+  const bool stream = streams(in.count(), (out.J1 != nullptr ? 42 : 6) * sizeof(double), {out.pose, out.J1});
   for (std::size_t start = 0; start < in.count(); start += kChunk) {
     const std::size_t n = std::min(kChunk, in.count() - start);
     gather(in, 0, start, n, t);
     simd::inverse_rows(rows, n, sequence);
-    scatter(pose, 6, start, n, out.pose);
+    scatter(pose, 6, start, n, out.pose, stream);
     scatter_status(status, cos_pitch, start, n, out);
-    if (out.J1 != nullptr) scatter(J, 36, start, n, out.J1);
+    if (out.J1 != nullptr) scatter(J, 36, start, n, out.J1, stream);
   }
+  if (stream) _mm_sfence();  // the streamed stores before the arrays are read
 }
 
 void compose_chunks(const BroadcastPoses& in, Sequence sequence, const Outputs& out) {
@@ -92,18 +125,20 @@ void compose_chunks(const BroadcastPoses& in, Sequence sequence, const Outputs& 
     rows.J1 = row_pointers<std::array<double*, 36>>(J1, 36);
     rows.J2 = row_pointers<std::array<double*, 36>>(J2, 36);
   }
+  const bool stream = streams(in.count(), (with_J ? 78 : 6) * sizeof(double), {out.pose, out.J1, out.J2});
   for (std::size_t start = 0; start < in.count(); start += kChunk) {
     const std::size_t n = std::min(kChunk, in.count() - start);
     gather(in, 0, start, n, t1);
     gather(in, 1, start, n, t2);
     simd::compose_rows(rows, n, sequence);
-    scatter(pose, 6, start, n, out.pose);
+    scatter(pose, 6, start, n, out.pose, stream);
     scatter_status(status, cos_pitch, start, n, out);
     if (with_J) {
-      scatter(J1, 36, start, n, out.J1);
-      scatter(J2, 36, start, n, out.J2);
+      scatter(J1, 36, start, n, out.J1, stream);
+      scatter(J2, 36, start, n, out.J2, stream);
     }
   }
+  if (stream) _mm_sfence();
 }
 
 double* doubles(py::array& a) { return static_cast<double*>(a.mutable_data()); }
@@ -155,9 +190,28 @@ py::tuple compose(py::handle t1, py::handle t2, bool jacobians, const std::strin
   return py::make_tuple(pose, status, cos_pitch, or_none(J1), or_none(J2));
 }
 
+// The seconds C++'s ominus::inverse_many takes on the poses of t (n, 6), into
+// outputs allocated beforehand: what the Python entry is measured against
+// (bench/python_bench.py), timed here so that no Python is inside the time.
+double cpp_inverse_many_seconds(const py::array_t<double, py::array::c_style | py::array::forcecast>& t,
+                                bool jacobian) {
+  if (t.ndim() != 2 || t.shape(1) != 6) throw py::value_error("cpp_inverse_many_seconds: t must be (n, 6)");
+  const auto n = static_cast<std::size_t>(t.shape(0));
+  std::vector<Pose> poses(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < 6; ++k) poses[i][static_cast<Eigen::Index>(k)] = t.at(i, k);
+  std::vector<PoseResult> out(n);
+  std::vector<Jacobian> J(jacobian ? n : 0);
+  py::gil_scoped_release unlocked;
+  const auto start = std::chrono::steady_clock::now();
+  ominus::inverse_many(poses, out, J);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 void bind_poses(py::module_& m) {
+  m.def("cpp_inverse_many_seconds", &cpp_inverse_many_seconds, py::arg("t"), py::arg("jacobian"));
   m.def("inverse", &inverse, py::arg("t"), py::arg("jacobian"), py::arg("sequence"), py::arg("out_pose"),
         py::arg("out_status"), py::arg("out_cos_pitch"), py::arg("out_jacobian"));
   m.def("compose", &compose, py::arg("t1"), py::arg("t2"), py::arg("jacobians"), py::arg("sequence"),

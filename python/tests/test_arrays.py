@@ -160,3 +160,14 @@ def test_sequences_by_either_name():
 def test_statuses():
     assert [(s.name, int(s)) for s in ominus.Status] == [("ok", 0), ("singular", 1), ("invalid_input", 2)]
     assert ominus.simd_level() in ("scalar", "avx2", "avx512")
+
+
+def test_a_batch_past_the_caches_gives_the_same_bits():
+    # 40000 poses with J are 13 MB of results: written past the caches.
+    t = poses_in("xyz", 40000, seed=31)
+    big = ominus.inverse(t, jacobian=True)
+    pieces = [ominus.inverse(t[i:i + 1000], jacobian=True) for i in range(0, 40000, 1000)]
+    assert same_bits(big.jacobian, np.concatenate([p.jacobian for p in pieces]))
+    assert same_bits(big.pose, np.concatenate([p.pose for p in pieces]))
+    c = ominus.compose(t, t[::-1], jacobians=True, sequence="ZYZ")
+    assert same_bits(c.jacobian_2[:500], ominus.compose(t[:500], t[::-1][:500], jacobians=True, sequence="ZYZ").jacobian_2)
