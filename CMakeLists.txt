@@ -60,6 +60,9 @@ if(OMINUS_BUILD_TESTS)
   enable_testing()
 endif()
 add_subdirectory(lib ${exclude_unless_linked})
+if(OMINUS_BUILD_VERIFY AND (OMINUS_BUILD_PYTHON OR OMINUS_WITH_PEERS))
+  include(cmake/OminusPython.cmake)  # the module's interpreter, and the Python peers'
+endif()
 if(OMINUS_BUILD_VERIFY)
   add_subdirectory(props ${exclude_unless_linked})  # the property harness; its tests when OMINUS_BUILD_TESTS
   if(OMINUS_WITH_PEERS)

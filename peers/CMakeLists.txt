@@ -70,6 +70,36 @@ if(EIGEN_EULER_ANGLES_INCLUDE_DIR)
   list(APPEND peer_libraries "Eigen ${Eigen3_VERSION}")
 endif()
 
+# The Python libraries, each judged when its module imports in the interpreter
+# of cmake/OminusPython.cmake (Debian: python3-scipy, python3-transforms3d,
+# python3-pykdl), through an interpreter embedded in the process.
+set(python_peer_definitions)
+if(OMINUS_PYTHON_FOUND AND Python3_Development.Embed_FOUND)
+  foreach(library IN ITEMS scipy transforms3d PyKDL)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import ${library}; print(${library}.__version__)"
+                    RESULT_VARIABLE missing OUTPUT_VARIABLE version OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    string(TOUPPER ${library} upper)
+    if(missing)
+      list(APPEND python_peer_definitions OMINUS_PYTHON_PEER_${upper}=0)
+      continue()
+    endif()
+    list(APPEND python_peer_definitions OMINUS_PYTHON_PEER_${upper}=1)
+    list(APPEND peer_libraries "${library} ${version} (Python)")
+    if(library STREQUAL "scipy")
+      list(APPEND peer_names scipy_from_matrix_xyz scipy_inv_xyz scipy_from_matrix_ZYX scipy_inv_ZYX
+           scipy_from_matrix_ZYZ scipy_inv_ZYZ)
+    elseif(library STREQUAL "transforms3d")
+      list(APPEND peer_names transforms3d_mat2euler_sxyz transforms3d_quat2euler_sxyz transforms3d_mat2euler_rzyx
+           transforms3d_mat2euler_szyz)
+    else()
+      list(APPEND peer_names pykdl_get_rpy pykdl_get_euler_zyz)
+    endif()
+  endforeach()
+  if(python_peer_definitions MATCHES "=1")
+    list(APPEND peer_sources adapters/python_peers.cpp)
+  endif()
+endif()
+
 if(NOT peer_names)
   message(STATUS "ominus peers: none found (install libmrpt-poses-dev, libceres-dev, liborocos-kdl-dev, "
                  "libtf2-dev, libbullet-dev, liburdfdom-headers-dev)")
@@ -104,6 +134,11 @@ endif()
 if(orocos_kdl_FOUND)
   target_include_directories(ominus_peers SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(ominus_peers PRIVATE ${orocos_kdl_LIBRARIES})
+endif()
+if(python_peer_definitions MATCHES "=1")
+  target_link_libraries(ominus_peers PRIVATE pybind11::embed)
+  target_compile_definitions(ominus_peers PRIVATE ${python_peer_definitions}
+                             OMINUS_PYTHON_PEERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/python")
 endif()
 # The header-inline libraries: their include directories and definitions, on every target that
 # includes their headers (the adapters and the conventions tests).
@@ -161,6 +196,13 @@ add_executable(ominus_peers_sequence_test tests/sequence_judging_test.cpp)
 target_include_directories(ominus_peers_sequence_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report)
 target_link_libraries(ominus_peers_sequence_test PRIVATE ominus_peers_report GTest::gtest GTest::gtest_main ominus_warnings)
 gtest_discover_tests(ominus_peers_sequence_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peers)
+
+# The Python peers' functions against the exact inverse, and their sequences' siblings refused.
+if(python_peer_definitions MATCHES "=1")
+  add_test(NAME peers.python_conventions
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_study.py)
+  set_tests_properties(peers.python_conventions PROPERTIES LABELS peers ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+endif()
 
 # Each library's conventions, checked numerically; the Jacobian recovery from J Sigma J^T.
 add_executable(ominus_peers_conventions_test tests/jacobian_from_covariance_test.cpp ${peer_conventions_tests})

@@ -1,16 +1,7 @@
-# The Python package `ominus` (python/ominus/) over its compiled module
-# ominus._ominus, built with pybind11 (Debian's pybind11-dev) for one
-# interpreter: Debian's /usr/bin/python3 unless Python3_EXECUTABLE says
-# otherwise, because Debian's numpy, scipy and pytest install for that one
-# only, and another python3 first on PATH would see none of them.
-if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The interpreter the Python module is built for")
-endif()
-find_package(Python3 3.9 COMPONENTS Interpreter Development.Module)
-if(Python3_FOUND)
-  find_package(pybind11 2.10 CONFIG)  # takes the Python3 found above
-endif()
-if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+# The package `ominus` (python/ominus/) over its compiled module
+# ominus._ominus, built with pybind11 for the interpreter of
+# cmake/OminusPython.cmake.
+if(NOT OMINUS_PYTHON_FOUND)
   message(STATUS "ominus: the Python module is not built (it needs Python's headers and pybind11: "
                  "apt-get install python3-dev pybind11-dev)")
   return()

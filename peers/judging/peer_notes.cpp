@@ -9,7 +9,7 @@ namespace {
 // Checked by hand: the source lines are those of the Debian packages the peers are built against
 // (peers/CMakeLists.txt); peers/README.md shows the programs that reproduce each mechanism.  A name ending in '*'
 // is the notes of every peer of that prefix (the Eigen peers in their own sequences).
-constexpr std::array<std::pair<std::string_view, PeerNotes>, 10> kNotes{{
+constexpr std::array<std::pair<std::string_view, PeerNotes>, 15> kNotes{{
     {"tf2_transform",
      {"/usr/include/tf2/LinearMath/Matrix3x3.h:309-315 (getEulerYPR, behind getRPY): once |r31| rounds to 1, yaw is "
       "set to 0 and roll to atan2(r32, r33), two entries that vanish at lock, where roll must absorb the yaw (row 2 of "
@@ -90,6 +90,45 @@ constexpr std::array<std::pair<std::string_view, PeerNotes>, 10> kNotes{{
       "frames.cpp:249-260 at tag v1.5.1), so it does exactly as kdl_frame: pitch by atan2 of a norm, its lock branch "
       "at |pitch| > pi/2 - 1e-12 solves the sum; roll and yaw by atan2 (lines 257-258) are -pi for a -0.0 numerator.",
       "Fine; wrap a returned -pi to pi before comparing angles."}},
+    {"scipy_*",
+     {"scipy/spatial/transform/_rotation.pyx at tag v1.10.1 (Debian installs only the compiled "
+      "_rotation.cpython-311-x86_64-linux-gnu.so, whose line table matches that file): as_euler (:1420) goes through "
+      "as_matrix (:1521), whose entries of size c' are differences of quaternion products (:1301-1311), then takes the "
+      "middle angle as acos of one entry (:151), which costs u / c' by itself; where that angle is within eps = 1e-7 "
+      "of its lock (:137, :154-155) it sets one angle to 0 and warns 'Gimbal lock detected' (:170-192): the rotation "
+      "is then off by up to 1e-7 rad times the dropped angle's size. Next to lock the acos of an entry that rounds to "
+      "1 - u instead of 1 leaves a2 1.5e-8 rad off however close the pose is (both ways; which one depends on a last "
+      "bit). At lock it zeroes the third angle for intrinsic names too, where ominus zeroes a1.",
+      "Keep rotations as Rotation objects (inv() is exact) and take Euler angles at the end; next to lock take them "
+      "from the matrix with an atan2 middle angle and no 1e-7 snap (Eigen's eulerAngles does), or use "
+      "ominus.inverse."}},
+    {"transforms3d_mat2euler_*",
+     {"/usr/lib/python3/dist-packages/transforms3d/euler.py:289-297 (mat2euler, Tait-Bryan): pitch = atan2(-M[k,i], "
+      "cy) with cy = hypot(M[i,i], M[j,i]) (accurate), roll and yaw two atan2 of entries of size c' while cy > _EPS4 "
+      "(:290; 4 eps), a lock branch below it (:295-297); euler2mat's entries (:164-234) are products or sums of two "
+      "products, so only where the input's own entries cancel (pitch next to +-pi/2: :230's sin rounds to 1) is u / "
+      "c' lost. Proper axes (:279-287) then negate all three angles for odd parity (:299-300): 'szyz' and 'rzyz' "
+      "return a2 in [-pi, 0], the right rotation outside [0, pi]. atan2 gives -pi for a -0.0 numerator.",
+      "Fine for Tait-Bryan axes; for 'szyz'/'rzyz' map (a1, a2, a3) with a2 < 0 to (a1 + pi, -a2, a3 + pi) wrapped to "
+      "(-pi, pi]; wrap a returned -pi to pi."}},
+    {"transforms3d_quat2euler_sxyz",
+     {"/usr/lib/python3/dist-packages/transforms3d/euler.py:404 (quat2euler = mat2euler(quat2mat(q))): quat2mat's "
+      "entries of size c' (quaternions.py:145-147) are differences of products of size 1, with absolute error ~u, "
+      "and mat2euler takes roll and yaw as two independent atan2 of them (euler.py:291, :293) until cy <= 4 eps: "
+      "the rotation loses u / c', up to 0.2 rad just above that branch.",
+      "Take the angles from the matrix (mat2euler(euler2mat(a).T)), not through the quaternion, or use "
+      "ominus.inverse."}},
+    {"pykdl_get_rpy",
+     {"KDL's Rotation::GetRPY through its pybind11 bindings (python_orocos_kdl/PyKDL/frames.cpp:336-353 at tag "
+      "v1.5.1): the C++ kdl_frame peer's code (orocos_kdl/src/frames.cpp:249-260; the 1e-12 of its lock test checked "
+      "in the installed liborocos-kdl.so.1.5 by disassembly): pitch by atan2 of a norm, the sum solved at |pitch| > "
+      "pi/2 - 1e-12, roll and yaw -pi for a -0.0 numerator.",
+      "Fine; wrap a returned -pi to pi before comparing angles."}},
+    {"pykdl_get_euler_zyz",
+     {"KDL's Rotation::GetEulerZYZ through its bindings: the C++ kdl_euler_zyz peer's code (orocos_kdl/src/"
+      "frames.cpp:275-291 at tag v1.5.1; its 1 - 1e-12 checked in the installed library by disassembly): once |r33| "
+      "> 1 - 1e-12 it snaps to the lock, off by up to 1.4e-6 rad.",
+      "Use ominus.inverse(t, sequence='ZYZ'), or do not trust GetEulerZYZ within 1.41e-6 rad of beta = 0 or pi."}},
 }};
 
 }  // namespace
