@@ -7,19 +7,21 @@ if(NOT OMINUS_PYTHON_FOUND)
   return()
 endif()
 
-# The module links the static property harness into a shared object.
-set_target_properties(ominus_props PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The module links the static property harness and engine into a shared object.
+set_target_properties(ominus_props ominus_verify PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 pybind11_add_module(ominus_python MODULE
   src/module.cpp
   src/pose_arrays.cpp
   src/pose_bindings.cpp
   src/oracle_bindings.cpp
+  src/python_inverse.cpp
   src/testing_bindings.cpp
+  src/sweep_bindings.cpp
 )
 set_target_properties(ominus_python PROPERTIES OUTPUT_NAME _ominus
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ominus)
-target_link_libraries(ominus_python PRIVATE ominus_core ominus_oracle ominus_props ominus_warnings)
+target_link_libraries(ominus_python PRIVATE ominus_core ominus_oracle ominus_props ominus_verify ominus_warnings)
 # Debian's librapidcheck.a is not position-independent code: it can go into a
 # shared object only where every symbol it refers to binds inside that
 # object.  So the module exports its entry point alone, and takes its own
@@ -30,7 +32,7 @@ set_property(TARGET ominus_python APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_S
 
 # The package in the build tree beside the module, so that
 # PYTHONPATH=<build>/python imports what is installed.
-set(ominus_python_files __init__.py oracle.py testing.py conventions.py)
+set(ominus_python_files __init__.py oracle.py testing.py conventions.py exploration.py plot.py)
 foreach(file IN LISTS ominus_python_files)
   configure_file(ominus/${file} ${CMAKE_CURRENT_BINARY_DIR}/ominus/${file} COPYONLY)
 endforeach()
@@ -60,7 +62,7 @@ if(missing)
                       "(apt-get install python3-numpy python3-pytest; scripts/setup does)")
 endif()
 # One test per file, so that ctest runs them beside the others.
-foreach(suite IN ITEMS arrays oracle testing threads examples)
+foreach(suite IN ITEMS arrays oracle testing threads exploration examples)
   add_test(NAME python.${suite}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${suite}.py)

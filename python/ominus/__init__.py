@@ -26,7 +26,7 @@ import numpy as np
 from . import _ominus
 from .conventions import AccuracyClaim, Convention, CLOSED_FORM, CLOSED_FORM_COMPOSE
 
-__all__ = ["Status", "Inverse", "Compose", "inverse", "compose", "SEQUENCES", "sequence_name", "simd_level",
+__all__ = ["Status", "Inverse", "Compose", "inverse", "compose", "sweep", "Sweep", "approaches", "SEQUENCES", "sequence_name", "simd_level",
            "Convention", "AccuracyClaim", "CLOSED_FORM", "CLOSED_FORM_COMPOSE"]
 
 Status = enum.IntEnum("Status", dict(_ominus.statuses), module=__name__)
@@ -97,3 +97,4 @@ def compose(t1, t2, jacobians: bool = False, sequence: str = "xyz", out: Optiona
 
 
 from . import oracle, testing  # noqa: E402  (they use the names above)
+from .exploration import Sweep, approaches, sweep  # noqa: E402

@@ -8,4 +8,5 @@ PYBIND11_MODULE(_ominus, m) {
   ominus::python::bind_poses(m);
   ominus::python::bind_oracle(m);
   ominus::python::bind_testing(m);
+  ominus::python::bind_sweep(m);
 }

@@ -16,100 +16,14 @@
 #include "ominus/implementation.hpp"
 #include "pose_arrays.hpp"
 #include "properties.hpp"
+#include "python_inverse.hpp"
 
 namespace ominus::python {
 namespace {
 
-// What the Python side gives of the user's convention (ominus.Convention).
-struct PythonConvention {
-  std::array<int, 6> pose_slots;
-  bool degrees;
-  std::array<int, 6> jacobian_slots;
-  bool rows_are_inputs;
-  std::string sequence;
-  std::string quaternion;  // "" (Euler-angle poses), "wxyz" or "xyzw"
-};
-
-Convention convention_of(const PythonConvention& c) {
-  Convention convention;
-  convention.pose = PoseOrder{c.pose_slots};
-  convention.unit = c.degrees ? AngleUnit::degrees : AngleUnit::radians;
-  convention.jacobian = PoseOrder{c.jacobian_slots};
-  convention.layout = c.rows_are_inputs ? JacobianLayout::rows_are_inputs : JacobianLayout::rows_are_outputs;
-  convention.sequence = sequence_argument(c.sequence, "ominus.testing");
-  return convention;
-}
-
-template <int N>
-py::array_t<double> array_of(const Eigen::Matrix<double, N, 1>& v) {
-  py::array_t<double> a(N);
-  for (int k = 0; k < N; ++k) a.mutable_at(k) = v[k];
-  return a;
-}
-
-template <int N>
-Eigen::Matrix<double, N, 1> vector_of(py::handle value, const char* what) {
-  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
-  if (!a || a.ndim() != 1 || a.shape(0) != N)
-    throw py::type_error(std::string("ominus.testing: the function must return ") + what + " of " + std::to_string(N) +
-                         " floats, not " + py::repr(value).cast<std::string>());
-  Eigen::Matrix<double, N, 1> v;
-  for (int k = 0; k < N; ++k) v[k] = a.at(k);
-  return v;
-}
-
-Jacobian matrix_of(py::handle value) {
-  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
-  if (!a || a.ndim() != 2 || a.shape(0) != 6 || a.shape(1) != 6)
-    throw py::type_error("ominus.testing: the function must return J as a 6x6 array, not " +
-                         py::repr(value).cast<std::string>());
-  Jacobian J;
-  for (int r = 0; r < 6; ++r)
-    for (int c = 0; c < 6; ++c) J(r, c) = a.at(r, c);
-  return J;
-}
-
-// The user's function, called as its convention says: fn(t) -> pose, or
-// fn(t) -> (pose, J) when it gives J.
-struct PythonInverse {
-  py::object fn;
-  bool gives_jacobian;
-
-  Pose operator()(const Pose& t, Jacobian* J) const {
-    py::gil_scoped_acquire gil;
-    const py::object result = fn(array_of<6>(t));
-    if (!gives_jacobian) return vector_of<6>(result, "the pose");
-    const py::tuple pair = py::cast<py::tuple>(result);
-    if (pair.size() != 2) throw py::type_error("ominus.testing: a function that gives J must return (pose, J)");
-    if (J != nullptr) *J = matrix_of(pair[1]);
-    return vector_of<6>(pair[0], "the pose");
-  }
-  QuaternionPose operator()(const QuaternionPose& t) const {
-    py::gil_scoped_acquire gil;
-    return vector_of<7>(fn(array_of<7>(t)), "the pose");
-  }
-};
-
 props::Subject subject_of(const std::string& name, const py::object& fn, bool gives_jacobian, const PythonConvention& c,
                           const AccuracyClaim& claim) {
-  const PythonInverse python{fn, gives_jacobian};
-  const Convention convention = convention_of(c);
-  props::InverseFn inverse;
-  if (c.quaternion.empty()) {
-    inverse = [python, convention, gives_jacobian](const Pose& t, Jacobian* J) {
-      return adapted_inverse(ForeignInverseCallback(python), convention, t, J, gives_jacobian);
-    };
-  } else {
-    if (c.quaternion != "wxyz" && c.quaternion != "xyzw")
-      throw py::value_error("ominus.testing: quaternion order '" + c.quaternion + "' is not 'wxyz' or 'xyzw'");
-    if (gives_jacobian || convention.sequence != kXyz)
-      throw py::value_error("ominus.testing: quaternion poses are checked value-only, in 'xyz'");
-    const QuaternionOrder order = c.quaternion == "wxyz" ? QuaternionOrder::wxyz : QuaternionOrder::xyzw;
-    inverse = [python, order](const Pose& t, Jacobian* J) {
-      return adapted_quaternion_inverse(ForeignQuaternionInverseCallback(python), order, t, J);
-    };
-  }
-  return props::subject_of_inverse(name, inverse, claim, gives_jacobian, convention.sequence);
+  return props::subject_of_inverse(name, python_inverse(fn, gives_jacobian, c), claim, gives_jacobian, sequence_of(c));
 }
 
 AccuracyClaim claim_of(const std::tuple<double, int, double, int, double>& c) {
