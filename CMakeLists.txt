@@ -21,6 +21,7 @@ option(OMINUS_WITH_PEERS "Build the peers (peers/): every one whose library is f
 option(OMINUS_BUILD_VERIFY "Build ominus::verify, ominus::cli and the tool (needs RapidCheck, GoogleTest, CLI11, nlohmann-json)" ON)
 option(OMINUS_BUILD_PYTHON "Build the Python module (python/) when Python's headers and pybind11 are found" ${PROJECT_IS_TOP_LEVEL})
 option(OMINUS_INSTALL "Install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
+option(OMINUS_TEST_PIP "Test `pip install --no-build-isolation .` (it builds ominus again: the main job's)" OFF)
 option(OMINUS_TEST_BRING_YOUR_OWN "Test an out-of-tree implementation in a second build (examples/)" OFF)
 option(OMINUS_SHARED_LIBS "ominus::ominus and ominus::oracle as shared libraries (their private dependencies stay off a consumer's link line)" ON)
 if(OMINUS_SHARED_LIBS)

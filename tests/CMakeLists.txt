@@ -15,6 +15,13 @@ if(TARGET ominus_python)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_installed.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/python-installed ${Python3_EXECUTABLE} ${OMINUS_PYTHON_INSTALL_DIR})
   set_tests_properties(package.python_installed PROPERTIES LABELS "package;python" TIMEOUT 600)
+  # pip builds ominus again from the sources (some minutes on two cores): the main job's.
+  if(OMINUS_TEST_PIP)
+    add_test(NAME package.python_pip
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_pip.sh ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/python-pip ${Python3_EXECUTABLE})
+    set_tests_properties(package.python_pip PROPERTIES LABELS "package;python" TIMEOUT 1800 COST 2000)
+  endif()
 endif()
 add_test(NAME package.deb_contents
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_contents.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deb

@@ -64,58 +64,45 @@ Pose python_inverse(const Pose& t, Jacobian*) {
 
 }  // namespace
 
-// scipy.spatial.transform.Rotation.
+// One peer: kFunctions[index] in `in_sequence`, value only.
+#define OMINUS_PYTHON_PEER(name, index, in_sequence, summary) \
+  extern const Implementation name;                           \
+  const Implementation name =                                 \
+      adapt_value_only<python_inverse<index>, Convention{.sequence = in_sequence}>(#name, summary, kPeerClaim);
+
 #if OMINUS_PYTHON_PEER_SCIPY
-extern const Implementation scipy_from_matrix_xyz, scipy_inv_xyz, scipy_from_matrix_ZYX, scipy_inv_ZYX,
-    scipy_from_matrix_ZYZ, scipy_inv_ZYZ;
-const Implementation scipy_from_matrix_xyz = adapt_value_only<python_inverse<0>, Convention{.sequence = kXyz}>(
-    "scipy_from_matrix_xyz", "scipy Rotation.from_matrix(R.T).as_euler('xyz'), extrinsic 'xyz' (value only)",
-    kPeerClaim);
-const Implementation scipy_inv_xyz = adapt_value_only<python_inverse<1>, Convention{.sequence = kXyz}>(
-    "scipy_inv_xyz", "scipy Rotation.from_euler('xyz', a).inv().as_euler('xyz'), extrinsic 'xyz' (value only)",
-    kPeerClaim);
-const Implementation scipy_from_matrix_ZYX = adapt_value_only<python_inverse<2>, Convention{.sequence = kIntrinsicZyx}>(
-    "scipy_from_matrix_ZYX", "scipy Rotation.from_matrix(R.T).as_euler('ZYX'), intrinsic 'ZYX' (value only)",
-    kPeerClaim);
-const Implementation scipy_inv_ZYX = adapt_value_only<python_inverse<3>, Convention{.sequence = kIntrinsicZyx}>(
-    "scipy_inv_ZYX", "scipy Rotation.from_euler('ZYX', a).inv().as_euler('ZYX'), intrinsic 'ZYX' (value only)",
-    kPeerClaim);
-const Implementation scipy_from_matrix_ZYZ = adapt_value_only<python_inverse<4>, Convention{.sequence = kIntrinsicZyz}>(
-    "scipy_from_matrix_ZYZ", "scipy Rotation.from_matrix(R.T).as_euler('ZYZ'), intrinsic 'ZYZ' (value only)",
-    kPeerClaim);
-const Implementation scipy_inv_ZYZ = adapt_value_only<python_inverse<5>, Convention{.sequence = kIntrinsicZyz}>(
-    "scipy_inv_ZYZ", "scipy Rotation.from_euler('ZYZ', a).inv().as_euler('ZYZ'), intrinsic 'ZYZ' (value only)",
-    kPeerClaim);
+OMINUS_PYTHON_PEER(scipy_from_matrix_xyz, 0, kXyz,
+                   "scipy Rotation.from_matrix(R.T).as_euler('xyz'), extrinsic 'xyz' (value only)")
+OMINUS_PYTHON_PEER(scipy_inv_xyz, 1, kXyz,
+                   "scipy Rotation.from_euler('xyz', a).inv().as_euler('xyz'), extrinsic 'xyz' (value only)")
+OMINUS_PYTHON_PEER(scipy_from_matrix_ZYX, 2, kIntrinsicZyx,
+                   "scipy Rotation.from_matrix(R.T).as_euler('ZYX'), intrinsic 'ZYX' (value only)")
+OMINUS_PYTHON_PEER(scipy_inv_ZYX, 3, kIntrinsicZyx,
+                   "scipy Rotation.from_euler('ZYX', a).inv().as_euler('ZYX'), intrinsic 'ZYX' (value only)")
+OMINUS_PYTHON_PEER(scipy_from_matrix_ZYZ, 4, kIntrinsicZyz,
+                   "scipy Rotation.from_matrix(R.T).as_euler('ZYZ'), intrinsic 'ZYZ' (value only)")
+OMINUS_PYTHON_PEER(scipy_inv_ZYZ, 5, kIntrinsicZyz,
+                   "scipy Rotation.from_euler('ZYZ', a).inv().as_euler('ZYZ'), intrinsic 'ZYZ' (value only)")
 #endif
 
-// transforms3d.euler.
 #if OMINUS_PYTHON_PEER_TRANSFORMS3D
-extern const Implementation transforms3d_mat2euler_sxyz, transforms3d_quat2euler_sxyz, transforms3d_mat2euler_rzyx,
-    transforms3d_mat2euler_szyz;
-const Implementation transforms3d_mat2euler_sxyz = adapt_value_only<python_inverse<6>, Convention{.sequence = kXyz}>(
-    "transforms3d_mat2euler_sxyz", "transforms3d euler.mat2euler(euler2mat(a, 'sxyz').T, 'sxyz') (value only)",
-    kPeerClaim);
-const Implementation transforms3d_quat2euler_sxyz = adapt_value_only<python_inverse<7>, Convention{.sequence = kXyz}>(
-    "transforms3d_quat2euler_sxyz",
-    "transforms3d euler.quat2euler(qinverse(euler2quat(a, 'sxyz')), 'sxyz') (value only)", kPeerClaim);
-const Implementation transforms3d_mat2euler_rzyx =
-    adapt_value_only<python_inverse<8>, Convention{.sequence = kIntrinsicZyx}>(
-        "transforms3d_mat2euler_rzyx", "transforms3d euler.mat2euler(euler2mat(a, 'rzyx').T, 'rzyx') (value only)",
-        kPeerClaim);
-const Implementation transforms3d_mat2euler_szyz = adapt_value_only<python_inverse<9>, Convention{.sequence = kZyz}>(
-    "transforms3d_mat2euler_szyz", "transforms3d euler.mat2euler(euler2mat(a, 'szyz').T, 'szyz') (value only)",
-    kPeerClaim);
+OMINUS_PYTHON_PEER(transforms3d_mat2euler_sxyz, 6, kXyz,
+                   "transforms3d euler.mat2euler(euler2mat(a, 'sxyz').T, 'sxyz') (value only)")
+OMINUS_PYTHON_PEER(transforms3d_quat2euler_sxyz, 7, kXyz,
+                   "transforms3d euler.quat2euler(qinverse(euler2quat(a, 'sxyz')), 'sxyz') (value only)")
+OMINUS_PYTHON_PEER(transforms3d_mat2euler_rzyx, 8, kIntrinsicZyx,
+                   "transforms3d euler.mat2euler(euler2mat(a, 'rzyx').T, 'rzyx') (value only)")
+OMINUS_PYTHON_PEER(transforms3d_mat2euler_szyz, 9, kZyz,
+                   "transforms3d euler.mat2euler(euler2mat(a, 'szyz').T, 'szyz') (value only)")
 #endif
 
-// PyKDL, KDL's Python bindings.
 #if OMINUS_PYTHON_PEER_PYKDL
-extern const Implementation pykdl_get_rpy, pykdl_get_euler_zyz;
-const Implementation pykdl_get_rpy = adapt_value_only<python_inverse<10>, Convention{.sequence = kXyz}>(
-    "pykdl_get_rpy", "PyKDL Frame(Rotation.RPY(a), p).Inverse() and M.GetRPY(), extrinsic 'xyz' (value only)",
-    kPeerClaim);
-const Implementation pykdl_get_euler_zyz = adapt_value_only<python_inverse<11>, Convention{.sequence = kIntrinsicZyz}>(
-    "pykdl_get_euler_zyz",
-    "PyKDL Frame(Rotation.EulerZYZ(a), p).Inverse() and M.GetEulerZYZ(), intrinsic 'ZYZ' (value only)", kPeerClaim);
+OMINUS_PYTHON_PEER(pykdl_get_rpy, 10, kXyz,
+                   "PyKDL Frame(Rotation.RPY(a), p).Inverse() and M.GetRPY(), extrinsic 'xyz' (value only)")
+OMINUS_PYTHON_PEER(pykdl_get_euler_zyz, 11, kIntrinsicZyz,
+                   "PyKDL Frame(Rotation.EulerZYZ(a), p).Inverse() and M.GetEulerZYZ(), intrinsic 'ZYZ' (value only)")
 #endif
+
+#undef OMINUS_PYTHON_PEER
 
 }  // namespace ominus::peer

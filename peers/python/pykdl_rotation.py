@@ -17,6 +17,8 @@ scipy's naming (ominus's):
 
 import numpy as np
 
+from peer_conventions import conventions
+
 try:
     import PyKDL
 except ImportError as error:  # the study skips this peer without PyKDL
@@ -46,17 +48,5 @@ def frame_inverse_euler_zyz(t):
 
 
 # name -> (function, convention): what ominus declares for each.
-CONVENTIONS = {
-    "frame_inverse_rpy": (
-        frame_inverse_rpy,
-        {"sequence": "xyz", "slots": ("x", "y", "z", "roll", "pitch", "yaw"), "unit": "radians"},
-    ),
-    "frame_inverse_euler_zyx": (
-        frame_inverse_euler_zyx,
-        {"sequence": "ZYX", "slots": ("x", "y", "z", "yaw", "pitch", "roll"), "unit": "radians"},
-    ),
-    "frame_inverse_euler_zyz": (
-        frame_inverse_euler_zyz,
-        {"sequence": "ZYZ", "slots": ("x", "y", "z", "alpha", "beta", "gamma"), "unit": "radians"},
-    ),
-}
+CONVENTIONS = conventions([(frame_inverse_rpy, "xyz"), (frame_inverse_euler_zyx, "ZYX"),
+                           (frame_inverse_euler_zyz, "ZYZ")])

@@ -25,6 +25,8 @@ these functions leave that warning to the caller.
 
 import numpy as np
 
+from peer_conventions import conventions
+
 try:
     from scipy.spatial.transform import Rotation
 except ImportError as error:  # the study skips this peer without scipy
@@ -65,16 +67,5 @@ inv_ZYX = _by_inv("ZYX")
 inv_zyz = _by_inv("zyz")
 inv_ZYZ = _by_inv("ZYZ")
 
-_SLOTS = {
-    "xyz": ("x", "y", "z", "roll", "pitch", "yaw"),
-    "ZYX": ("x", "y", "z", "yaw", "pitch", "roll"),
-    "zyz": ("x", "y", "z", "a1", "a2", "a3"),
-    "ZYZ": ("x", "y", "z", "a1", "a2", "a3"),
-}
-
 # name -> (function, convention): what ominus declares for each.
-CONVENTIONS = {
-    f.__name__: (f, {"sequence": seq, "slots": _SLOTS[seq], "unit": "radians"})
-    for seq in SEQUENCES
-    for f in (globals()["from_matrix_" + seq], globals()["inv_" + seq])
-}
+CONVENTIONS = conventions((globals()[way + "_" + seq], seq) for seq in SEQUENCES for way in ("from_matrix", "inv"))

@@ -21,6 +21,8 @@ The two ways:
 
 import numpy as np
 
+from peer_conventions import conventions
+
 try:
     from transforms3d import euler, quaternions
 except ImportError as error:  # the study skips this peer without transforms3d
@@ -60,16 +62,6 @@ quat2euler_rzyx = _by_quaternion("rzyx")
 quat2euler_szyz = _by_quaternion("szyz")
 quat2euler_rzyz = _by_quaternion("rzyz")
 
-_SLOTS = {
-    "xyz": ("x", "y", "z", "roll", "pitch", "yaw"),
-    "ZYX": ("x", "y", "z", "yaw", "pitch", "roll"),
-    "zyz": ("x", "y", "z", "a1", "a2", "a3"),
-    "ZYZ": ("x", "y", "z", "a1", "a2", "a3"),
-}
-
 # name -> (function, convention): what ominus declares for each.
-CONVENTIONS = {
-    f.__name__: (f, {"sequence": seq, "slots": _SLOTS[seq], "unit": "radians"})
-    for axes, seq in AXES.items()
-    for f in (globals()["mat2euler_" + axes], globals()["quat2euler_" + axes])
-}
+CONVENTIONS = conventions((globals()[way + "_" + axes], seq) for axes, seq in AXES.items()
+                          for way in ("mat2euler", "quat2euler"))
