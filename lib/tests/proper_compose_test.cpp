@@ -49,6 +49,7 @@ const Wide& wide_pi() {
 struct Reference {
   Matrix3<Wide> R3;
   std::array<Wide, 3> p3;
+  double scale;                           // |p1| + |p2|: what the translation's rounding is relative to (p3 may cancel)
   Wide c;                                 // c' = |(R3_xz, R3_yz)|
   std::array<std::array<Wide, 12>, 6> J;  // [output][t1 then t2]
 };
@@ -68,6 +69,7 @@ Reference reference(const Pose& t1, const Pose& t2) {
     for (std::size_t j = 0; j < 3; ++j) r.R3[i][j] = R3[i][j].value;
   const std::array<WideDual, 6> out{v[0] + x[0], v[1] + x[1], v[2] + x[2], angles.roll, angles.pitch, angles.yaw};
   for (std::size_t i = 0; i < 3; ++i) r.p3[i] = out[i].value;
+  r.scale = t1.head<3>().norm() + t2.head<3>().norm();
   for (std::size_t i = 0; i < 6; ++i) r.J[i] = out[i].d;
   r.c = sqrt(r.R3[0][2] * r.R3[0][2] + r.R3[1][2] * r.R3[1][2]);
   return r;
@@ -89,7 +91,8 @@ double translation_error(const Pose& result, const Reference& ref) {
     d2 += d * d;
     n2 += ref.p3[i] * ref.p3[i];
   }
-  return static_cast<double>(sqrt(d2) / std::max(sqrt(n2), Wide(std::numeric_limits<double>::min())));
+  return static_cast<double>(sqrt(d2) /
+                             std::max(sqrt(n2), Wide(std::max(ref.scale, std::numeric_limits<double>::min()))));
 }
 
 // By output block (docs/design.md §3.3): the translation rows against their
@@ -340,6 +343,7 @@ RC_GTEST_PROP(ProperCompose, EveryProperSequenceThroughTheCore, ()) {
   ref.R3 = multiply(wide(s, t1), wide(s, t2));
   const Vector3<Wide> v = multiply(wide(s, t1), Vector3<Wide>{Wide(t2[0]), Wide(t2[1]), Wide(t2[2])});
   for (std::size_t i = 0; i < 3; ++i) ref.p3[i] = v[i] + Wide(t1[static_cast<int>(i)]);
+  ref.scale = t1.head<3>().norm() + t2.head<3>().norm();
   const Matrix3<Wide> A = rotation_of(s, Wide(out[3]), Wide(out[4]), Wide(out[5]));
   const Matrix3<Wide> D = multiply(transpose(A), ref.R3);
   const Wide sx = D[2][1] - D[1][2], sy = D[0][2] - D[2][0], sz = D[1][0] - D[0][1];
