@@ -370,7 +370,8 @@ TEST(GateJunit, PropertyNamesCarryNoSeed) {
   ReportRun run;
   run.fixed_seed = 1;
   run.fresh_seed = 2220218477066386014u;
-  props::CheckOutcome passed{true, 30, "p/analytic", "OK", ""}, failed{false, 3, "p/analytic", "Falsifiable", "x"};
+  props::CheckOutcome passed{true, 30, "p/analytic", "OK", "", ""};
+  props::CheckOutcome failed{false, 3, "p/analytic", "Falsifiable", "x", ""};
   run.property_runs.push_back({&props::properties()[0], "analytic", passed, failed});
   const GateInputs inputs;
   const GateOptions options;
