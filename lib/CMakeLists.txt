@@ -9,6 +9,7 @@ add_library(ominus_core ${OMINUS_LIBRARY_TYPE}
   conventions.cpp
   sequence.cpp
   proper_inverse.cpp
+  sequence_one_pose.cpp
   impl/reference.cpp
   impl/analytic.cpp
   impl/autodiff.cpp
@@ -86,7 +87,7 @@ set_source_files_properties(impl/simd_dispatch.cpp PROPERTIES COMPILE_OPTIONS "-
 # attribute) in files built for the baseline: no contraction either, and no
 # errno from sqrt (no branch to a library call).
 set(one_pose_flags -ffp-contract=off -fno-math-errno)
-set_source_files_properties(impl/analytic.cpp transcendental_chain_floor.cpp proper_inverse.cpp PROPERTIES
+set_source_files_properties(impl/analytic.cpp transcendental_chain_floor.cpp proper_inverse.cpp sequence_one_pose.cpp PROPERTIES
                             COMPILE_OPTIONS "${one_pose_flags}")
 string(JOIN " " avx512 ${simd_avx512_flags})
 string(JOIN " " avx2 ${simd_avx2_flags})

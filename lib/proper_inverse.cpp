@@ -4,7 +4,7 @@
 #include "ominus/proper_inverse.hpp"
 
 #include "ominus/nonfinite.hpp"
-#include "ominus/proper_inverse_core.hpp"
+#include "ominus/proper_one_pose.hpp"
 #include "ominus/vector_math.hpp"
 
 namespace ominus::detail {
@@ -13,16 +13,8 @@ namespace {
 template <class Math>
 PoseResult proper_core_inverse_with(const Pose& t, Jacobian* J_inv_t) {
   if (!all_finite(t)) return invalid_input_result(J_inv_t);
-  const PoseOf<double> input{t[0], t[1], t[2], t[3], t[4], t[5]};
-  const ProperInverseOf<double> core =
-      J_inv_t != nullptr ? proper_inverse_of<Math, true>(
-                               input, [J_inv_t](int row, int column, double v) { (*J_inv_t)(row, column) = v; })
-                         : proper_inverse_of<Math, false>(input, [](int, int, double) {});
-  PoseResult r;
-  r.pose << core.pose[0], core.pose[1], core.pose[2], core.pose[3], core.pose[4], core.pose[5];
-  r.cos_pitch = core.cos_pitch;
-  r.status = core.cos_pitch > 0 ? Status::ok : Status::singular;
-  return r;
+  return proper_core_inverse_of<Math>(
+      t, J_inv_t, [](Jacobian* J) { return [J](int row, int column, double v) { (*J)(row, column) = v; }; });
 }
 
 // The FourLanes path compiled for AVX2 + FMA as one function (no contraction

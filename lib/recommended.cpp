@@ -10,7 +10,9 @@
 #include "ominus/ominus.hpp"
 #include "ominus/proper_compose.hpp"
 #include "ominus/proper_inverse.hpp"
+#include "ominus/sequence_one_pose.hpp"
 #include "ominus/sequence_reduction.hpp"
+#include "ominus/vector_math.hpp"
 
 namespace ominus {
 namespace impl {
@@ -44,7 +46,9 @@ std::size_t index_checked(Sequence sequence, const char* function) {
 }
 
 // One function per sequence, its reduction a constant: D's moves and sign
-// flips compile to plain moves and negations (docs/design.md §12.5).
+// flips compile to plain moves and negations (docs/design.md §12.5).  The
+// scalar level's: the cores out of line, J through a copy (the levels above
+// have sequence_one_pose.cpp's, the core inlined).
 template <std::size_t index>
 PoseResult inverse_in(const Pose& t, Jacobian* J_inv_t) {
   constexpr detail::SequenceReduction reduction = detail::reduction_of(kAllSequences[index]);
@@ -89,7 +93,9 @@ PoseResult inverse(const Pose& t, Jacobian* J_inv_t) { return impl::analytic.inv
 // analytic's 'xyz' for Tait-Bryan angles, the 'zyz' core for proper Euler ones.
 PoseResult inverse(const Pose& t, Sequence sequence, Jacobian* J_inv_t) {
   if (sequence == kXyz) return inverse(t, J_inv_t);
-  return kInverseIn[index_checked(sequence, "ominus::inverse")](t, J_inv_t);
+  const std::size_t index = index_checked(sequence, "ominus::inverse");
+  return detail::vector_math::available() ? detail::kInverseInFourLanes[index](t, J_inv_t)
+                                          : kInverseIn[index](t, J_inv_t);
 }
 
 PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacobian* J_compose_t2) {
@@ -98,7 +104,9 @@ PoseResult compose(const Pose& t1, const Pose& t2, Jacobian* J_compose_t1, Jacob
 
 PoseResult compose(const Pose& t1, const Pose& t2, Sequence sequence, Jacobian* J_compose_t1, Jacobian* J_compose_t2) {
   if (sequence == kXyz) return compose(t1, t2, J_compose_t1, J_compose_t2);
-  return kComposeIn[index_checked(sequence, "ominus::compose")](t1, t2, J_compose_t1, J_compose_t2);
+  const std::size_t index = index_checked(sequence, "ominus::compose");
+  return detail::vector_math::available() ? detail::kComposeInFourLanes[index](t1, t2, J_compose_t1, J_compose_t2)
+                                          : kComposeIn[index](t1, t2, J_compose_t1, J_compose_t2);
 }
 
 void inverse_many(std::span<const Pose> poses, std::span<PoseResult> out, std::span<Jacobian> J_inv_t) {

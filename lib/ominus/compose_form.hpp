@@ -78,7 +78,8 @@ auto compose_products(const P& t1, const P& t2) {
   const auto a1 = sin_cos_of_angles<Math>(t1), a2 = sin_cos_of_angles<Math>(t2);
   using S = std::decay_t<decltype(a1.roll.s)>;
   const Matrix3<S> R1 = rotation_of(a1);
-  return ComposeProductsOf<S>{a1, a2, R1, multiply(R1, rotation_of(a2)), multiply(R1, Vector3<S>{t2[kX], t2[kY], t2[kZ]})};
+  return ComposeProductsOf<S>{a1, a2, R1, multiply(R1, rotation_of(a2)),
+                              multiply(R1, Vector3<S>{t2[kX], t2[kY], t2[kZ]})};
 }
 
 // The distance to lock the result reports: |n3| can round past 1.
@@ -150,8 +151,32 @@ PoseResult compose_closed_form(const Pose& t1, const Pose& t2, Jacobian* J1, Jac
       out.angles.yaw;
   r.cos_pitch = reported_cos_pitch(out.cos_pitch);
   r.status = out.cos_pitch > 0 ? Status::ok : Status::singular;
-  if (J1 != nullptr) compose_jacobian_1(f, out, [J1](int row, int column, double value) { (*J1)(row, column) = value; });
-  if (J2 != nullptr) compose_jacobian_2(f, out, [J2](int row, int column, double value) { (*J2)(row, column) = value; });
+  if (J1 != nullptr)
+    compose_jacobian_1(f, out, [J1](int row, int column, double value) { (*J1)(row, column) = value; });
+  if (J2 != nullptr)
+    compose_jacobian_2(f, out, [J2](int row, int column, double value) { (*J2)(row, column) = value; });
+  return r;
+}
+
+// compose_closed_form's steps for finite t1, t2, with J1's entries to the
+// put(row, column, value) that sink(J1) returns where J1 is given, and J2's
+// likewise: a sequence's one-pose entry stores them in its own slots
+// (sequence_reduction.hpp's JacobianInSequence).  Not shared with
+// compose_closed_form: routing analytic's own entry through it changes how
+// the compiler schedules that entry, whose instructions are held fixed.
+template <class Math = OneAtATime, class Output, class Sink>
+PoseResult compose_closed_form_of(const Pose& t1, const Pose& t2, Jacobian* J1, Jacobian* J2, Output&& output,
+                                  Sink&& sink) {
+  const ComposeProducts f = compose_products<Math>(t1, t2);
+  const ComposeOutput out = output(t1, t2, f);
+
+  PoseResult r;
+  r.pose << f.R1p2[0] + t1[kX], f.R1p2[1] + t1[kY], f.R1p2[2] + t1[kZ], out.angles.roll, out.angles.pitch,
+      out.angles.yaw;
+  r.cos_pitch = reported_cos_pitch(out.cos_pitch);
+  r.status = out.cos_pitch > 0 ? Status::ok : Status::singular;
+  if (J1 != nullptr) compose_jacobian_1(f, out, sink(J1));
+  if (J2 != nullptr) compose_jacobian_2(f, out, sink(J2));
   return r;
 }
 

@@ -135,6 +135,23 @@ inline void jacobian_from_core(const SequenceReduction& r, const Jacobian& J_cor
     }
   }
 }
+
+// The same map as a sink for a core's put(row, column, value): each entry of
+// J_core stored once, signed, at its place in J_s, so that a one-pose entry
+// writes J once (no J_core to copy from).  The reduction a template argument:
+// every place and sign a constant once the core is inlined.
+template <SequenceReduction kReduction>
+struct JacobianInSequence {
+  Jacobian* J;
+  void operator()(int row, int column, double value) const {
+    const bool flipped = sign_of(kReduction, row) * sign_of(kReduction, column) < 0;
+    (*J)(slot_of(kReduction, row), slot_of(kReduction, column)) = flipped ? -value : value;
+  }
+};
+// The sink a core takes (analytic_one_pose.hpp, proper_one_pose.hpp): J -> its put.
+template <SequenceReduction kReduction>
+inline constexpr auto in_sequence = [](Jacobian* J) { return JacobianInSequence<kReduction>{J}; };
+
 inline Jacobian jacobian_from_core(const SequenceReduction& r, const Jacobian& J_core) {
   Jacobian J;
   jacobian_from_core(r, J_core, J);
