@@ -21,6 +21,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <utility>
 
 #include "ominus/angular_rates.hpp"
 #include "ominus/lanes.hpp"
@@ -120,6 +121,36 @@ SinCosOf<S> sincos_of_exact_sum(const S& x, const S& y) {
   result.c = select(reducible, result.c, large.c);
   return result;
 }
+// sincos_of_exact_sum's reduction without the sine, for |s| < 2^30: the rest
+// r and whether k is odd, for a caller that takes the sines of several rests
+// in one call (the proper-Euler core's (+) on one pose).  sincos_of_exact_sum
+// keeps its own copy: it is inlined into the 'xyz' kernels, whose schedule
+// moves when it calls this.
+template <class S>
+struct ExactSumRestOf {
+  Sum<S> sum;  // x + y = s + e
+  S rest;      // r = s - k pi + e
+  decltype(std::declval<S>() != std::declval<S>()) k_odd;
+};
+template <class S>
+ExactSumRestOf<S> rest_of_exact_sum(const S& x, const S& y) {
+  const Sum<S> sum = two_sum(x, y);
+  const S k = round_to_integer(sum.value * kInversePi);
+  S r = sum.value - k * kPi[0], compensation = 0;
+  for (const S term : {-k * kPi[1], -k * kPi[2], -k * kPi[3], -k * kPi[4], sum.error}) {
+    const Sum<S> step = two_sum(r, term);
+    r = step.value;
+    compensation += step.error;
+  }
+  r += compensation;
+  return {sum, r, round_to_integer(k * 0.5) != k * 0.5};
+}
+// sin and cos of x + y = k pi + r from those of r, as sincos_of_exact_sum turns them.
+template <class S, class Mask>
+SinCosOf<S> turned_by_k_pi(const SinCosOf<S>& reduced, const Mask& k_odd) {
+  return {select(k_odd, -reduced.s, reduced.s), select(k_odd, -reduced.c, reduced.c)};
+}
+
 // a b = value + error exactly (Dekker's product: no fma, so any lane type).
 template <class S>
 Sum<S> two_product(const S& a, const S& b) {

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 
 #include "ominus/euler.hpp"
 #include "ominus/inverse_rotation.hpp"
@@ -45,12 +46,10 @@ struct ProperLockEntriesOf {
 // reduced modulo pi (sincos_of_exact_sum_wide), so their sines are accurate
 // relative to themselves next to a multiple of pi, where lock is; C^2 and
 // S^2 are halves_of(cos d, sin d), as P and M of rotation_entries.
-template <class Math = OneAtATime, class S>
-ProperLockEntriesOf<S> proper_lock_entries(const S& a1, const S& b1, const S& g2, const S& b2) {
-  const SinCosOf<S> d = rotation_detail::sincos_of_exact_sum_wide<Math>(a1, g2);
-  const SinCosOf<S> sum = rotation_detail::sincos_of_exact_sum_wide<Math>(b1, b2);
-  const SinCosOf<S> difference = rotation_detail::sincos_of_exact_sum_wide<Math>(b1, -b2);
-  const SinCosOf<S> sb1 = Math::sin_cos_of(b1), sb2 = Math::sin_cos_of(b2);
+template <class S>
+ProperLockEntriesOf<S> proper_lock_entries_from(const SinCosOf<S>& d, const SinCosOf<S>& sum,
+                                                const SinCosOf<S>& difference, const SinCosOf<S>& sb1,
+                                                const SinCosOf<S>& sb2) {
   const auto [C2, S2] = rotation_detail::halves_of(d.c, d.s);
   return {C2 * sum.s + S2 * difference.s,
           d.s * sb2.s,
@@ -60,6 +59,52 @@ ProperLockEntriesOf<S> proper_lock_entries(const S& a1, const S& b1, const S& g2
           d,
           sb1,
           sb2};
+}
+template <class Math = OneAtATime, class S>
+ProperLockEntriesOf<S> proper_lock_entries(const S& a1, const S& b1, const S& g2, const S& b2) {
+  const SinCosOf<S> d = rotation_detail::sincos_of_exact_sum_wide<Math>(a1, g2);
+  const SinCosOf<S> sum = rotation_detail::sincos_of_exact_sum_wide<Math>(b1, b2);
+  const SinCosOf<S> difference = rotation_detail::sincos_of_exact_sum_wide<Math>(b1, -b2);
+  const SinCosOf<S> sb1 = Math::sin_cos_of(b1), sb2 = Math::sin_cos_of(b2);
+  return proper_lock_entries_from(d, sum, difference, sb1, sb2);
+}
+
+// What (+) starts from: the sines and cosines of t1's g1, a1 and t2's a2,
+// and the lock entries.
+template <class S>
+struct ProperComposeSinesOf {
+  SinCosOf<S> g1, a2, a1;
+  ProperLockEntriesOf<S> e;
+};
+
+// A Math that takes four sine-cosine pairs in one call (vector_math.hpp's FourLanes).
+template <class Math>
+concept TakesFourSinCos = requires(double a) {
+  Math::sin_cos_of(a, a, a, a);
+};
+
+// For one pose with such a Math, the eight pairs in two calls rather than
+// six: t1's three angles with b1, then b2 with the rests of the three exact
+// sums, where all three sums are below 2^30 (where sincos_of_exact_sum_wide
+// is the rest's sine and cosine turned by k pi).  Each lane's result depends
+// on its own argument only (sin_cos_lane_by_lane), so the values are those of
+// proper_lock_entries; elsewhere, and on lanes, proper_lock_entries itself.
+template <class Math, class S>
+ProperComposeSinesOf<S> proper_compose_sines(const PoseOf<S>& t1, const PoseOf<S>& t2) {
+  if constexpr (TakesFourSinCos<Math> && std::is_same_v<S, double>) {
+    using rotation_detail::rest_of_exact_sum, rotation_detail::turned_by_k_pi, std::abs;
+    const auto d = rest_of_exact_sum(t1[3], t2[5]);
+    const auto sum = rest_of_exact_sum(t1[4], t2[4]), difference = rest_of_exact_sum(t1[4], -t2[4]);
+    if (abs(d.sum.value) < 0x1p30 && abs(sum.sum.value) < 0x1p30 && abs(difference.sum.value) < 0x1p30) {
+      const auto [g1, a2, a1, b1] = Math::sin_cos_of(t1[5], t2[3], t1[3], t1[4]);
+      const auto [b2, of_d, of_sum, of_difference] = Math::sin_cos_of(t2[4], d.rest, sum.rest, difference.rest);
+      return {g1, a2, a1,
+              proper_lock_entries_from(turned_by_k_pi(of_d, d.k_odd), turned_by_k_pi(of_sum, sum.k_odd),
+                                       turned_by_k_pi(of_difference, difference.k_odd), b1, b2)};
+    }
+  }
+  const auto [g1, a2, a1] = Math::sin_cos_of(t1[5], t2[3], t1[3]);
+  return {g1, a2, a1, proper_lock_entries<Math>(t1[3], t1[4], t2[5], t2[4])};
 }
 
 namespace proper_compose_detail {
@@ -87,9 +132,12 @@ S length_of(const S& x, const S& y) {
   using std::abs;
   using std::sqrt;
   const S larger = select(abs(x) > abs(y), abs(x), abs(y));
-  const S scale = select(larger < 0x1p-500, S(0x1p600), S(1.0));
+  const auto small = larger < 0x1p-500;
+  const S scale = select(small, S(0x1p600), S(1.0));
   const S xs = x * scale, ys = y * scale;
-  return sqrt(xs * xs + ys * ys) / scale;
+  // Times 2^-600 rather than over 2^600: the same exact quotient, so the same
+  // rounding, without a division.
+  return sqrt(xs * xs + ys * ys) * select(small, S(0x1p-600), S(1.0));
 }
 
 }  // namespace proper_compose_detail
@@ -109,8 +157,9 @@ struct ProperComposeOf {
 template <class Math, class S, class Put1, class Put2>
 ProperComposeOf<S> proper_compose_of(const PoseOf<S>& t1, const PoseOf<S>& t2, bool with_J1, bool with_J2, Put1&& put1,
                                      Put2&& put2) {
-  const auto [g1, a2, a1] = Math::sin_cos_of(t1[5], t2[3], t1[3]);
-  const ProperLockEntriesOf<S> e = proper_lock_entries<Math>(t1[3], t1[4], t2[5], t2[4]);
+  const ProperComposeSinesOf<S> sines = proper_compose_sines<Math>(t1, t2);
+  const SinCosOf<S>&g1 = sines.g1, &a2 = sines.a2, &a1 = sines.a1;
+  const ProperLockEntriesOf<S>& e = sines.e;
 
   // R3's third column Rz(g1) M e_z and third row e_z^T M Rz(a2), rotated in
   // double: errors ~u of their lengths c', angles off by ~u.
@@ -155,7 +204,9 @@ ProperComposeOf<S> proper_compose_of(const PoseOf<S>& t1, const PoseOf<S>& t2, b
         {zero, zero, zero, -s3 * e.b1.s, c3, zero},
         {zero, zero, zero, e.b1.c - cos_a2 * (c3 * e.b1.s * inv_c), -cos_a2 * (s3 * inv_c), one},
     }};
+#pragma GCC unroll 6
     for (int row = 0; row < 6; ++row)
+#pragma GCC unroll 6
       for (int column = 0; column < 6; ++column) {
         const S& value = J[static_cast<std::size_t>(row)][static_cast<std::size_t>(column)];
         put1(row, column, row < 3 ? value : angle_entry(value));
@@ -167,7 +218,9 @@ ProperComposeOf<S> proper_compose_of(const PoseOf<S>& t1, const PoseOf<S>& t2, b
         {zero, c1, -s1 * e.b2.s},
         {zero, s1 * inv_c, c1 * e.b2.s * inv_c},
     }};
+#pragma GCC unroll 6
     for (int row = 0; row < 6; ++row)
+#pragma GCC unroll 6
       for (int column = 0; column < 6; ++column) {
         const auto r_ = static_cast<std::size_t>(row), c_ = static_cast<std::size_t>(column);
         if (row < 3)

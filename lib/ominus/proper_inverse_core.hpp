@@ -55,12 +55,15 @@ ProperInverseOf<S> proper_inverse_of(const std::array<S, 6>& t, Put&& put) {
     const S wx = c2 * u1 - s2 * z, wz = s2 * u1 + c2 * z;
     for (std::size_t j = 0; j < 3; ++j) {
       const int row = static_cast<int>(j);
+#pragma GCC unroll 3
       for (std::size_t i = 0; i < 3; ++i) put(row, static_cast<int>(i), -R[i][j]);
       put(row, 5, R[1][j] * x - R[0][j] * y);  // R^T (e_z x p)
     }
     put(0, 3, py), put(1, 3, -px), put(2, 3, S(0.0));         // p' x e_z
     put(0, 4, c1 * wz), put(1, 4, -s1 * wz), put(2, 4, -wx);  // Rz(a1)^T (e_y x w)
+#pragma GCC unroll 3
     for (int row = 3; row < 6; ++row)
+#pragma GCC unroll 3
       for (int column = 0; column < 3; ++column) put(row, column, S(0.0));
     const S nan(std::numeric_limits<double>::quiet_NaN());
     const S minus_one = select(at_lock, nan, S(-1.0)), zero = select(at_lock, nan, S(0.0));

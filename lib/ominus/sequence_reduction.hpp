@@ -139,7 +139,7 @@ inline void jacobian_from_core(const SequenceReduction& r, const Jacobian& J_cor
 // The same map as a sink for a core's put(row, column, value): each entry of
 // J_core stored once, signed, at its place in J_s, so that a one-pose entry
 // writes J once (no J_core to copy from).  The reduction a template argument:
-// every place and sign a constant once the core is inlined.
+// every place and sign a constant once the core's loops are unrolled.
 template <SequenceReduction kReduction>
 struct JacobianInSequence {
   Jacobian* J;

@@ -54,6 +54,11 @@ inline std::array<double, 3> first_three(__m256d lanes) {
   const __m128d low = _mm256_castpd256_pd128(lanes), high = _mm256_extractf128_pd(lanes, 1);
   return {_mm_cvtsd_f64(low), _mm_cvtsd_f64(_mm_unpackhi_pd(low, low)), _mm_cvtsd_f64(high)};
 }
+inline std::array<double, 4> all_four(__m256d lanes) {
+  const __m128d low = _mm256_castpd256_pd128(lanes), high = _mm256_extractf128_pd(lanes, 1);
+  return {_mm_cvtsd_f64(low), _mm_cvtsd_f64(_mm_unpackhi_pd(low, low)), _mm_cvtsd_f64(high),
+          _mm_cvtsd_f64(_mm_unpackhi_pd(high, high))};
+}
 }  // namespace
 
 }  // namespace ominus::detail::vector_math
@@ -74,6 +79,13 @@ struct FourLanes {
     const vector_math::SinCosLanes r = vector_math::sin_cos_4(_mm256_setr_pd(a, b, c, 0.0));
     const std::array<double, 3> s = vector_math::first_three(r.s), co = vector_math::first_three(r.c);
     return {SinCos{s[0], co[0]}, SinCos{s[1], co[1]}, SinCos{s[2], co[2]}};
+  }
+  // Four in one call, every lane used: for one pose of the proper-Euler
+  // core's (+), whose eight pairs take two calls (proper_compose.hpp).
+  static std::array<SinCos, 4> sin_cos_of(double a, double b, double c, double d) {
+    const vector_math::SinCosLanes r = vector_math::sin_cos_4(_mm256_setr_pd(a, b, c, d));
+    const std::array<double, 4> s = vector_math::all_four(r.s), co = vector_math::all_four(r.c);
+    return {SinCos{s[0], co[0]}, SinCos{s[1], co[1]}, SinCos{s[2], co[2]}, SinCos{s[3], co[3]}};
   }
   static std::array<double, 3> atan2_of(const std::array<double, 3>& y, const std::array<double, 3>& x) {
     return vector_math::first_three(
