@@ -138,14 +138,29 @@ inline void jacobian_from_core(const SequenceReduction& r, const Jacobian& J_cor
 
 // The same map as a sink for a core's put(row, column, value): each entry of
 // J_core stored once, signed, at its place in J_s, so that a one-pose entry
-// writes J once (no J_core to copy from).  The reduction a template argument:
-// every place and sign a constant once the core's loops are unrolled.
+// writes J once (no J_core to copy from).  Places and signs are tables built
+// at compile time: constants where the core's loops are unrolled, and a
+// load each, not index arithmetic on the reduction, where they are not.
 template <SequenceReduction kReduction>
 struct JacobianInSequence {
+  // Entry (row, column) of J_core, at 6 row + column: its index in J_s's
+  // column-major storage, and whether D flips its sign.
+  static constexpr std::array<int, 36> kPlace = [] {
+    std::array<int, 36> place{};
+    for (int k = 0; k < 36; ++k)
+      place[static_cast<std::size_t>(k)] = 6 * slot_of(kReduction, k % 6) + slot_of(kReduction, k / 6);
+    return place;
+  }();
+  static constexpr std::array<bool, 36> kFlipped = [] {
+    std::array<bool, 36> flipped{};
+    for (int k = 0; k < 36; ++k)
+      flipped[static_cast<std::size_t>(k)] = sign_of(kReduction, k / 6) * sign_of(kReduction, k % 6) < 0;
+    return flipped;
+  }();
   Jacobian* J;
   void operator()(int row, int column, double value) const {
-    const bool flipped = sign_of(kReduction, row) * sign_of(kReduction, column) < 0;
-    (*J)(slot_of(kReduction, row), slot_of(kReduction, column)) = flipped ? -value : value;
+    const auto k = static_cast<std::size_t>(6 * row + column);
+    J->data()[kPlace[k]] = kFlipped[k] ? -value : value;
   }
 };
 // The sink a core takes (analytic_one_pose.hpp, proper_one_pose.hpp): J -> its put.
