@@ -204,6 +204,8 @@ ProperComposeOf<S> proper_compose_of(const PoseOf<S>& t1, const PoseOf<S>& t2, b
         {zero, zero, zero, -s3 * e.b1.s, c3, zero},
         {zero, zero, zero, e.b1.c - cos_a2 * (c3 * e.b1.s * inv_c), -cos_a2 * (s3 * inv_c), one},
     }};
+    // Unrolled, so that the row and column a sink receives are constants (a
+    // sequence's one-pose entry folds its places and signs).
 #pragma GCC unroll 6
     for (int row = 0; row < 6; ++row)
 #pragma GCC unroll 6
@@ -218,6 +220,7 @@ ProperComposeOf<S> proper_compose_of(const PoseOf<S>& t1, const PoseOf<S>& t2, b
         {zero, c1, -s1 * e.b2.s},
         {zero, s1 * inv_c, c1 * e.b2.s * inv_c},
     }};
+    // Unrolled, as J1's.
 #pragma GCC unroll 6
     for (int row = 0; row < 6; ++row)
 #pragma GCC unroll 6

@@ -53,6 +53,8 @@ ProperInverseOf<S> proper_inverse_of(const std::array<S, 6>& t, Put&& put) {
     // w = Ry(a2)^T Rz(a3)^T p, whose x and z the a2 column needs.
     const S u1 = c3 * x + s3 * y;
     const S wx = c2 * u1 - s2 * z, wz = s2 * u1 + c2 * z;
+    // The loops unrolled, so that the row and column a sink receives are
+    // constants (a sequence's one-pose entry folds its places and signs).
     for (std::size_t j = 0; j < 3; ++j) {
       const int row = static_cast<int>(j);
 #pragma GCC unroll 3
