@@ -36,8 +36,14 @@ constexpr std::array<int, 54> kIndexByCode = [] {
   return index;
 }();
 
-std::size_t index_checked(Sequence sequence, const char* function) {
-  if (!sequence.valid()) throw std::invalid_argument(std::string(function) + ": not an Euler-angle sequence");
+// Out of line and cold, so that building the message costs the entries
+// below no registers saved and restored on every call.
+[[noreturn, gnu::noinline, gnu::cold]] void throw_not_a_sequence(const char* function) {
+  throw std::invalid_argument(std::string(function) + ": not an Euler-angle sequence");
+}
+
+inline std::size_t index_checked(Sequence sequence, const char* function) {
+  if (!sequence.valid()) throw_not_a_sequence(function);
   const int code = (static_cast<int>(sequence.axes[0]) * 9 + static_cast<int>(sequence.axes[1]) * 3 +
                     static_cast<int>(sequence.axes[2])) *
                        2 +
