@@ -23,15 +23,32 @@ void start_interpreter() {
     py::module_::import("sys").attr("path").attr("insert")(0, OMINUS_PYTHON_PEERS_DIR);
     // scipy warns at each pose it takes to be at lock; the judging measures that instead.
     py::module_::import("warnings").attr("simplefilter")("ignore");
+    // pybind11 finds numpy's C API once, in a static whose initialisation
+    // imports numpy: done here, by one thread, and not by two threads of
+    // which one holds the GIL the other's import waits for.
+    (void)py::array_t<double>(6);
     PyEval_SaveThread();
     return true;
   }();
   (void)started;
 }
 
+// The GIL for the calling thread, by the C API meant for threads Python did
+// not start (the sweep's workers), including the one that started it.
+class Gil {
+ public:
+  Gil() : state_(PyGILState_Ensure()) {}
+  ~Gil() { PyGILState_Release(state_); }
+  Gil(const Gil&) = delete;
+  Gil& operator=(const Gil&) = delete;
+
+ private:
+  PyGILState_STATE state_;
+};
+
 Pose call(const char* module, const char* function, const Pose& t) {
   start_interpreter();
-  py::gil_scoped_acquire gil;
+  const Gil gil;
   py::array_t<double> in(6);
   for (int k = 0; k < 6; ++k) in.mutable_at(k) = t[k];
   const auto out = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
