@@ -18,36 +18,36 @@ set x2tics font ',8' ('10^{-1}' 0.00501256, '10^{-2}' 5.00013e-05, '10^{-3}' 5e-
 set multiplot layout 3,2 title 'Frobenius norm of J vs distance to gimbal lock (first direction of each approach)' font ',13'
 set title 'output\_lock: 8 directions'
 plot 'sweep-plot.dat' index 0 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 0 using 6:7 with linespoints lw 4.85 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
-     'sweep-plot.dat' index 2 using 6:7 with linespoints lw 4.15 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian (110 non-finite)', \
-     'sweep-plot.dat' index 3 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value', \
-     'sweep-plot.dat' index 4 using 6:7 with linespoints lw 3.45 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'ceres\_rotation'
+     'sweep-plot.dat' index 0 using 6:7 with linespoints lw 6.6 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 2 using 6:7 with linespoints lw 5.9 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian (110 non-finite)', \
+     'sweep-plot.dat' index 3 using 6:7 with linespoints lw 5.55 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value', \
+     'sweep-plot.dat' index 4 using 6:7 with linespoints lw 5.2 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'ceres\_rotation'
 set title 'pitch\_family: 6 directions'
-plot 'sweep-plot.dat' index 12 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 12 using 6:7 with linespoints lw 4.85 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
-     'sweep-plot.dat' index 14 using 6:7 with linespoints lw 4.15 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian (14 non-finite)', \
-     'sweep-plot.dat' index 15 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value', \
-     'sweep-plot.dat' index 16 using 6:7 with linespoints lw 3.45 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'ceres\_rotation'
+plot 'sweep-plot.dat' index 17 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
+     'sweep-plot.dat' index 17 using 6:7 with linespoints lw 6.6 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 19 using 6:7 with linespoints lw 5.9 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian (14 non-finite)', \
+     'sweep-plot.dat' index 20 using 6:7 with linespoints lw 5.55 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value', \
+     'sweep-plot.dat' index 21 using 6:7 with linespoints lw 5.2 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'ceres\_rotation'
 set title 'roll\_yaw\_family: 6 directions'
-plot 'sweep-plot.dat' index 24 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 24 using 6:7 with linespoints lw 4.85 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
-     'sweep-plot.dat' index 26 using 6:7 with linespoints lw 4.15 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian (10 non-finite)', \
-     'sweep-plot.dat' index 27 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value', \
-     'sweep-plot.dat' index 28 using 6:7 with linespoints lw 3.45 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'ceres\_rotation (1 non-finite)'
+plot 'sweep-plot.dat' index 34 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
+     'sweep-plot.dat' index 34 using 6:7 with linespoints lw 6.6 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 36 using 6:7 with linespoints lw 5.9 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian (10 non-finite)', \
+     'sweep-plot.dat' index 37 using 6:7 with linespoints lw 5.55 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value', \
+     'sweep-plot.dat' index 38 using 6:7 with linespoints lw 5.2 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'ceres\_rotation (1 non-finite)'
 set title 'input\_lock: 6 directions ({/Symbol q} = input pitch)'
-plot 'sweep-plot.dat' index 36 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 36 using 6:7 with linespoints lw 4.85 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
-     'sweep-plot.dat' index 38 using 6:7 with linespoints lw 4.15 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian (6 non-finite)', \
-     'sweep-plot.dat' index 39 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value', \
-     'sweep-plot.dat' index 40 using 6:7 with linespoints lw 3.45 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'ceres\_rotation'
+plot 'sweep-plot.dat' index 51 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
+     'sweep-plot.dat' index 51 using 6:7 with linespoints lw 6.6 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 53 using 6:7 with linespoints lw 5.9 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian (6 non-finite)', \
+     'sweep-plot.dat' index 54 using 6:7 with linespoints lw 5.55 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value', \
+     'sweep-plot.dat' index 55 using 6:7 with linespoints lw 5.2 pt 12 ps 0.6 lc rgb '#66a61e' dt 1 title 'ceres\_rotation'
 set title 'compose\_output\_lock: 8 directions'
-plot 'sweep-plot.dat' index 48 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 48 using 6:7 with linespoints lw 4.85 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
-     'sweep-plot.dat' index 50 using 6:7 with linespoints lw 4.15 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian', \
-     'sweep-plot.dat' index 51 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value'
+plot 'sweep-plot.dat' index 68 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
+     'sweep-plot.dat' index 68 using 6:7 with linespoints lw 6.6 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 70 using 6:7 with linespoints lw 5.9 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian', \
+     'sweep-plot.dat' index 71 using 6:7 with linespoints lw 5.55 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value'
 set title 'compose\_pitch\_sum: 6 directions'
-plot 'sweep-plot.dat' index 60 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
-     'sweep-plot.dat' index 60 using 6:7 with linespoints lw 4.85 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
-     'sweep-plot.dat' index 62 using 6:7 with linespoints lw 4.15 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian', \
-     'sweep-plot.dat' index 63 using 6:7 with linespoints lw 3.8 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value'
+plot 'sweep-plot.dat' index 85 using 6:8 with lines lw 5 lc rgb '#bbbbbb' title 'oracle', \
+     'sweep-plot.dat' index 85 using 6:7 with linespoints lw 6.6 pt 4 ps 0.6 lc rgb '#1b9e77' dt 1 title 'analytic', \
+     'sweep-plot.dat' index 87 using 6:7 with linespoints lw 5.9 pt 8 ps 0.6 lc rgb '#7570b3' dt 1 title 'mrpt\_pdf\_gaussian', \
+     'sweep-plot.dat' index 88 using 6:7 with linespoints lw 5.55 pt 10 ps 0.6 lc rgb '#e7298a' dt 1 title 'ceres\_jet\_value'
 unset multiplot
