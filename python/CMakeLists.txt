@@ -21,7 +21,8 @@ pybind11_add_module(ominus_python MODULE
 )
 set_target_properties(ominus_python PROPERTIES OUTPUT_NAME _ominus
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ominus)
-target_link_libraries(ominus_python PRIVATE ominus_core ominus_oracle ominus_props ominus_verify ominus_warnings)
+target_link_libraries(ominus_python PRIVATE ominus_core ominus_oracle ominus_props ominus_verify ominus_internal
+                      ominus_warnings)
 # Debian's librapidcheck.a is not position-independent code: it can go into a
 # shared object only where every symbol it refers to binds inside that
 # object.  So the module exports its entry point alone, and takes its own

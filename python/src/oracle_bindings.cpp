@@ -17,8 +17,6 @@ void store_row_major(const Jacobian& J, double* out) {
     for (int c = 0; c < 6; ++c) out[6 * r + c] = J(r, c);
 }
 
-double* doubles(py::array& a) { return static_cast<double*>(a.mutable_data()); }
-
 py::tuple oracle_inverse(py::handle t, const std::string& sequence_name) {
   const char* function = "ominus.oracle.inverse";
   const Sequence sequence = sequence_argument(sequence_name, function);

@@ -52,6 +52,9 @@ class BroadcastPoses {
 py::array output_array(py::handle given, const std::vector<py::ssize_t>& shape, bool is_status, const char* function,
                        const char* name);
 
+// The doubles of an array made or checked above (float64, writeable).
+inline double* doubles(py::array& a) { return static_cast<double*>(a.mutable_data()); }
+
 std::vector<py::ssize_t> with_trailing(std::vector<py::ssize_t> shape, std::initializer_list<py::ssize_t> trailing);
 
 }  // namespace ominus::python

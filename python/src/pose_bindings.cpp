@@ -12,6 +12,7 @@
 #include "bindings.hpp"
 #include "ominus/ominus.hpp"
 #include "ominus/simd.hpp"
+#include "ominus/simd_records.hpp"  // lib's internals: simd's rule for streaming
 #include "pose_arrays.hpp"
 
 namespace ominus::python {
@@ -43,13 +44,9 @@ void gather(const BroadcastPoses& in, std::size_t array, std::size_t start, std:
   }
 }
 
-// Above this many bytes of results in one call, the records are written with
-// non-temporal stores, as C++'s inverse_many writes them: such a batch is
-// written once, and a stream needs no read of the lines it writes.
-constexpr std::size_t kStreamAboveBytes = std::size_t{8} << 20;
-
 // Rows of entries back into records of `width` (even) doubles, from record
-// `start`; streamed past the caches when `stream` (records 16-byte aligned).
+// `start`; streamed past the caches when `stream` (records 16-byte aligned),
+// which simd's rule for its own records decides (streams_past_caches).
 void scatter(const simd::Rows& rows, std::size_t width, std::size_t start, std::size_t n, double* records,
              bool stream) {
   double* out = records + start * width;
@@ -60,16 +57,6 @@ void scatter(const simd::Rows& rows, std::size_t width, std::size_t start, std::
   }
   for (std::size_t i = 0; i < n; ++i, out += width)
     for (std::size_t k = 0; k < width; k += 2) _mm_stream_pd(out + k, _mm_set_pd(rows[k + 1][i], rows[k][i]));
-}
-
-bool aligned_to_16(const void* p) { return reinterpret_cast<std::uintptr_t>(p) % 16 == 0; }
-
-// Whether `count` records of `bytes` are streamed into `destinations`.
-bool streams(std::size_t count, std::size_t bytes, std::initializer_list<const double*> destinations) {
-  if (count * bytes <= kStreamAboveBytes) return false;
-  for (const double* d : destinations)
-    if (d != nullptr && !aligned_to_16(d)) return false;
-  return true;
 }
 
 template <typename Pointers>
@@ -97,7 +84,8 @@ void inverse_chunks(const BroadcastPoses& in, Sequence sequence, const Outputs& 
                          status.data(),
                          {}};
   if (out.J1 != nullptr) rows.J = row_pointers<std::array<double*, 36>>(J, 36);
-  const bool stream = streams(in.count(), (out.J1 != nullptr ? 42 : 6) * sizeof(double), {out.pose, out.J1});
+  const bool stream =
+      detail::simd::streams_past_caches(in.count(), (out.J1 != nullptr ? 42 : 6) * sizeof(double), {out.pose, out.J1});
   for (std::size_t start = 0; start < in.count(); start += kChunk) {
     const std::size_t n = std::min(kChunk, in.count() - start);
     gather(in, 0, start, n, t);
@@ -125,7 +113,8 @@ void compose_chunks(const BroadcastPoses& in, Sequence sequence, const Outputs& 
     rows.J1 = row_pointers<std::array<double*, 36>>(J1, 36);
     rows.J2 = row_pointers<std::array<double*, 36>>(J2, 36);
   }
-  const bool stream = streams(in.count(), (with_J ? 78 : 6) * sizeof(double), {out.pose, out.J1, out.J2});
+  const bool stream =
+      detail::simd::streams_past_caches(in.count(), (with_J ? 78 : 6) * sizeof(double), {out.pose, out.J1, out.J2});
   for (std::size_t start = 0; start < in.count(); start += kChunk) {
     const std::size_t n = std::min(kChunk, in.count() - start);
     gather(in, 0, start, n, t1);
@@ -140,8 +129,6 @@ void compose_chunks(const BroadcastPoses& in, Sequence sequence, const Outputs& 
   }
   if (stream) _mm_sfence();
 }
-
-double* doubles(py::array& a) { return static_cast<double*>(a.mutable_data()); }
 
 py::tuple inverse(py::handle t, bool jacobian, const std::string& sequence_name, py::handle out_pose,
                   py::handle out_status, py::handle out_cos_pitch, py::handle out_jacobian) {
